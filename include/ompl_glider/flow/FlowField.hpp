@@ -1,0 +1,61 @@
+#ifndef OMPL_GLIDER_FLOW_FLOW_FIELD_
+#define OMPL_GLIDER_FLOW_FLOW_FIELD_
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace ompl
+{
+    namespace glider
+    {
+        /** \brief The region of space and time over which a flow field is defined. Positions are local metres
+            (x east, y north, z depth positive down); times are seconds from the scenario's departure epoch. */
+        struct FlowExtent
+        {
+            /** \brief Lower corner (x, y, z). */
+            Eigen::Vector3d lower{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+            /** \brief Upper corner (x, y, z). */
+            Eigen::Vector3d upper{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
+            /** \brief First valid time (s). */
+            double timeBegin{-std::numeric_limits<double>::infinity()};
+            /** \brief Last valid time (s). */
+            double timeEnd{std::numeric_limits<double>::infinity()};
+        };
+
+        /** \brief A current field: velocity (u east, v north, w up) in m/s at a position and a time. Plain C++, no
+            OMPL. Implementations must be thread-safe for concurrent const queries. */
+        class FlowField
+        {
+        public:
+            virtual ~FlowField() = default;
+
+            /** \brief Velocity (u east, v north, w up) in m/s at p = (x east, y north, z depth) and time t (s).
+                Throws OutOfDomainError when t lies outside a time window that the field does not extrapolate. */
+            virtual Eigen::Vector3d velocity(const Eigen::Vector3d &p, double t) const = 0;
+
+            /** \brief Whether velocity() depends on t. */
+            virtual bool isTimeVarying() const = 0;
+
+            /** \brief An upper bound on |velocity| over the extent; used for conservative reachability pruning, so it
+                must never be below the true maximum. */
+            virtual double maxSpeed() const = 0;
+
+            /** \brief The valid extent. Analytic fields are unbounded. */
+            virtual FlowExtent extent() const { return {}; }
+
+            /** \brief True where the field has no water (land or fill cells). Land is an obstacle, never zero
+                current. */
+            virtual bool isLand(const Eigen::Vector3d & /*p*/) const { return false; }
+
+            /** \brief A short human-readable name of the field type, e.g. "uniform" or "netcdf". */
+            virtual std::string typeName() const = 0;
+        };
+
+        /** \brief Shared pointer to a const flow field. */
+        using FlowFieldPtr = std::shared_ptr<const FlowField>;
+    }  // namespace glider
+}  // namespace ompl
+
+#endif

@@ -1,0 +1,119 @@
+#ifndef OMPL_GLIDER_IO_SCENARIO_
+#define OMPL_GLIDER_IO_SCENARIO_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+#include "ompl_glider/env/Environment.hpp"
+#include "ompl_glider/flow/FlowField.hpp"
+#include "ompl_glider/flow/GeoFrame.hpp"
+#include "ompl_glider/model/EnergyModel.hpp"
+#include "ompl_glider/model/VehicleState.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        /** \brief The goal region. */
+        struct GoalSpec
+        {
+            /** \brief Goal position (m). */
+            Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+            /** \brief Goal radius (m). */
+            double tolerance{1.0};
+            /** \brief If true, any depth counts (only x, y are compared). */
+            bool anyDepth{false};
+            /** \brief Optional goal attitude (if any angle or ballast was given). */
+            std::optional<Attitude> attitude;
+        };
+
+        /** \brief The planner block. */
+        struct PlannerSpec
+        {
+            /** \brief Registry name, e.g. "TrimFMT". */
+            std::string name{"TrimFMT"};
+            /** \brief Time limit (s). */
+            double timeLimit{60.0};
+            /** \brief Random seed. */
+            unsigned long seed{1};
+            /** \brief Planner parameters, passed to ompl::base::ParamSet::setParams as strings. */
+            std::map<std::string, std::string> params;
+        };
+
+        /** \brief The benchmark block. */
+        struct BenchmarkSpec
+        {
+            /** \brief Planner registry names. */
+            std::vector<std::string> planners;
+            /** \brief Runs per planner. */
+            unsigned int runs{10};
+            /** \brief Time limit per run (s). */
+            double timeLimit{10.0};
+            /** \brief Memory limit (MB). */
+            double memoryLimitMb{4096.0};
+        };
+
+        /** \brief A loaded and validated scenario: the built flow, environment and vehicle, start, goal, planner. */
+        struct Scenario
+        {
+            /** \brief Scenario name. */
+            std::string name;
+            /** \brief The file it was loaded from ("" for an in-memory scenario). */
+            std::string path;
+            /** \brief "glider" or "asv". */
+            std::string vehicleType{"glider"};
+            /** \brief ASV speed through the water (m/s). */
+            double asvSpeed{0.5};
+            /** \brief Glider parameters (table A.1 with overrides). */
+            GliderParams gliderParams;
+            /** \brief Glide-angle limits (rad) [min |gamma|, max |gamma|]. */
+            double glideAngleMin{0.0};
+            /** \brief See glideAngleMin. */
+            double glideAngleMax{0.0};
+            /** \brief Largest change of glide angle between node and trim (rad). */
+            double maxGlideChange{0.5235987755982988};
+            /** \brief Largest change of heading between node and trim (rad). */
+            double maxHeadingChange{0.7853981633974483};
+            /** \brief Energy coefficients. */
+            EnergyCoefficients energy;
+            /** \brief The flow (type name in flow->typeName()). */
+            std::shared_ptr<FlowField> flow;
+            /** \brief The environment (bounds, seabed, islands, zones, land). */
+            std::shared_ptr<Environment> environment;
+            /** \brief Geographic frame, when the scenario is geographic. */
+            std::optional<GeoFrame> geo;
+            /** \brief Start state. */
+            VehicleState start;
+            /** \brief Goal. */
+            GoalSpec goal;
+            /** \brief Departure time (s), relative to the flow's time origin. */
+            double departureTime{0.0};
+            /** \brief Optional departure window [earliest, latest] (s). */
+            std::optional<std::pair<double, double>> departureWindow;
+            /** \brief "energy" or "time". */
+            std::string objective{"energy"};
+            /** \brief Planner block. */
+            PlannerSpec planner;
+            /** \brief Benchmark block (empty planners when absent). */
+            BenchmarkSpec benchmark;
+            /** \brief The whole scenario as JSON text, for recording in outputs. */
+            std::string sourceJson;
+
+            /** \brief A glider model with this scenario's parameters and limits. */
+            GliderModel gliderModel() const;
+            /** \brief The energy model. */
+            EnergyModel energyModel() const;
+        };
+
+        /** \brief Load a scenario file (YAML or JSON). Throws InputError "FILE:LINE: key 'k': problem". */
+        Scenario loadScenario(const std::string &path);
+
+        /** \brief Load a scenario from YAML/JSON text; \a origin names it in errors, \a baseDir resolves relative
+            data paths. */
+        Scenario loadScenarioFromString(const std::string &text, const std::string &origin, const std::string &baseDir);
+    }  // namespace glider
+}  // namespace ompl
+
+#endif

@@ -1,0 +1,36 @@
+// The ompl_glider command. Every subcommand lives in its own file and registers itself through cli/Commands.hpp.
+// Any exception that escapes a subcommand becomes one line on stderr and exit code 1, never a crash.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include "ompl_glider/cli/Commands.hpp"
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"ompl_glider: energy- and time-optimal path planning for underwater gliders and surface vessels in "
+                 "ocean currents, on OMPL"};
+    app.set_version_flag("--version", std::string("ompl_glider ") + OMPL_GLIDER_VERSION);
+    app.require_subcommand(0, 1);
+    ompl::glider::addPlanCommand(app);
+    ompl::glider::addTdspCommand(app);
+    ompl::glider::addBenchmarkCommand(app);
+    ompl::glider::addExportCommand(app);
+    try
+    {
+        app.parse(argc, argv);
+        if (app.get_subcommands().empty())
+        {
+            std::cout << app.help();
+            return 0;
+        }
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "ompl_glider: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,21 @@
+# One Boost.Test executable per tests/test_*.cpp file; each becomes one ctest entry.
+file(GLOB OMPL_GLIDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${OMPL_GLIDER_TEST_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ompl_glider Boost::unit_test_framework nlohmann_json::nlohmann_json
+        yaml-cpp ${OMPL_GLIDER_FCL_TARGET} ${OMPL_GLIDER_NETCDF_TARGET} ${OMPL_GLIDER_GEOGRAPHICLIB_TARGET})
+    target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
+        OMPL_GLIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        OMPL_GLIDER_BINARY_DIR="${PROJECT_BINARY_DIR}"
+        OMPL_GLIDER_CLI="$<TARGET_FILE:ompl_glider_cli>")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Extra test registrations (downstream build, CLI end-to-end, python) live in tests/*.cmake.
+file(GLOB OMPL_GLIDER_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(script ${OMPL_GLIDER_TEST_SCRIPTS})
+    include(${script})
+endforeach()
