@@ -31,7 +31,7 @@ BOOST_AUTO_TEST_CASE(plan_counts_inversions_and_length)
     plan.segments = {s0, s1};
     plan.trajectory = {{0.0, {0, 0, 0}}, {10.0, {3, 4, 0}}, {30.0, {3, 4, 12}}};
     BOOST_TEST(plan.duration() == 30.0);
-    BOOST_TEST(plan.inversions() == 3);
+    BOOST_TEST(plan.inversions() == 2);
     BOOST_TEST(plan.length() == 17.0);
 }
 

@@ -14,6 +14,7 @@ int main(int argc, char **argv)
     ompl::glider::addTdspCommand(app);
     ompl::glider::addBenchmarkCommand(app);
     ompl::glider::addExportCommand(app);
+    ompl::glider::addMakeDemoDataCommand(app);
     try
     {
         app.parse(argc, argv);

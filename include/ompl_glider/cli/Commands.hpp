@@ -18,6 +18,8 @@ namespace ompl
         void addBenchmarkCommand(CLI::App &app);
         /** \brief Register `ompl_glider export` (src/cli/ExportCommand.cpp). */
         void addExportCommand(CLI::App &app);
+        /** \brief Register `ompl_glider make-demo-data` (src/cli/MakeDemoDataCommand.cpp). */
+        void addMakeDemoDataCommand(CLI::App &app);
     }  // namespace glider
 }  // namespace ompl
 

@@ -1,0 +1,53 @@
+#ifndef OMPL_GLIDER_FLOW_FLOW_FACTORY_
+#define OMPL_GLIDER_FLOW_FLOW_FACTORY_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+#include "ompl_glider/flow/FlowField.hpp"
+#include "ompl_glider/flow/GeoFrame.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        /** \brief Parameters of an analytic flow: key -> numbers (a scalar is a one-element vector). */
+        using FlowParams = std::map<std::string, std::vector<double>>;
+
+        /** \brief Names of the analytic flow types: none, uniform, linear_shear, depth_decaying, source_sink,
+            taylor_green, taylor_green_sweeping, vortex_sequence, double_gyre. */
+        std::vector<std::string> analyticFlowTypes();
+
+        /** \brief Build an analytic flow by type name from its parameters (defaults documented in docs/flows.md).
+            Throws InputError "key 'k': problem" for an unknown type, an unknown key, a wrong arity or a non-finite
+            value; the caller prefixes the file and line. */
+        std::shared_ptr<FlowField> makeAnalyticFlow(const std::string &type, const FlowParams &params);
+
+        /** \brief Options of a CF-convention NetCDF current file (HYCOM, CMEMS, ...). */
+        struct NetcdfFlowOptions
+        {
+            /** \brief File path. */
+            std::string path;
+            /** \brief Variable-name overrides for u, v, w ("" = find by CF standard_name / known names). */
+            std::string uName, vName, wName;
+            /** \brief If true, times beyond the last field hold it (the thesis's assumption); else an error. */
+            bool holdBeyondForecast{false};
+            /** \brief The scenario's departure epoch as ISO-8601 UTC; empty if departureTimeS is used instead. */
+            std::string departureIso;
+            /** \brief Departure time (s) after the file's first time, when departureIso is empty. */
+            double departureTimeS{0.0};
+        };
+
+        /** \brief Load a NetCDF forecast into a gridded flow in the local frame; scenario time 0 is the departure
+            epoch. Throws InputError "FILE: problem" for a missing, truncated or garbage file, missing variables or
+            wrong units. */
+        std::shared_ptr<FlowField> loadNetcdfFlow(const NetcdfFlowOptions &options, const GeoFrame &frame);
+
+        /** \brief The (lon, lat) (deg) of the centre of a NetCDF forecast's horizontal grid, for a default frame. */
+        std::pair<double, double> netcdfFlowCenter(const std::string &path);
+    }  // namespace glider
+}  // namespace ompl
+
+#endif
