@@ -1,0 +1,65 @@
+#ifndef OMPL_GLIDER_IO_RESULT_JSON_
+#define OMPL_GLIDER_IO_RESULT_JSON_
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include "ompl_glider/steer/Plan.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        struct Scenario;
+
+        /** \brief The pinned result.json document of a plan (docs/result-json.md). With a scenario it also records
+            the scenario (name, path, source), the environment geometry the plots draw (bounds, islands, zones,
+            seabed, start, goal) and, for a geographic scenario, the origin and lon/lat of every waypoint and
+            trajectory point. Throws std::invalid_argument naming the field if the plan holds a non-finite number. */
+        nlohmann::json planToJson(const Plan &plan, const Scenario *scenario);
+
+        /** \brief The plan recorded in a result.json document (derived fields such as lon/lat are ignored). Throws
+            InputError "key 'k': problem" for a missing or mistyped field. */
+        Plan planFromJson(const nlohmann::json &json);
+
+        /** \brief Options of the flow samples written next to a result for plotting. */
+        struct FlowSampleOptions
+        {
+            /** \brief Grid nodes along the longer horizontal side of the sampled area. */
+            int gridNodes{25};
+            /** \brief Largest number of sample times (time-varying flows; a static flow is sampled once). */
+            int maxTimes{6};
+            /** \brief Depth levels averaged between the shallowest and deepest depth the plan visits. */
+            int depthLevels{5};
+        };
+
+        /** \brief Samples of the scenario's flow over the plotted area at the plan's times (flow_samples.json,
+            docs/result-json.md): depth-averaged (u, v) on a regular x/y grid, the land mask and the seabed depth,
+            and along-track current against depth for the depth-profile plot. Points where the flow is undefined are
+            null. */
+        nlohmann::json flowSamplesToJson(const Plan &plan, const Scenario &scenario,
+                                         const FlowSampleOptions &options = FlowSampleOptions());
+
+        /** \brief Write result.json to \a path atomically and, when the scenario has a flow, flow_samples.json in
+            the same directory (the plots read it). Throws InputError naming the path on failure. */
+        void writeResultJson(const Plan &plan, const Scenario &scenario, const std::string &path);
+
+        /** \brief A result.json read back: the plan and what the exporters need beyond it. */
+        struct ResultFile
+        {
+            /** \brief The plan. */
+            Plan plan;
+            /** \brief Origin (lon, lat) (deg) of a geographic result's local frame. */
+            std::optional<std::pair<double, double>> origin;
+            /** \brief Scenario name ("" if none was recorded). */
+            std::string scenarioName;
+            /** \brief The whole document. */
+            nlohmann::json document;
+        };
+
+        /** \brief Read a result.json file. Throws InputError "FILE: problem" or "FILE: key 'k': problem". */
+        ResultFile loadResultJson(const std::string &path);
+    }  // namespace glider
+}  // namespace ompl
+
+#endif
