@@ -22,8 +22,10 @@ namespace ompl
         public:
             /** \brief Build over a glider state space. */
             explicit GliderControlSpace(const GliderTrimStateSpacePtr &space);
-            /** \brief A GliderControlSampler. */
+            /** \brief A GliderControlSampler with the change limits of setChangeLimits(). */
             ompl::control::ControlSamplerPtr allocDefaultControlSampler() const override;
+            /** \brief Change limits (rad) the default sampler honours given a state (default: unconstrained). */
+            void setChangeLimits(double maxGlideChange, double maxHeadingChange);
             /** \brief The glider state space. */
             const GliderTrimStateSpace &glider() const { return *glider_; }
             /** \brief Read a control as a trim. */
@@ -33,6 +35,8 @@ namespace ompl
 
         private:
             const GliderTrimStateSpace *glider_;
+            double maxGlideChange_;
+            double maxHeadingChange_;
         };
 
         /** \brief Samples steady-glide trims (|gamma| in the limits, ballast by eq. 4.4). Given the current state, the
@@ -63,8 +67,11 @@ namespace ompl
             is the integrated end point, its attitude the trim. Each propagation is recorded in the shared ShotCache as
             an exact shot (residual 0, energy by the EnergyModel), and consecutive steps of one control are chained,
             so that the objective's motionCost(start, end) over a multi-step control is a cache hit, not a new shot.
-            A step that leaves the water (environment path check), has no steady glide, or leaves the flow's time
-            window yields a state with glide angle 0, which fails validity, so propagateWhileValid stops there. */
+            A step that leaves the water (environment path check), has no steady glide, leaves the flow's time
+            window, or starts a control whose trim breaks the shooter's change limits (|delta gamma| <=
+            maxGlideChange, |delta phi| <= maxHeadingChange from the node attitude; planners such as SST sample
+            controls without looking at the state) yields a state with glide angle 0, which fails validity, so
+           propagateWhileValid stops there. */
         class GliderStatePropagator : public ompl::control::StatePropagator
         {
         public:

@@ -28,7 +28,7 @@ namespace ompl
         std::vector<VehicleState> sampleUniformStates(const GliderModel &model, const SampleBounds &bounds,
                                                       std::size_t count, std::uint64_t seed);
 
-        /** \brief The thesis's structured sampler (section 4.2): numPositions uniform positions, at each the same
+        /** \brief The thesis's structured sampler (section 4.2): numPositions uniform positions, at each its own
             numAnglePairs uniform (|gamma|, phi) pairs, each once climbing (gamma > 0, empty) and once diving
             (gamma < 0, full): numPositions * numAnglePairs * 2 states, position-major. Deterministic in \a seed. */
         std::vector<VehicleState> sampleStructuredStates(const GliderModel &model, const SampleBounds &bounds,
@@ -44,7 +44,7 @@ namespace ompl
         std::vector<VehicleState> sampleGridStates(const SampleBounds &bounds, const Eigen::Vector3d &spacing,
                                                    const std::vector<Attitude> &attitudes);
 
-        /** \brief The grid sampler with random angle states: at every grid position the same numAnglePairs uniform
+        /** \brief The grid sampler with random angle states: at every grid position its own numAnglePairs uniform
             (|gamma|, phi) pairs, each climbing and diving (as in sampleStructuredStates). Deterministic in \a seed. */
         std::vector<VehicleState> sampleGridStates(const GliderModel &model, const SampleBounds &bounds,
                                                    const Eigen::Vector3d &spacing, std::size_t numAnglePairs,
