@@ -1,0 +1,131 @@
+// OMPL's stock planners on the glider adapters: geometric RRT* (costed by the energy objective, edges validated
+// along their shots) and control SST (trims as controls, propagated through the flow) each solve a short glider
+// problem. Every edge of their paths is re-checked with an independent TrimShooter or re-integration.
+#define BOOST_TEST_MODULE stock_planners
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include "base_test_support.hpp"
+#include "ompl_glider/base/GliderControlSpace.hpp"
+#include "ompl_glider/base/GliderGoal.hpp"
+#include "ompl_glider/base/Objectives.hpp"
+#include "ompl_glider/steer/Integrate.hpp"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+namespace og = ompl::geometric;
+using namespace ompl::glider;
+using base_test::node;
+
+namespace
+{
+    const double full = GliderParams().mbMax;
+    const Eigen::Vector3d lower(-20, -40, 0);
+    const Eigen::Vector3d upper(220, 40, 80);
+    const Eigen::Vector3d goalPosition(200, 0, 40);
+    constexpr double goalTolerance = 10.0;
+
+    ob::ProblemDefinitionPtr makeProblem(const ob::SpaceInformationPtr &si, const GliderContext &context)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<GliderTrimStateSpace> start(context.space);
+        context.space->fromVehicleState(node(0, 0, 10, -0.2, 0, full), start.get());
+        pdef->addStartState(start);
+        pdef->setGoal(std::make_shared<GliderGoal>(si, goalPosition, goalTolerance));
+        pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
+        return pdef;
+    }
+
+    /** A 0.05 m/s north-east current: weak next to the glider's ~0.3-0.5 m/s. */
+    const Eigen::Vector3d current(0.035, 0.035, 0.0);
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
+{
+    ompl::RNG::setSeed(11);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto context = base_test::makeContext(lower, upper, current);
+    auto si = makeGeometricSpaceInformation(context);
+    auto pdef = makeProblem(si, context);
+    auto planner = std::make_shared<og::RRTstar>(si);
+    planner->setProblemDefinition(pdef);
+    planner->setRange(100.0);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(5.0));
+    BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
+
+    auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    BOOST_REQUIRE_GE(path->getStateCount(), 2u);
+    const auto goal = pdef->getGoal()->as<GliderGoal>();
+    BOOST_CHECK(goal->isSatisfied(path->getStates().back()));
+
+    // Each edge is a feasible shot of an independent shooter; the path cost is the sum of their energies.
+    TrimShooter oracle(GliderModel(), EnergyModel(GliderModel()), std::make_shared<base_test::UniformFlow>(current),
+                       nullptr);
+    double energy = 0.0;
+    for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+    {
+        const VehicleState a = context.space->toVehicleState(path->getState(i));
+        const VehicleState b = context.space->toVehicleState(path->getState(i + 1));
+        const Shot shot = oracle.shoot(a, b, 0.0);
+        BOOST_REQUIRE(shot.feasible());
+        BOOST_CHECK_LE(shot.residual, oracle.settings().tolerance);
+        energy += shot.energy.total();
+    }
+    BOOST_CHECK_CLOSE(path->cost(pdef->getOptimizationObjective()).value(), energy, 1e-6);
+    BOOST_CHECK_GT(si->getMotionValidator()->getValidMotionCount(), 0u);
+    BOOST_CHECK_GT(context.cache->hits(), 0u);  // rewiring re-asks costs and validity of the same edges
+}
+
+BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
+{
+    ompl::RNG::setSeed(5);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto context = base_test::makeContext(lower, upper, current);
+    ControlSettings settings;
+    settings.propagationStep = 10.0;
+    settings.minControlDuration = 1;
+    settings.maxControlDuration = 30;
+    auto si = makeControlSpaceInformation(context, settings);
+    auto pdef = makeProblem(si, context);
+    auto planner = std::make_shared<oc::SST>(si);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(10.0));
+    BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
+
+    auto path = pdef->getSolutionPath()->as<oc::PathControl>();
+    BOOST_REQUIRE_GE(path->getStateCount(), 2u);
+    BOOST_CHECK(pdef->getGoal()->isSatisfied(path->getStates().back()));
+
+    // Re-integrating every control (a steady-glide trim within the change limits) from its state reproduces the
+    // next state.
+    const GliderModel model;
+    const base_test::UniformFlow flow(current);
+    const ShooterSettings limits;
+    double energy = 0.0;
+    for (std::size_t i = 0; i < path->getControlCount(); ++i)
+    {
+        const VehicleState a = context.space->toVehicleState(path->getState(i));
+        const VehicleState b = context.space->toVehicleState(path->getState(i + 1));
+        const Attitude trim = GliderControlSpace::toTrim(path->getControl(i));
+        BOOST_CHECK(model.admitsSteadyGlide(trim.glideAngle, trim.ballast));
+        BOOST_CHECK_LE(std::fabs(trim.glideAngle - a.attitude.glideAngle), limits.maxGlideChange + 1e-12);
+        BOOST_CHECK_LE(std::fabs(wrapAngle(trim.heading - a.attitude.heading)), limits.maxHeadingChange + 1e-12);
+        const double duration = path->getControlDuration(i);
+        const Trajectory t = integrateConstantVelocity(flow, model.waterVelocity(trim), a.position, 0.0, duration);
+        BOOST_CHECK_SMALL((t.back().p - b.position).norm(), 1e-3);
+        energy +=
+            EnergyModel(model).edge(a.attitude, trim, b.attitude, a.position.z(), b.position.z(), duration).total();
+    }
+    // SST's cost is the energy objective over the same edges, read from the propagator's recorded shots.
+    BOOST_CHECK_CLOSE(path->asGeometric().cost(pdef->getOptimizationObjective()).value(), energy, 1e-6);
+}
