@@ -16,17 +16,22 @@ namespace ompl
         {
             /** \brief "none" (bottomless), "flat", "dunes" (cosine, thesis 4.4.2) or "grid". */
             std::string type{"none"};
-            /** \brief Flat depth, or the mean depth of the dunes (m). */
+            /** \brief Flat depth, or the mean depth of the dunes (m). The dunes follow
+                depth(x) = depth + amplitude * cos(2 pi count (x - x_lo) / (x_hi - x_lo)) over the bounds' x extent:
+                troughs (depth + amplitude) at both x bounds, crests (depth - amplitude) at x_lo + (k + 1/2) L / count.
+             */
             double depth{0.0};
             /** \brief Dune amplitude (m); crests reach depth - amplitude. */
             double amplitude{0.0};
-            /** \brief Number of dunes across the x extent of the bounds. */
+            /** \brief Number of dunes (crests) across the x extent of the bounds. */
             double count{0.0};
             /** \brief Grid x coordinates (m), ascending, for type "grid". */
             std::vector<double> gridX;
             /** \brief Grid y coordinates (m), ascending, for type "grid". */
             std::vector<double> gridY;
-            /** \brief Row-major depth values [iy * nx + ix] (m, positive down; <= 0 means land). */
+            /** \brief Row-major depth values [iy * nx + ix] (m, positive down; <= 0 means land). Between nodes the
+                depth is linear on each cell's two triangles (split along the (ix, iy)-(ix+1, iy+1) diagonal), exactly
+                the surface FCL sees; beyond the grid it is clamped to the edge nodes. */
             std::vector<double> gridDepth;
         };
 
@@ -39,7 +44,8 @@ namespace ompl
             Eigen::Vector2d semiAxes{Eigen::Vector2d::Zero()};
             /** \brief Ellipse rotation (rad, from +x towards +y). */
             double rotation{0.0};
-            /** \brief Polygon vertices (x, y) (m), counter-clockwise; empty for an ellipse. */
+            /** \brief Polygon vertices (x, y) (m) of a simple polygon (convex or not; stored counter-clockwise);
+                empty for an ellipse. */
             std::vector<Eigen::Vector2d> polygon;
         };
 
@@ -53,7 +59,10 @@ namespace ompl
         };
 
         /** \brief The planning domain: bounds, seabed, islands, restricted zones and an optional land mask.
-            Collision and clearance go through FCL. Plain C++; thread-safe for concurrent const queries. */
+            Collision and clearance go through FCL: every obstacle is its boundary surface as a BVH triangle mesh
+            (the seabed as a height field, islands and zones as vertical walls). Point tests are exact; for a
+            path, curved boundaries (ellipses, circles, dunes) are meshed conservatively, at most 1 mm outside the
+            true curve. Plain C++; thread-safe for concurrent const queries. */
         class Environment
         {
         public:
@@ -74,12 +83,20 @@ namespace ompl
             void addIsland(const IslandSpec &island);
             /** \brief Add a restricted zone. */
             void addZone(const ZoneSpec &zone);
-            /** \brief Required clearance above the seabed (m), default 0 (the scenario sets 10 m for real bathymetry). */
+            /** \brief Required clearance above the seabed (m), default 0 (the scenario sets 10 m for real bathymetry).
+             */
             void setSeabedClearance(double clearance) { seabedClearance_ = clearance; }
             /** \brief Required clearance above the seabed (m). */
             double seabedClearance() const { return seabedClearance_; }
             /** \brief A predicate that is true where there is land (e.g. the flow's fill mask). */
             void setLandMask(std::function<bool(const Eigen::Vector3d &)> isLand) { landMask_ = std::move(isLand); }
+            /** \brief Spacing (m) at which isPathValid() samples the land mask along a segment (default 100 m); the
+                mask is a predicate, not a geometry, so a segment is checked at this resolution. */
+            void setLandMaskSpacing(double spacing);
+            /** \brief See setLandMaskSpacing(). */
+            double landMaskSpacing() const { return landMaskSpacing_; }
+            /** \brief True if a land mask is set. */
+            bool hasLandMask() const { return static_cast<bool>(landMask_); }
 
             /** \brief The seabed spec. */
             const SeabedSpec &seabed() const { return seabed_; }
@@ -104,6 +121,9 @@ namespace ompl
             std::string whyInvalid(const Eigen::Vector3d &p) const;
 
         private:
+            /** True if (x, y) lies strictly inside island \a index (exact ellipse or polygon). */
+            bool insideIsland(std::size_t index, const Eigen::Vector2d &p) const;
+
             struct Impl;
             Eigen::Vector3d lower_;
             Eigen::Vector3d upper_;
@@ -112,6 +132,7 @@ namespace ompl
             std::vector<ZoneSpec> zones_;
             double seabedClearance_{0.0};
             std::function<bool(const Eigen::Vector3d &)> landMask_;
+            double landMaskSpacing_{100.0};
             std::unique_ptr<Impl> impl_;
         };
 
