@@ -2,7 +2,9 @@
 #define OMPL_GLIDER_MODEL_GLIDER_MODEL_
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
+#include <stdexcept>
 #include "ompl_glider/model/VehicleState.hpp"
 
 namespace ompl
@@ -55,10 +57,13 @@ namespace ompl
             /** \brief The parameters. */
             const GliderParams &params() const { return params_; }
 
-            /** \brief Angle of attack alpha(gamma) (rad) of appendix A.2. */
+            /** \brief Angle of attack alpha(gamma) (rad) of appendix A.2. Throws std::domain_error where it has no
+                real value (gamma = 0, |gamma| > pi/2 or below the minimum glide angle). */
             double angleOfAttack(double glideAngle) const;
 
-            /** \brief Glide speed V_G (m/s) of eq. A.1, or nothing when (gamma, m_b) admits no steady glide. */
+            /** \brief Glide speed V_G (m/s) of eq. A.1, or nothing when (gamma, m_b) physically admits no steady glide
+                (|gamma| below minGlideAngle(), or a ballast that sinks while climbing / floats while diving). The
+                configured limits are not applied here; see admitsSteadyGlide(). */
             std::optional<double> glideSpeed(double glideAngle, double ballast) const;
 
             /** \brief Moving-mass position x_p (m) of eq. A.2, or nothing when there is no steady glide. */
@@ -88,32 +93,46 @@ namespace ompl
             Eigen::Vector3d waterVelocity(const Attitude &trim) const;
 
             /** \brief The largest speed through the water over the allowed glide angles (m/s). */
-            double maxSpeed() const;
+            double maxSpeed() const { return maxSpeed_; }
 
             /** \brief The largest horizontal speed through the water over the allowed glide angles (m/s). */
-            double maxHorizontalSpeed() const;
+            double maxHorizontalSpeed() const { return maxHorizontalSpeed_; }
 
         private:
+            /** \brief Recompute the cached speed maxima after the limits change. */
+            void updateSpeedBounds();
+
             GliderParams params_;
             double glideMin_;
             double glideMax_;
+            double maxSpeed_{0.0};
+            double maxHorizontalSpeed_{0.0};
         };
 
         /** \brief A surface vessel at a constant speed through the water, steered by heading. */
         class AsvModel
         {
         public:
-            /** \brief Build with speed through the water (m/s, > 0). */
-            explicit AsvModel(double speed) : speed_(speed) {}
+            /** \brief Build with speed through the water (m/s, > 0) and hotel load (W, >= 0; the only energy a
+                vessel spends in this model). Throws std::invalid_argument otherwise. */
+            explicit AsvModel(double speed, double hotelW = 1.0) : speed_(speed), hotelW_(hotelW)
+            {
+                if (!(speed > 0.0) || !std::isfinite(speed) || !(hotelW >= 0.0) || !std::isfinite(hotelW))
+                    throw std::invalid_argument("AsvModel: speed must be positive and hotel load non-negative");
+            }
 
             /** \brief Speed through the water (m/s). */
             double speed() const { return speed_; }
+
+            /** \brief Hotel load (W). */
+            double hotelW() const { return hotelW_; }
 
             /** \brief Velocity through the water (east, north, 0) for a heading (rad). */
             Eigen::Vector3d waterVelocity(double heading) const;
 
         private:
             double speed_;
+            double hotelW_;
         };
     }  // namespace glider
 }  // namespace ompl

@@ -33,18 +33,25 @@ namespace ompl
             double initialStep{1.0};
             /** \brief Largest step (s), also the largest spacing of the returned samples. */
             double maxStep{60.0};
+            /** \brief Keep the depth constant (surface vessels): the vertical components of both velocities are
+                ignored. */
+            bool holdDepth{false};
         };
 
         /** \brief Integrate p' = v_water + v_flow(p, t) with the depth axis pointing down (z' = -(w_water + w_flow))
             from p0 at t0 for a duration (s). v_water is (east, north, up) and constant. Returns the samples including
-            both ends. Throws OutOfDomainError if the flow does. */
+            both ends (a single sample when the duration is 0). Throws OutOfDomainError if the flow does,
+            std::invalid_argument for a negative or non-finite duration and std::runtime_error if the flow returns a
+            non-finite velocity. */
         Trajectory integrateConstantVelocity(const FlowField &flow, const Eigen::Vector3d &waterVelocity,
                                              const Eigen::Vector3d &p0, double t0, double duration,
                                              const IntegratorSettings &settings = IntegratorSettings());
 
-        /** \brief Like integrateConstantVelocity, but stops at the first time within maxDuration at which
-            stop(previous, current) is true; the last sample is then the crossing, located by bisection to within
-            settings.absTol in space. Returns false (with the whole trajectory) if it never stops. */
+        /** \brief Like integrateConstantVelocity, but stops at the first zero crossing of signedDistance within
+            maxDuration: the first time its sign differs from the last non-zero sign seen (a start exactly on the
+            line does not count). The last sample is then the crossing, located by bisection on the dense output to
+            within settings.absTol in space, on or just past the line. Returns false (with the whole trajectory) if it
+            never crosses. */
         bool integrateUntil(const FlowField &flow, const Eigen::Vector3d &waterVelocity, const Eigen::Vector3d &p0,
                             double t0, double maxDuration,
                             const std::function<double(const Eigen::Vector3d &)> &signedDistance,
