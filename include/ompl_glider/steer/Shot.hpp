@@ -34,7 +34,8 @@ namespace ompl
             double duration{0.0};
             /** \brief The integrated trajectory, from departure to arrival. */
             Trajectory trajectory;
-            /** \brief Distance (m) from the trajectory's end to the target. */
+            /** \brief Distance (m) from the trajectory's end to the target (from the start when a failed shot has no
+                trajectory). */
             double residual{0.0};
             /** \brief Energy of the chain from-node -> trim -> to-node under the pinned EnergyModel. */
             EnergyBreakdown energy;

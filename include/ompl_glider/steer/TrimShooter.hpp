@@ -17,7 +17,8 @@ namespace ompl
             Lookup   ///< the thesis's lookup table: forward-integrate a table of (gamma, phi) and take the closest end
         };
 
-        /** \brief Settings of the shooting method. */
+        /** \brief Settings of the shooting method. Newton iterates until the residual is below
+            newtonTarget * tolerance (margin for an independent re-integration), then accepts up to tolerance. */
         struct ShooterSettings
         {
             /** \brief Newton (default) or Lookup. */
@@ -26,12 +27,15 @@ namespace ompl
             double tolerance{0.1};
             /** \brief Longest edge duration (s). */
             double maxDuration{3600.0};
-            /** \brief Largest |delta gamma| (rad) between a node state and a trim, at both ends (thesis 4.4: 30 deg). */
+            /** \brief Largest |delta gamma| (rad) between a node state and a trim, at both ends (thesis 4.4: 30 deg).
+             */
             double maxGlideChange{0.5235987755982988};
             /** \brief Largest |delta phi| (rad) between a node state and a trim, at both ends (thesis 4.4: 45 deg). */
             double maxHeadingChange{0.7853981633974483};
             /** \brief Newton iteration cap. */
             int maxIterations{30};
+            /** \brief Fraction of tolerance that Newton aims for before it stops iterating. */
+            double newtonTarget{0.01};
             /** \brief Lookup table: number of glide angles per sign. */
             int lookupGlideAngles{30};
             /** \brief Lookup table: number of headings. */
@@ -50,7 +54,9 @@ namespace ompl
                         const ShooterSettings &settings = ShooterSettings());
 
             /** \brief Shoot from a node state at a departure time to a target position. The energy covers
-                from-node -> trim only (plus hotel); the to-node attitude is taken equal to the trim. */
+                from-node -> trim only (plus hotel); the to-node attitude is taken equal to the trim. Ballast follows
+                eq. 4.4: full (dive) unless the target is shallower. Throws std::invalid_argument if the from-state's
+                attitude admits no steady glide or an input is not finite. */
             Shot shoot(const VehicleState &from, const Eigen::Vector3d &target, double departureTime) const;
 
             /** \brief Shoot from a node state to a node state: as above, and additionally the change limits are
@@ -73,6 +79,11 @@ namespace ompl
             double reachBound() const;
 
         private:
+            /** \brief The shot to a position; toAttitude (may be null) is the to-node's attitude for the change
+                limits and the energy. */
+            Shot shootTo(const VehicleState &from, const Eigen::Vector3d &target, const Attitude *toAttitude,
+                         double departureTime) const;
+
             GliderModel model_;
             EnergyModel energy_;
             FlowFieldPtr flow_;

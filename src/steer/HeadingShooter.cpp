@@ -1,0 +1,131 @@
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include "ShootingSolver.hpp"
+#include "ompl_glider/steer/TrimShooter.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            using Solver = detail::ShootingSolver<2>;
+
+            // In a uniform current c a vessel of speed V reaches delta in T iff |delta / T - c| = V, a quadratic
+            // in s = 1 / T; the larger root is the faster arrival.
+            bool solveUniform(const Eigen::Vector2d &delta, const Eigen::Vector2d &current, double speed,
+                              double &heading, double &duration)
+            {
+                const double d2 = delta.squaredNorm();
+                const double b = delta.dot(current);
+                const double discriminant = b * b - d2 * (current.squaredNorm() - speed * speed);
+                if (!(d2 > 0.0) || discriminant < 0.0)
+                    return false;
+                const double s = (b + std::sqrt(discriminant)) / d2;
+                if (!(s > 0.0))
+                    return false;
+                const Eigen::Vector2d water = s * delta - current;
+                heading = std::atan2(water.y(), water.x());
+                duration = 1.0 / s;
+                return true;
+            }
+        }  // namespace
+
+        HeadingShooter::HeadingShooter(const AsvModel &model, FlowFieldPtr flow, EnvironmentPtr env,
+                                       const ShooterSettings &settings)
+            : model_(model), flow_(std::move(flow)), env_(std::move(env)), settings_(settings)
+        {
+            if (!flow_)
+                throw std::invalid_argument("HeadingShooter: the flow must not be null");
+            if (!(settings_.tolerance > 0.0) || !(settings_.maxDuration > 0.0) || settings_.maxIterations < 1 ||
+                !(settings_.newtonTarget > 0.0 && settings_.newtonTarget <= 1.0))
+                throw std::invalid_argument("HeadingShooter: invalid settings");
+            settings_.integrator.holdDepth = true;
+        }
+
+        Shot HeadingShooter::shoot(const Eigen::Vector3d &from, const Eigen::Vector3d &target,
+                                   double departureTime) const
+        {
+            if (!from.allFinite() || !target.allFinite() || !std::isfinite(departureTime))
+                throw std::invalid_argument("HeadingShooter::shoot: non-finite start, target or departure time");
+            Shot shot;
+            // The vessel keeps its depth: the target is taken at the start's.
+            const Eigen::Vector3d goal(target.x(), target.y(), from.z());
+            const Eigen::Vector2d delta = (goal - from).head<2>();
+            shot.residual = delta.norm();
+            if (delta.norm() > settings_.maxDuration * (model_.speed() + flow_->maxSpeed()))
+                return shot;
+            const double timeLimit = detail::forecastLimit(*flow_, departureTime, settings_.maxDuration);
+            if (!(timeLimit > 0.0))
+            {
+                shot.status = ShotStatus::BeyondForecast;
+                return shot;
+            }
+            double heading = 0.0;
+            double duration = 0.0;
+            try
+            {
+                const Eigen::Vector3d startCurrent = flow_->velocity(from, departureTime);
+                if (!solveUniform(delta, startCurrent.head<2>(), model_.speed(), heading, duration) &&
+                    !solveUniform(delta, flow_->velocity(goal, departureTime).head<2>(), model_.speed(), heading,
+                                  duration))
+                    return shot;
+            }
+            catch (const OutOfDomainError &)
+            {
+                shot.status = ShotStatus::BeyondForecast;
+                return shot;
+            }
+            if (duration > settings_.maxDuration)
+                return shot;
+
+            const bool still = flow_->maxSpeed() == 0.0;
+            const auto evaluate = [&](const Solver::Vector &x, Solver::Iterate &iterate)
+            {
+                const Eigen::Vector3d water = model_.waterVelocity(x[0]);
+                if (still)
+                    iterate.trajectory = {{departureTime, from}, {departureTime + x[1], from + x[1] * water}};
+                else
+                    iterate.trajectory =
+                        integrateConstantVelocity(*flow_, water, from, departureTime, x[1], settings_.integrator);
+                const Eigen::Vector3d end = iterate.trajectory.back().p;
+                const Eigen::Vector3d current =
+                    still ? Eigen::Vector3d::Zero() : flow_->velocity(end, departureTime + x[1]);
+                iterate.residual = (end - goal).head<2>();
+                iterate.endVelocity = (water + current).head<2>();
+            };
+            const double tMin = 1e-9 * timeLimit;
+            const auto project = [&](const Solver::Vector &x)
+            { return Solver::Vector(x[0], std::clamp(x[1], tMin, timeLimit)); };
+            const Solver solver(evaluate, project, Solver::Vector(1e-4, 0.0));
+            const Solver::Vector x0(heading, std::min(duration, timeLimit));
+            Solver::Matrix jacobian = Solver::Matrix::Zero();
+            jacobian.col(0) = x0[1] * model_.speed() * Eigen::Vector2d(-std::sin(heading), std::cos(heading));
+            Solver::Iterate result;
+            const auto outcome = solver.solve(x0, jacobian, settings_.newtonTarget * settings_.tolerance,
+                                              settings_.maxIterations, result);
+            if (result.trajectory.empty() || !(result.norm <= settings_.tolerance))
+            {
+                shot.residual = result.trajectory.empty() ? shot.residual : result.norm;
+                const bool atTimeLimit = !result.trajectory.empty() && result.x[1] >= timeLimit;
+                if (outcome.leftDomain || (atTimeLimit && timeLimit < settings_.maxDuration) ||
+                    (still && duration > timeLimit))
+                    shot.status = ShotStatus::BeyondForecast;
+                return shot;
+            }
+            shot.trim = {0.0, wrapAngle(result.x[0]), 0.0};
+            shot.duration = result.x[1];
+            shot.residual = result.norm;
+            shot.trajectory = std::move(result.trajectory);
+            if (!detail::isTrajectoryFree(env_, shot.trajectory))
+            {
+                shot.status = ShotStatus::Collision;
+                return shot;
+            }
+            shot.energy.hotel = model_.hotelW() * shot.duration;
+            shot.status = ShotStatus::Ok;
+            return shot;
+        }
+    }  // namespace glider
+}  // namespace ompl
