@@ -18,7 +18,7 @@
 #include <thread>
 #include "ompl_glider/base/GliderSamplers.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
-#include "ompl_glider/planners/PositionGoal.hpp"
+#include "ompl_glider/base/GliderGoal.hpp"
 
 namespace ompl
 {
@@ -129,6 +129,33 @@ namespace ompl
                 if (in >> rest)
                     throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
                 return v;
+            }
+
+            /** \brief The attitudes for goal nodes at a goal position without a required attitude: those of the
+                first sample position when the sampler repeats one attitude set at every position (structured,
+                grid), else climbs and dives at 15 and 30 degrees (within the limits) towards eight headings. */
+            std::vector<Attitude> goalAttitudes(const std::vector<VehicleState> &samples, const GliderModel &model)
+            {
+                std::vector<Attitude> attitudes;
+                for (const VehicleState &v : samples)
+                {
+                    if (v.position != samples.front().position)
+                        break;
+                    attitudes.push_back(v.attitude);
+                }
+                if (attitudes.size() > 1)
+                    return attitudes;
+                attitudes.clear();
+                for (double degrees : {15.0, 30.0})
+                {
+                    const double magnitude =
+                        std::clamp(degrees * M_PI / 180.0, model.glideAngleMin(), model.glideAngleMax());
+                    for (int h = 0; h < 8; ++h)
+                        for (double sign : {1.0, -1.0})
+                            attitudes.push_back(
+                                {sign * magnitude, -M_PI + h * M_PI / 4.0, model.ballastFor(sign * magnitude)});
+                }
+                return attitudes;
             }
         }  // namespace
 
@@ -762,24 +789,6 @@ namespace ompl
                 return ompl::base::PlannerStatus::INVALID_START;
             }
 
-            std::vector<VehicleState> goals;
-            if (const auto *pg = dynamic_cast<const PositionGoal *>(goal))
-                goals = pg->goalStates();
-            else if (const auto *gs = dynamic_cast<const ompl::base::GoalSampleableRegion *>(goal))
-            {
-                ompl::base::State *s = si_->allocState();
-                const unsigned int count = std::min(gs->maxSampleCount(), goalSamples_);
-                for (unsigned int i = 0; i < count; ++i)
-                {
-                    gs->sampleGoal(s);
-                    goals.push_back(space->toVehicleState(s));
-                }
-                si_->freeState(s);
-            }
-            std::size_t goalNodes = 0;
-            for (const VehicleState &g : goals)
-                goalNodes += im.addNode(g, goal) >= 0;
-
             SampleBounds bounds{space->lowerBounds(), space->upperBounds()};
             std::vector<VehicleState> samples;
             if (sampler_ == "random")
@@ -792,6 +801,32 @@ namespace ompl
                     gridConnectingAttitudes(model, bounds, gridSpacing_, static_cast<int>(gridAngleSteps_)));
             else
                 samples = sampleGridStates(model, bounds, gridSpacing_, numAnglePairs_, seed_);
+
+            const auto *gliderGoal = dynamic_cast<const GliderGoal *>(goal);
+            std::vector<VehicleState> goals;
+            if (gliderGoal)
+            {
+                // Deterministic goal nodes: the goal position with the required attitude, or with the attitudes the
+                // sampler puts at every position.
+                if (gliderGoal->attitude())
+                    goals.push_back({gliderGoal->position(), *gliderGoal->attitude()});
+                else
+                    for (const Attitude &a : goalAttitudes(samples, model))
+                        goals.push_back({gliderGoal->position(), a});
+            }
+            else if (const auto *gs = dynamic_cast<const ompl::base::GoalSampleableRegion *>(goal))
+            {
+                ompl::base::State *s = si_->allocState();
+                const unsigned int count = std::min(gs->maxSampleCount(), goalSamples_);
+                for (unsigned int i = 0; i < count; ++i)
+                {
+                    gs->sampleGoal(s);
+                    goals.push_back(space->toVehicleState(s));
+                }
+                si_->freeState(s);
+            }
+            for (const VehicleState &g : goals)
+                im.addNode(g, goal);
             std::size_t validSamples = 0;
             for (const VehicleState &v : samples)
             {
@@ -799,6 +834,7 @@ namespace ompl
                     break;
                 validSamples += im.addNode(v, goal) >= 0;
             }
+            std::size_t goalNodes = 0;
             for (const auto &n : im.nodes_)
                 goalNodes += n.goal;
             if (!ptc())
@@ -827,7 +863,15 @@ namespace ompl
                     if (im.nodes_[i].state == Impl::Unvisited)
                         continue;
                     double d = kInf;
-                    goal->isSatisfied(im.states_[i], &d);
+                    if (gliderGoal)
+                    {
+                        Eigen::Vector3d offset = im.positions_[im.nodes_[i].position] - gliderGoal->position();
+                        if (gliderGoal->anyDepth())
+                            offset.z() = 0.0;
+                        d = offset.norm();
+                    }
+                    else
+                        goal->isSatisfied(im.states_[i], &d);
                     if (d < nearest)
                     {
                         nearest = d;
