@@ -1,6 +1,7 @@
 #ifndef OMPL_GLIDER_IO_SCENARIO_
 #define OMPL_GLIDER_IO_SCENARIO_
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -62,6 +63,8 @@ namespace ompl
             std::string name;
             /** \brief The file it was loaded from ("" for an in-memory scenario). */
             std::string path;
+            /** \brief Free text (`description`). */
+            std::string description;
             /** \brief "glider" or "asv". */
             std::string vehicleType{"glider"};
             /** \brief ASV speed through the water (m/s). */
@@ -88,8 +91,11 @@ namespace ompl
             VehicleState start;
             /** \brief Goal. */
             GoalSpec goal;
-            /** \brief Departure time (s), relative to the flow's time origin. */
+            /** \brief Departure time (s) on the flow's clock: departure_time_s for an analytic flow; 0 for a NetCDF
+                flow, whose clock starts at the departure epoch. */
             double departureTime{0.0};
+            /** \brief The departure epoch as given (ISO-8601 UTC), or "". */
+            std::string departureIso;
             /** \brief Optional departure window [earliest, latest] (s). */
             std::optional<std::pair<double, double>> departureWindow;
             /** \brief "energy" or "time". */
@@ -100,6 +106,17 @@ namespace ompl
             BenchmarkSpec benchmark;
             /** \brief The whole scenario as JSON text, for recording in outputs. */
             std::string sourceJson;
+            /** \brief The name used in messages (the file path, or the origin of in-memory text). */
+            std::string origin;
+            /** \brief Line (1-based) of every key read, by path ("planner.name", "environment.islands[0]"). */
+            std::map<std::string, int> keyLines;
+            /** \brief Things that are allowed but probably not meant (e.g. bounds beyond the flow's extent). */
+            std::vector<std::string> warnings;
+
+            /** \brief The message prefix "FILE:LINE: key 'path': " for a key, so that checks made after loading
+                (planner names, planner parameters) point at the right line; the line of the nearest recorded parent
+                key when the key itself is absent. */
+            std::string where(const std::string &keyPath) const;
 
             /** \brief A glider model with this scenario's parameters and limits. */
             GliderModel gliderModel() const;
@@ -107,12 +124,28 @@ namespace ompl
             EnergyModel energyModel() const;
         };
 
+        /** \brief Checks the loader cannot make itself because they belong to higher layers. */
+        struct ScenarioLoadOptions
+        {
+            /** \brief The planner registry's check of a planner name: "" if known, else the problem (e.g. "unknown
+                planner 'X' (known: ...)"). Applied to planner.name and every benchmark.planners entry. Unset: names
+                are not checked here. */
+            std::function<std::string(const std::string &)> checkPlannerName;
+        };
+
         /** \brief Load a scenario file (YAML or JSON). Throws InputError "FILE:LINE: key 'k': problem". */
         Scenario loadScenario(const std::string &path);
+
+        /** \brief As loadScenario(path), with extra checks. */
+        Scenario loadScenario(const std::string &path, const ScenarioLoadOptions &options);
 
         /** \brief Load a scenario from YAML/JSON text; \a origin names it in errors, \a baseDir resolves relative
             data paths. */
         Scenario loadScenarioFromString(const std::string &text, const std::string &origin, const std::string &baseDir);
+
+        /** \brief As loadScenarioFromString(text, origin, baseDir), with extra checks. */
+        Scenario loadScenarioFromString(const std::string &text, const std::string &origin, const std::string &baseDir,
+                                        const ScenarioLoadOptions &options);
     }  // namespace glider
 }  // namespace ompl
 
