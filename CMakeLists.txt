@@ -62,6 +62,7 @@ endif()
 # ---------------------------------------------------------------- tests and benchmarks
 if(OMPL_GLIDER_BUILD_TESTS)
     enable_testing()
+    find_package(Boost REQUIRED COMPONENTS unit_test_framework)
     add_subdirectory(tests)
 endif()
 if(OMPL_GLIDER_BUILD_BENCHMARKS)

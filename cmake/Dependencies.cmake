@@ -2,7 +2,7 @@
 # targets. Debian's OMPL 1.5.2 defines no imported target, only OMPL_INCLUDE_DIRS and OMPL_LIBRARIES.
 find_package(ompl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(Boost REQUIRED COMPONENTS serialization filesystem system program_options unit_test_framework)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system program_options)
 find_package(Threads REQUIRED)
 find_package(fcl REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -1,0 +1,22 @@
+# Installs the built project into a fresh temporary prefix, then configures, builds and runs tests/downstream
+# against it, as an outside OMPL application would.
+set(prefix ${BINARY_DIR}/downstream-prefix)
+set(build ${BINARY_DIR}/downstream-build)
+file(REMOVE_RECURSE ${prefix} ${build})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "install into ${prefix} failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/downstream -B ${build} -DCMAKE_PREFIX_PATH=${prefix}
+    RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "configuring the downstream program failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${build} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "building the downstream program failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${build}/downstream RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the downstream program failed")
+endif()
