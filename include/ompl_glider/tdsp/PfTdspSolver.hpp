@@ -1,0 +1,113 @@
+#ifndef OMPL_GLIDER_TDSP_PF_TDSP_SOLVER_
+#define OMPL_GLIDER_TDSP_PF_TDSP_SOLVER_
+
+#include <cstddef>
+#include <vector>
+#include "ompl_glider/tdsp/PiecewiseConstant.hpp"
+#include "ompl_glider/tdsp/TimeDependentGraph.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        /** \brief A node's travel policy (thesis eq. 5.1) as a left-closed piecewise-constant function of the
+            departure time whose values are edge indices; -1 means no move (unreachable, or a goal). */
+        struct TdspPolicy
+        {
+            /** \brief Breakpoints, strictly ascending. */
+            std::vector<double> times;
+            /** \brief Edge to take from times[i] on; -1 = none. */
+            std::vector<long> edges;
+
+            /** \brief The edge to take when departing at t, or -1. */
+            long edgeAt(double t) const;
+        };
+
+        /** \brief A walk obtained by following the policy: nodes[i] is left at times[i] through edges[i], and the
+            walk ends at a goal at times.back(). Empty when the goal cannot be reached. */
+        struct TdspPath
+        {
+            /** \brief Visited nodes, the first is the start and the last a goal. */
+            std::vector<std::size_t> nodes;
+            /** \brief Time at each visited node (departure, then arrivals). */
+            std::vector<double> times;
+            /** \brief Edge indices taken, one fewer than nodes. */
+            std::vector<std::size_t> edges;
+        };
+
+        /** \brief The best departure in a window: the exact minimum of T_s and the earliest time attaining it. */
+        struct TdspDeparture
+        {
+            /** \brief Earliest departure attaining the minimum (the window's start if nothing is reachable). */
+            double departure;
+            /** \brief The minimum travel time; +infinity if the goal cannot be reached from any departure. */
+            double travelTime;
+        };
+
+        /** \brief Algorithm 1 of the thesis: PF-based value iteration for the non-FIFO time-dependent shortest path
+            problem without waiting. Starting from T^0 = 0 at goals and +infinity elsewhere, it iterates
+            T_s^{k+1}(t) = min over edges (s, s') of C_ss'(t) + T_s'^k(t + C_ss'(t)), so T^k is the least travel
+            time over walks of at most k edges. The sequence is non-increasing and, because every edge takes at
+            least min C > 0, reaches its fixed point T* after finitely many iterations; convergence is detected by
+            exact equality of the canonical functions. A node is recomputed only when a successor changed in the
+            previous iteration, which changes the cost but not the iterates. */
+        class PfTdspSolver
+        {
+        public:
+            /** \brief Solve on \a graph, which must outlive the solver. */
+            explicit PfTdspSolver(const TimeDependentGraph &graph);
+
+            /** \brief Iterate to the fixed point or \a maxIterations; returns converged(). Without convergence the
+                functions are upper bounds (walks of at most maxIterations edges) and the policy still realises
+                them. */
+            bool solve(std::size_t maxIterations = 100000);
+
+            /** \brief True if the last solve() reached the fixed point. */
+            bool converged() const { return converged_; }
+
+            /** \brief Iterations performed, including the one that found no change. */
+            std::size_t iterations() const { return iterations_; }
+
+            /** \brief Number of pieces of T_s. */
+            std::size_t breakpoints(std::size_t node) const { return travel_[node].size(); }
+
+            /** \brief Sum of breakpoints(s) over all nodes. */
+            std::size_t totalBreakpoints() const;
+
+            /** \brief T_s: travel time to the nearest goal for every departure time (0 at goals, from
+                std::numeric_limits<double>::lowest() on). */
+            const PiecewiseConstant &travelTime(std::size_t node) const { return travel_[node]; }
+
+            /** \brief pi_s: the edge to take for every departure time. */
+            const TdspPolicy &policy(std::size_t node) const { return policy_[node]; }
+
+            /** \brief Follow the policy from \a node departing at \a t0 (loops allowed). */
+            TdspPath path(std::size_t node, double t0) const;
+
+            /** \brief Minimum of T_s over [earliest, latest] and the earliest departure attaining it. Throws
+                std::invalid_argument if latest < earliest. */
+            TdspDeparture bestDeparture(std::size_t node, double earliest, double latest) const;
+
+            /** \brief The graph solved. */
+            const TimeDependentGraph &graph() const { return graph_; }
+
+        private:
+            /** \brief Compute T_s^{k+1} and its labels from the current iterates into the scratch buffers. */
+            void relaxNode(std::size_t node);
+
+            const TimeDependentGraph &graph_;
+            std::vector<PiecewiseConstant> travel_;
+            std::vector<TdspPolicy> policy_;
+            bool converged_{false};
+            std::size_t iterations_{0};
+
+            // Scratch buffers reused across all nodes and iterations, so the inner loop does not allocate once
+            // their capacities have grown.
+            PiecewiseConstant relaxed_, acc_, tmp_;
+            std::vector<int> accArg_, tmpArg_;
+            std::vector<PiecewiseConstant> next_;
+        };
+    }  // namespace glider
+}  // namespace ompl
+
+#endif
