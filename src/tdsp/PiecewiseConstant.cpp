@@ -145,9 +145,17 @@ namespace ompl
 
         double PiecewiseConstant::preimage(double p, double c)
         {
-            // fl(t + c) is non-decreasing in t, so step from fl(p - c) to the boundary of {t : fl(t + c) >= p};
-            // fl(p - c) is within an ulp or two of it.
             double t = p - c;
+            // Knuth's two-sum error of p - c: zero when the subtraction is exact, and then t + c = p in real
+            // arithmetic, which keeps exactly representable (e.g. dyadic) data exact: breakpoints stay where real
+            // arithmetic puts them and travel time equals arrival minus departure.
+            const double back = t - p;
+            const double error = (p - (t - back)) + (-c - back);
+            if (error == 0.0)
+                return t;
+            // Otherwise step from fl(p - c) (within an ulp or two) to the boundary of {t : fl(t + c) >= p}, which
+            // is an interval because fl(t + c) is non-decreasing in t; departures then land, under the forward
+            // arithmetic that path() replays, in the pieces this breakpoint assumes.
             while (t + c < p)
                 t = std::nextafter(t, infinity);
             for (double below = std::nextafter(t, -infinity); below + c >= p; below = std::nextafter(t, -infinity))

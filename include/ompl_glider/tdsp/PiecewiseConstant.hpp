@@ -18,9 +18,9 @@ namespace ompl
             values, and no leading +infinity piece (it would say the same as "undefined"). Two functions are
             therefore equal exactly when their vectors are.
 
-            Time arithmetic follows the forward (departure -> arrival) evaluation t' = t + c in IEEE double: every
-            breakpoint that an operation moves backwards (shift, composition) is the smallest double t with
-            fl(t + c) >= p, rather than fl(p - c). A policy replayed forward therefore lands in exactly the pieces
+            Breakpoints moved backwards (shift, composition) use preimage(): p - c when that difference is exact
+            in double (so dyadic data stay exact: breakpoints where real arithmetic puts them), otherwise the
+            smallest double t with fl(t + c) >= p, so that departures replayed forward in double land in the pieces
             the backward computation assumed, also for decimal inputs that binary arithmetic cannot represent. */
         class PiecewiseConstant
         {
@@ -109,8 +109,8 @@ namespace ompl
             /** \brief Merge equal neighbours and drop leading +infinity pieces (the canonical form). */
             void mergeEqualNeighbours();
 
-            /** \brief Smallest double t with fl(t + c) >= p: the left-closed preimage of breakpoint p under the
-                forward step t -> t + c (c finite). */
+            /** \brief The left-closed preimage of breakpoint p under the forward step t -> t + c (c finite): p - c
+                if that subtraction is exact, else the smallest double t with fl(t + c) >= p. */
             static double preimage(double p, double c);
 
             /** \brief Allocation-free kernel of relaxed() and composed(): writes t -> (addC ? c(t) : 0) +
