@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -286,9 +287,15 @@ namespace ompl
             std::vector<FlowGraphEdge> edges_;
             std::vector<FlowGraphRegion> regions_;
             std::vector<double> partitionTimes_;
+            /** Node index of vertical line (i, j) at [j * (cellsX - 1) + i - 1] and of horizontal line (i, j) at
+                [(j - 1) * cellsX + i]; -1 where the line's midpoint is not free. */
+            std::vector<int> verticalLines_;
+            std::vector<int> horizontalLines_;
             int start_{-1};
             int goal_{-1};
             FlowGraphStats stats_;
+            std::shared_ptr<const HeadingShooter> headingShooter_;
+            std::shared_ptr<const TrimShooter> trimShooter_;
         };
 
         /** \brief Build a state-line grid or a PRM* roadmap (settings.kind) over the problem, evaluating edges in
@@ -297,6 +304,12 @@ namespace ompl
             domain). */
         FlowGraph buildFlowGraph(const FlowGraphProblem &problem, const FlowGraphSettings &settings,
                                  const StopRequest &stop = StopRequest());
+
+        /** \brief Run task(i) for i in [0, n) on \a threads workers (0 = all cores). Each index runs exactly once
+            unless \a stop turns true, after which no new index starts; returns false if it stopped early. Tasks must
+            write only to their own slots, so results do not depend on the thread count. */
+        bool parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)> &task,
+                         const StopRequest &stop = StopRequest());
 
         /** \brief Merge neighbouring pieces of a profile whose values are equal, or within \a tolerance of the
             first value of their run (both unreachable also counts as equal). */

@@ -1,0 +1,707 @@
+#include "ompl_glider/tdsp/FlowGraph.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+#include <thread>
+#include "ompl_glider/util/Error.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            constexpr double kPi = 3.14159265358979323846;
+
+            std::vector<Eigen::Vector3d> polyline(const Trajectory &trajectory)
+            {
+                std::vector<Eigen::Vector3d> points;
+                points.reserve(trajectory.size());
+                for (const auto &sample : trajectory)
+                    points.push_back(sample.p);
+                return points;
+            }
+
+            // Signed distance to the boundary of an (x, y) box: positive inside, so integrateUntil stops where a
+            // trajectory first leaves it.
+            double boxDistance(const Eigen::Vector2d &lower, const Eigen::Vector2d &upper, const Eigen::Vector3d &p)
+            {
+                return std::min(std::min(p.x() - lower.x(), upper.x() - p.x()),
+                                std::min(p.y() - lower.y(), upper.y() - p.y()));
+            }
+
+            std::string invalidSetting(const std::string &key, const std::string &problem)
+            {
+                return "flow graph: setting '" + key + "': " + problem;
+            }
+        }  // namespace
+
+        bool parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)> &task,
+                         const StopRequest &stop)
+        {
+            if (threads == 0)
+                threads = std::max(1u, std::thread::hardware_concurrency());
+            threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+            std::atomic<std::size_t> next{0};
+            std::atomic<bool> stopped{false};
+            auto worker = [&]
+            {
+                for (;;)
+                {
+                    if (stopped.load(std::memory_order_relaxed))
+                        return;
+                    if (stop && stop())
+                    {
+                        stopped = true;
+                        return;
+                    }
+                    const std::size_t i = next.fetch_add(1);
+                    if (i >= n)
+                        return;
+                    task(i);
+                }
+            };
+            std::vector<std::thread> pool;
+            for (unsigned k = 1; k < threads; ++k)
+                pool.emplace_back(worker);
+            worker();
+            for (auto &thread : pool)
+                thread.join();
+            return !stopped;
+        }
+
+        EdgeProfile mergePieces(const EdgeProfile &profile, double tolerance)
+        {
+            EdgeProfile merged;
+            for (std::size_t i = 0; i < profile.times.size(); ++i)
+            {
+                const auto &value = profile.values[i];
+                if (!merged.values.empty())
+                {
+                    const auto &run = merged.values.back();
+                    const bool same = (!run && !value) || (run && value && std::abs(*run - *value) <= tolerance);
+                    if (same)
+                        continue;
+                }
+                merged.times.push_back(profile.times[i]);
+                merged.values.push_back(value);
+            }
+            return merged;
+        }
+
+        int FlowGraph::nodeIndex(const std::string &name) const
+        {
+            for (std::size_t i = 0; i < nodes_.size(); ++i)
+                if (nodes_[i].name == name)
+                    return static_cast<int>(i);
+            return -1;
+        }
+
+        int FlowGraph::regionAt(double x, double y) const
+        {
+            if (regions_.empty())
+                return -1;
+            const Eigen::Vector2d lower = problem_.lower.head<2>(), upper = problem_.upper.head<2>();
+            if (x < lower.x() || x > upper.x() || y < lower.y() || y > upper.y())
+                return -1;
+            const double dx = (upper.x() - lower.x()) / settings_.cellsX;
+            const double dy = (upper.y() - lower.y()) / settings_.cellsY;
+            const int ix = std::min(settings_.cellsX - 1, static_cast<int>(std::floor((x - lower.x()) / dx)));
+            const int iy = std::min(settings_.cellsY - 1, static_cast<int>(std::floor((y - lower.y()) / dy)));
+            return iy * settings_.cellsX + ix;
+        }
+
+        std::pair<Eigen::Vector2d, Eigen::Vector2d> FlowGraph::box(int node) const
+        {
+            const auto &regions = nodes_.at(node).regions;
+            if (regions.empty())
+                throw std::invalid_argument("FlowGraph::box: node " + nodes_.at(node).name + " has no regions");
+            Eigen::Vector2d lower = regions_[regions.front()].lower, upper = regions_[regions.front()].upper;
+            for (int r : regions)
+            {
+                lower = lower.cwiseMin(regions_[r].lower);
+                upper = upper.cwiseMax(regions_[r].upper);
+            }
+            return {lower, upper};
+        }
+
+        std::vector<FlowControl> FlowGraph::controls() const
+        {
+            const auto &vehicle = problem_.vehicle;
+            std::vector<double> glides{0.0};
+            if (vehicle.isGlider())
+            {
+                glides = vehicle.glideAngles;
+                if (glides.empty())
+                {
+                    const double lo = vehicle.glider.glideAngleMin(), hi = vehicle.glider.glideAngleMax();
+                    glides = {lo + 0.25 * (hi - lo), lo + 0.5 * (hi - lo), lo + 0.75 * (hi - lo)};
+                }
+            }
+            std::vector<FlowControl> result;
+            for (double glide : glides)
+                for (int k = 0; k < vehicle.headings; ++k)
+                    result.push_back({2.0 * kPi * k / vehicle.headings, glide});
+            return result;
+        }
+
+        bool FlowGraph::atGoal(const Eigen::Vector3d &p) const
+        {
+            Eigen::Vector3d d = p - problem_.goal;
+            if (problem_.goalAnyDepth || !problem_.vehicle.isGlider())
+                d.z() = 0.0;
+            return d.norm() <= problem_.goalTolerance;
+        }
+
+        FlowCrossing FlowGraph::propagate(int node, const FlowVehicleState &from, const FlowControl &control,
+                                          double maxDuration) const
+        {
+            FlowCrossing crossing;
+            const auto [lower, upper] = box(node);
+            const auto &vehicle = problem_.vehicle;
+            const auto &flow = *problem_.flow;
+            FlowVehicleState state = from;
+            const double tEnd = from.t + maxDuration;
+            // A glider that starts at a depth limit inverts at once rather than stalling there.
+            if (vehicle.isGlider())
+            {
+                if (state.diving && state.p.z() >= vehicle.depthMax)
+                    state.diving = false;
+                else if (!state.diving && state.p.z() <= vehicle.depthMin)
+                    state.diving = true;
+            }
+            // A sawtooth needs one leg per depth limit; the cap only guards against a degenerate band.
+            for (int leg = 0; leg < 10000 && state.t < tEnd; ++leg)
+            {
+                Attitude trim;
+                trim.heading = control.heading;
+                Eigen::Vector3d water;
+                std::function<double(const Eigen::Vector3d &)> distance;
+                if (vehicle.isGlider())
+                {
+                    trim.glideAngle = state.diving ? -control.glideAngle : control.glideAngle;
+                    trim.ballast = vehicle.glider.ballastFor(trim.glideAngle);
+                    water = vehicle.glider.waterVelocity(trim);
+                    const bool diving = state.diving;
+                    const double zMin = vehicle.depthMin, zMax = vehicle.depthMax;
+                    distance = [lower = lower, upper = upper, diving, zMin, zMax](const Eigen::Vector3d &p)
+                    { return std::min(boxDistance(lower, upper, p), diving ? zMax - p.z() : p.z() - zMin); };
+                }
+                else
+                {
+                    water = AsvModel(vehicle.asvSpeed).waterVelocity(control.heading);
+                    distance = [lower = lower, upper = upper](const Eigen::Vector3d &p)
+                    { return boxDistance(lower, upper, p); };
+                }
+                FlowLeg piece;
+                piece.startTime = state.t;
+                piece.trim = trim;
+                bool stopped = false;
+                try
+                {
+                    stopped = integrateUntil(flow, water, state.p, state.t, tEnd - state.t, distance, piece.trajectory,
+                                             settings_.integrator);
+                }
+                catch (const OutOfDomainError &)
+                {
+                    return crossing;
+                }
+                if (piece.trajectory.empty())
+                    return crossing;
+                if (problem_.environment && !problem_.environment->isPathValid(polyline(piece.trajectory)))
+                    return crossing;
+                piece.duration = piece.trajectory.back().t - piece.startTime;
+                state.p = piece.trajectory.back().p;
+                state.t = piece.trajectory.back().t;
+                crossing.legs.push_back(std::move(piece));
+                if (!stopped)
+                    return crossing;
+                const double toBox = boxDistance(lower, upper, state.p);
+                const double toLimit = vehicle.isGlider() ? (state.diving ? vehicle.depthMax - state.p.z()
+                                                                          : state.p.z() - vehicle.depthMin)
+                                                          : std::numeric_limits<double>::infinity();
+                if (toLimit < toBox)
+                {
+                    state.diving = !state.diving;
+                    continue;
+                }
+                // Left the box: the side nearest to the exit point is the one crossed.
+                const double distances[4] = {state.p.x() - lower.x(), upper.x() - state.p.x(), state.p.y() - lower.y(),
+                                             upper.y() - state.p.y()};
+                const int side = static_cast<int>(std::min_element(distances, distances + 4) - distances);
+                const double gx = problem_.lower.x(), gy = problem_.lower.y();
+                const double dx = (problem_.upper.x() - gx) / settings_.cellsX;
+                const double dy = (problem_.upper.y() - gy) / settings_.cellsY;
+                int target = -1;
+                if (side < 2)
+                {
+                    const int i = static_cast<int>(std::lround(((side == 0 ? lower.x() : upper.x()) - gx) / dx));
+                    const int j =
+                        std::clamp(static_cast<int>(std::floor((state.p.y() - gy) / dy)), 0, settings_.cellsY - 1);
+                    if (i > 0 && i < settings_.cellsX)
+                        target = verticalLines_[static_cast<std::size_t>(j * (settings_.cellsX - 1) + (i - 1))];
+                }
+                else
+                {
+                    const int j = static_cast<int>(std::lround(((side == 2 ? lower.y() : upper.y()) - gy) / dy));
+                    const int i =
+                        std::clamp(static_cast<int>(std::floor((state.p.x() - gx) / dx)), 0, settings_.cellsX - 1);
+                    if (j > 0 && j < settings_.cellsY)
+                        target = horizontalLines_[static_cast<std::size_t>((j - 1) * settings_.cellsX + i)];
+                }
+                if (target < 0)
+                    return crossing;
+                crossing.crossed = true;
+                crossing.node = target;
+                crossing.arrival = state;
+                return crossing;
+            }
+            return crossing;
+        }
+
+        std::optional<FlowLeg> FlowGraph::shoot(const FlowVehicleState &from, int target) const
+        {
+            const auto &vehicle = problem_.vehicle;
+            const Eigen::Vector3d goalPosition = nodes_.at(target).position;
+            auto toLeg = [&](const Shot &shot) -> std::optional<FlowLeg>
+            {
+                if (!shot.feasible() || shot.trajectory.empty())
+                    return std::nullopt;
+                FlowLeg leg;
+                leg.startTime = from.t;
+                leg.duration = shot.duration;
+                leg.trim = shot.trim;
+                leg.trajectory = shot.trajectory;
+                return leg;
+            };
+            if (!vehicle.isGlider())
+            {
+                Eigen::Vector3d aim = goalPosition;
+                aim.z() = from.p.z();
+                return toLeg(headingShooter_->shoot(from.p, aim, from.t));
+            }
+            VehicleState start;
+            start.position = from.p;
+            start.attitude.ballast = from.diving ? vehicle.glider.params().mbMax : 0.0;
+            // Aim at the target's depth; when the goal takes any depth, aim where each glide of the control set
+            // meets the goal's vertical, in the current phase, and keep the fastest shot that stays in the band.
+            std::vector<double> depths{goalPosition.z()};
+            if (target == goal_ && problem_.goalAnyDepth)
+            {
+                depths.clear();
+                const double reach = (goalPosition.head<2>() - from.p.head<2>()).norm();
+                for (const auto &control : controls())
+                {
+                    const double z = from.p.z() + (from.diving ? 1.0 : -1.0) * reach * std::tan(control.glideAngle);
+                    if (z >= vehicle.depthMin && z <= vehicle.depthMax &&
+                        std::find(depths.begin(), depths.end(), z) == depths.end())
+                        depths.push_back(z);
+                }
+                if (depths.empty())
+                    depths.push_back(from.diving ? vehicle.depthMax : vehicle.depthMin);
+            }
+            std::optional<FlowLeg> best;
+            for (double z : depths)
+            {
+                Eigen::Vector3d aim = goalPosition;
+                aim.z() = z;
+                auto leg = toLeg(trimShooter_->shoot(start, aim, from.t));
+                if (leg && (!best || leg->duration < best->duration))
+                    best = std::move(leg);
+            }
+            return best;
+        }
+
+        /** Builds a graph in stages: geometry first, then every (node, partition) task in parallel into its own
+            slot, then the deterministic assembly of profiles. */
+        struct FlowGraph::Builder
+        {
+            FlowGraph &graph;
+            const StopRequest &stop;
+            std::atomic<std::size_t> integrations{0};
+
+            const FlowGraphProblem &problem() const { return graph.problem_; }
+            const FlowGraphSettings &settings() const { return graph.settings_; }
+
+            void validate() const
+            {
+                const auto &s = settings();
+                const auto &p = problem();
+                if (s.kind != "grid" && s.kind != "prm")
+                    throw InputError(invalidSetting("graph", "'" + s.kind + "' is not grid or prm"));
+                if (s.partitions < 1)
+                    throw InputError(invalidSetting("partitions", "must be at least 1"));
+                if (!(s.horizon > 0.0) || !std::isfinite(s.horizon))
+                    throw InputError(invalidSetting("horizon_s", "must be positive and finite"));
+                if (s.kind == "grid" && (s.cellsX < 1 || s.cellsY < 1 || s.cellsX * s.cellsY < 2))
+                    throw InputError(invalidSetting("cells", "need at least two regions"));
+                if (s.kind == "prm" && s.samples < 1)
+                    throw InputError(invalidSetting("samples", "must be at least 1"));
+                if (!(s.maxEdgeDuration > 0.0))
+                    throw InputError(invalidSetting("max_edge_duration_s", "must be positive"));
+                if (s.mergeTolerance < 0.0)
+                    throw InputError(invalidSetting("merge_tolerance_s", "must not be negative"));
+                if (p.vehicle.headings < 1)
+                    throw InputError(invalidSetting("headings", "must be at least 1"));
+                if (!p.flow)
+                    throw InputError("flow graph: no flow field");
+                if (!(p.lower.x() < p.upper.x()) || !(p.lower.y() < p.upper.y()))
+                    throw InputError("flow graph: the domain needs a positive x and y extent");
+                if (p.vehicle.isGlider() && !(p.vehicle.depthMin < p.vehicle.depthMax))
+                    throw InputError("flow graph: a glider needs a depth band depthMin < depthMax for its sawtooth");
+                auto inside = [&](const Eigen::Vector3d &q) {
+                    return q.x() >= p.lower.x() && q.x() <= p.upper.x() && q.y() >= p.lower.y() && q.y() <= p.upper.y();
+                };
+                if (!inside(p.start))
+                    throw InputError("flow graph: the start lies outside the domain");
+                if (!inside(p.goal))
+                    throw InputError("flow graph: the goal lies outside the domain");
+            }
+
+            double nodeDepth() const
+            {
+                const auto &v = problem().vehicle;
+                return v.isGlider() ? 0.5 * (v.depthMin + v.depthMax) : problem().start.z();
+            }
+
+            bool free(const Eigen::Vector3d &p) const
+            {
+                const auto &env = problem().environment;
+                if (env && !env->isValid(p))
+                    return false;
+                return !problem().flow->isLand(p);
+            }
+
+            int addNode(const std::string &name, const Eigen::Vector3d &position)
+            {
+                FlowGraphNode node;
+                node.name = name;
+                node.position = position;
+                graph.nodes_.push_back(node);
+                return static_cast<int>(graph.nodes_.size()) - 1;
+            }
+
+            // Regions whose closed rectangle holds (x, y): 1 inside a cell, 2 on an edge, 4 at a corner.
+            std::vector<int> regionsHolding(const Eigen::Vector3d &p) const
+            {
+                std::vector<int> result;
+                const double eps = 1e-9 * (problem().upper - problem().lower).head<2>().norm();
+                for (std::size_t r = 0; r < graph.regions_.size(); ++r)
+                {
+                    const auto &region = graph.regions_[r];
+                    if (p.x() >= region.lower.x() - eps && p.x() <= region.upper.x() + eps &&
+                        p.y() >= region.lower.y() - eps && p.y() <= region.upper.y() + eps)
+                        result.push_back(static_cast<int>(r));
+                }
+                return result;
+            }
+
+            void buildGridGeometry()
+            {
+                const auto &s = settings();
+                const Eigen::Vector2d lower = problem().lower.head<2>(), upper = problem().upper.head<2>();
+                const double dx = (upper.x() - lower.x()) / s.cellsX, dy = (upper.y() - lower.y()) / s.cellsY;
+                for (int iy = 0; iy < s.cellsY; ++iy)
+                    for (int ix = 0; ix < s.cellsX; ++ix)
+                        graph.regions_.push_back({lower + Eigen::Vector2d(ix * dx, iy * dy),
+                                                  lower + Eigen::Vector2d((ix + 1) * dx, (iy + 1) * dy), ix, iy});
+                const double z = nodeDepth();
+                auto addLine = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b, int regionA, int regionB)
+                {
+                    const Eigen::Vector2d mid = 0.5 * (a + b);
+                    const Eigen::Vector3d position(mid.x(), mid.y(), z);
+                    if (!free(position))
+                        return -1;
+                    const int index = addNode("s" + std::to_string(graph.nodes_.size()), position);
+                    auto &node = graph.nodes_[index];
+                    node.hasLine = true;
+                    node.lineA = a;
+                    node.lineB = b;
+                    node.regions = {regionA, regionB};
+                    return index;
+                };
+                // Vertical state lines x = x0 + i dx between cells (i-1, j) and (i, j); horizontal ones between
+                // rows, in row-major order so that names follow the grid.
+                graph.verticalLines_.assign(static_cast<std::size_t>((s.cellsX - 1) * s.cellsY), -1);
+                graph.horizontalLines_.assign(static_cast<std::size_t>(s.cellsX * (s.cellsY - 1)), -1);
+                for (int j = 0; j < s.cellsY; ++j)
+                {
+                    for (int i = 1; i < s.cellsX; ++i)
+                        graph.verticalLines_[static_cast<std::size_t>(j * (s.cellsX - 1) + (i - 1))] = addLine(
+                            lower + Eigen::Vector2d(i * dx, j * dy), lower + Eigen::Vector2d(i * dx, (j + 1) * dy),
+                            j * s.cellsX + i - 1, j * s.cellsX + i);
+                    if (j + 1 < s.cellsY)
+                        for (int i = 0; i < s.cellsX; ++i)
+                            graph.horizontalLines_[static_cast<std::size_t>(j * s.cellsX + i)] =
+                                addLine(lower + Eigen::Vector2d(i * dx, (j + 1) * dy),
+                                        lower + Eigen::Vector2d((i + 1) * dx, (j + 1) * dy), j * s.cellsX + i,
+                                        (j + 1) * s.cellsX + i);
+                }
+                const double eps = 1e-9 * (upper - lower).norm();
+                auto stateAt = [&](const Eigen::Vector3d &p)
+                {
+                    for (std::size_t k = 0; k < graph.nodes_.size(); ++k)
+                        if ((graph.nodes_[k].position.head<2>() - p.head<2>()).norm() <= eps)
+                            return static_cast<int>(k);
+                    return -1;
+                };
+                graph.start_ = stateAt(problem().start);
+                if (graph.start_ < 0)
+                {
+                    graph.start_ = addNode("start", problem().start);
+                    graph.nodes_[graph.start_].regions = regionsHolding(problem().start);
+                }
+                else
+                    graph.nodes_[graph.start_].position.z() = problem().start.z();
+                graph.goal_ = stateAt(problem().goal);
+                if (graph.goal_ < 0)
+                {
+                    graph.goal_ = addNode("goal", problem().goal);
+                    graph.nodes_[graph.goal_].regions = regionsHolding(problem().goal);
+                }
+            }
+
+            void buildRoadmapGeometry()
+            {
+                const auto &s = settings();
+                const auto &p = problem();
+                const bool threeD = p.vehicle.isGlider();
+                Eigen::Vector3d lower = p.lower, upper = p.upper;
+                if (threeD)
+                {
+                    lower.z() = p.vehicle.depthMin;
+                    upper.z() = p.vehicle.depthMax;
+                }
+                graph.start_ = addNode("start", p.start);
+                graph.goal_ = addNode("goal", p.goal);
+                std::mt19937_64 rng(s.seed);
+                std::uniform_real_distribution<double> unit(0.0, 1.0);
+                std::size_t drawn = 0;
+                const std::size_t maxDraws = 1000u * static_cast<std::size_t>(s.samples);
+                while (graph.nodes_.size() < static_cast<std::size_t>(s.samples) + 2 && drawn < maxDraws)
+                {
+                    ++drawn;
+                    Eigen::Vector3d q(lower.x() + unit(rng) * (upper.x() - lower.x()),
+                                      lower.y() + unit(rng) * (upper.y() - lower.y()), p.start.z());
+                    if (threeD)
+                        q.z() = lower.z() + unit(rng) * (upper.z() - lower.z());
+                    if (free(q))
+                        addNode("s" + std::to_string(graph.nodes_.size() - 2), q);
+                }
+                const double n = static_cast<double>(graph.nodes_.size());
+                const double d = threeD ? 3.0 : 2.0;
+                double radius = s.radius;
+                if (radius <= 0.0)
+                {
+                    double beta = s.beta;
+                    if (beta <= 0.0)
+                    {
+                        double measure = (upper.x() - lower.x()) * (upper.y() - lower.y());
+                        if (threeD)
+                            measure *= upper.z() - lower.z();
+                        measure *= static_cast<double>(graph.nodes_.size() - 2) / static_cast<double>(drawn);
+                        const double unitBall = threeD ? 4.0 / 3.0 * kPi : kPi;
+                        beta = 2.0 * std::pow(1.0 + 1.0 / d, 1.0 / d) * std::pow(measure / unitBall, 1.0 / d);
+                    }
+                    radius = beta * std::pow(std::log(n) / n, 1.0 / d);
+                }
+                graph.stats_.radius = radius;
+            }
+
+            // Grid: one task per (node, partition) propagates every control and keeps the fastest arrival at each
+            // crossed line. Roadmap: one task per (edge, partition) shoots. Either way a task owns its slot.
+            struct Slot
+            {
+                std::vector<std::pair<int, double>> arrivals;
+            };
+
+            void evaluateGrid(std::map<std::pair<int, int>, std::vector<std::optional<double>>> &profiles)
+            {
+                const auto &s = settings();
+                const auto controls = graph.controls();
+                const std::size_t q = graph.partitionTimes_.size();
+                std::vector<int> sources;
+                for (std::size_t k = 0; k < graph.nodes_.size(); ++k)
+                    if (static_cast<int>(k) != graph.goal_ && !graph.nodes_[k].regions.empty())
+                        sources.push_back(static_cast<int>(k));
+                // Lines on the boundary of the goal's regions lead to an added goal node by a final shot.
+                std::vector<int> goalFeeders;
+                if (graph.nodes_[graph.goal_].name == "goal")
+                {
+                    const auto &goalRegions = graph.nodes_[graph.goal_].regions;
+                    for (int k : sources)
+                    {
+                        const auto &regions = graph.nodes_[k].regions;
+                        if (std::any_of(regions.begin(), regions.end(),
+                                        [&](int r)
+                                        { return std::count(goalRegions.begin(), goalRegions.end(), r) > 0; }))
+                            goalFeeders.push_back(k);
+                    }
+                }
+                const bool glider = problem().vehicle.isGlider();
+                std::vector<Slot> slots(sources.size() * q);
+                const bool finished = parallelFor(
+                    slots.size(), s.threads,
+                    [&](std::size_t task)
+                    {
+                        const int node = sources[task / q];
+                        const double t = graph.partitionTimes_[task % q];
+                        std::map<int, double> best;
+                        for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
+                        {
+                            FlowVehicleState from{graph.nodes_[node].position, t, phase == 0};
+                            for (const auto &control : controls)
+                            {
+                                const auto crossing = graph.propagate(node, from, control, s.maxEdgeDuration);
+                                if (!crossing.crossed)
+                                    continue;
+                                const double duration = crossing.arrival.t - t;
+                                auto it = best.find(crossing.node);
+                                if (duration > 0.0 && (it == best.end() || duration < it->second))
+                                    best[crossing.node] = duration;
+                            }
+                            integrations += controls.size();
+                        }
+                        if (std::count(goalFeeders.begin(), goalFeeders.end(), node) > 0)
+                        {
+                            for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
+                            {
+                                const auto leg = graph.shoot({graph.nodes_[node].position, t, phase == 0}, graph.goal_);
+                                ++integrations;
+                                if (leg && leg->duration > 0.0)
+                                {
+                                    auto it = best.find(graph.goal_);
+                                    if (it == best.end() || leg->duration < it->second)
+                                        best[graph.goal_] = leg->duration;
+                                }
+                            }
+                        }
+                        slots[task].arrivals.assign(best.begin(), best.end());
+                    },
+                    stop);
+                graph.stats_.complete = finished;
+                for (std::size_t task = 0; task < slots.size(); ++task)
+                    for (const auto &[to, duration] : slots[task].arrivals)
+                    {
+                        auto &values = profiles[{sources[task / q], to}];
+                        values.resize(q);
+                        values[task % q] = duration;
+                    }
+            }
+
+            void evaluateRoadmap(std::map<std::pair<int, int>, std::vector<std::optional<double>>> &profiles)
+            {
+                const auto &s = settings();
+                const double radius = graph.stats_.radius;
+                const bool threeD = problem().vehicle.isGlider();
+                std::vector<std::pair<int, int>> pairs;
+                for (std::size_t i = 0; i < graph.nodes_.size(); ++i)
+                {
+                    if (static_cast<int>(i) == graph.goal_)
+                        continue;
+                    for (std::size_t j = 0; j < graph.nodes_.size(); ++j)
+                    {
+                        if (i == j)
+                            continue;
+                        Eigen::Vector3d d = graph.nodes_[j].position - graph.nodes_[i].position;
+                        if (!threeD)
+                            d.z() = 0.0;
+                        if (d.norm() <= radius)
+                            pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+                    }
+                }
+                const std::size_t q = graph.partitionTimes_.size();
+                std::vector<std::optional<double>> durations(pairs.size() * q);
+                const bool finished = parallelFor(
+                    durations.size(), s.threads,
+                    [&](std::size_t task)
+                    {
+                        const auto [from, to] = pairs[task / q];
+                        const double t = graph.partitionTimes_[task % q];
+                        std::optional<double> best;
+                        for (int phase = 0; phase < (threeD ? 2 : 1); ++phase)
+                        {
+                            const auto leg = graph.shoot({graph.nodes_[from].position, t, phase == 0}, to);
+                            ++integrations;
+                            if (leg && leg->duration > 0.0 && (!best || leg->duration < *best))
+                                best = leg->duration;
+                        }
+                        durations[task] = best;
+                    },
+                    stop);
+                graph.stats_.complete = finished;
+                for (std::size_t k = 0; k < pairs.size(); ++k)
+                {
+                    std::vector<std::optional<double>> values(durations.begin() + static_cast<long>(k * q),
+                                                              durations.begin() + static_cast<long>((k + 1) * q));
+                    if (std::any_of(values.begin(), values.end(), [](const auto &v) { return v.has_value(); }))
+                        profiles[pairs[k]] = std::move(values);
+                }
+            }
+
+            void run()
+            {
+                validate();
+                const auto begin = std::chrono::steady_clock::now();
+                const auto &s = settings();
+                auto shooterSettings = s.shooter;
+                // Graph nodes carry no attitude, so the node-to-trim change limits do not apply to graph shots.
+                shooterSettings.maxGlideChange = 2.0 * kPi;
+                shooterSettings.maxHeadingChange = 2.0 * kPi;
+                shooterSettings.maxDuration = s.maxEdgeDuration;
+                shooterSettings.integrator = s.integrator;
+                const auto &v = problem().vehicle;
+                graph.headingShooter_ = std::make_shared<HeadingShooter>(AsvModel(v.asvSpeed), problem().flow,
+                                                                         problem().environment, shooterSettings);
+                graph.trimShooter_ = std::make_shared<TrimShooter>(
+                    v.glider, EnergyModel(v.glider, v.energy), problem().flow, problem().environment, shooterSettings);
+                for (int a = 0; a < s.partitions; ++a)
+                    graph.partitionTimes_.push_back(s.t0 + a * s.horizon / s.partitions);
+                std::map<std::pair<int, int>, std::vector<std::optional<double>>> profiles;
+                if (s.kind == "grid")
+                {
+                    buildGridGeometry();
+                    evaluateGrid(profiles);
+                }
+                else
+                {
+                    buildRoadmapGeometry();
+                    evaluateRoadmap(profiles);
+                }
+                auto &stats = graph.stats_;
+                stats.mergeTolerance = s.mergeTolerance;
+                stats.threads = s.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : s.threads;
+                for (auto &[key, values] : profiles)
+                {
+                    EdgeProfile raw{graph.partitionTimes_, values};
+                    stats.piecesBeforeMerge += raw.times.size();
+                    FlowGraphEdge edge{key.first, key.second, mergePieces(raw, s.mergeTolerance)};
+                    stats.piecesAfterMerge += edge.travelTime.times.size();
+                    stats.nullPieces += static_cast<std::size_t>(
+                        std::count_if(edge.travelTime.values.begin(), edge.travelTime.values.end(),
+                                      [](const auto &value) { return !value.has_value(); }));
+                    graph.edges_.push_back(std::move(edge));
+                }
+                stats.integrations = integrations;
+                stats.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            }
+        };
+
+        FlowGraph buildFlowGraph(const FlowGraphProblem &problem, const FlowGraphSettings &settings,
+                                 const StopRequest &stop)
+        {
+            FlowGraph graph;
+            graph.problem_ = problem;
+            graph.settings_ = settings;
+            FlowGraph::Builder builder{graph, stop};
+            builder.run();
+            return graph;
+        }
+    }  // namespace glider
+}  // namespace ompl
