@@ -1,0 +1,161 @@
+#ifndef OMPL_GLIDER_PLANNERS_PFTDSP_
+#define OMPL_GLIDER_PLANNERS_PFTDSP_
+
+#include <ompl/base/Planner.h>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+#include "ompl_glider/steer/Plan.hpp"
+#include "ompl_glider/tdsp/FlowGraph.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        struct Scenario;
+
+        /** \brief The discrete answer of the PF-TDSP solver for one departure: the node sequence Lambda and its
+            schedule. */
+        struct DiscreteSolution
+        {
+            /** \brief True if the goal is reachable from the start at this departure. */
+            bool reachable{false};
+            /** \brief Departure time t0 (s); the policy's exact best one when a window was given. */
+            double departure{0.0};
+            /** \brief Node indices into FlowGraph::nodes(), start first, goal last. */
+            std::vector<int> nodes;
+            /** \brief Time at each node (s, absolute): departure, then the scheduled arrivals T_Lambda_k + t0. */
+            std::vector<double> times;
+            /** \brief T_Lambda (s). */
+            double travelTime{0.0};
+            /** \brief Solver iterations. */
+            std::size_t iterations{0};
+            /** \brief True if the solver reached its fixed point. */
+            bool converged{false};
+            /** \brief Total breakpoints of the travel-time functions. */
+            std::size_t breakpoints{0};
+            /** \brief Solve wall time (s). */
+            double solveSeconds{0.0};
+        };
+
+        /** \brief Solve the flow graph's policy with PfTdspSolver and follow it from the start node: at
+            \a departure, or at the exact best departure in \a window when one is given (Problems 2 and 4). */
+        DiscreteSolution solveDiscrete(const FlowGraph &graph, double departure,
+                                       const std::optional<std::pair<double, double>> &window = std::nullopt,
+                                       const StopRequest &stop = StopRequest());
+
+        /** \brief Settings of branching synthesis (thesis 6.1.2). */
+        struct SynthesisSettings
+        {
+            /** \brief N: trajectories kept after each stage, those whose arrival is closest to the schedule. */
+            int branches{20};
+            /** \brief Longest time (s) one control is held in a stage. */
+            double maxStageDuration{120.0};
+            /** \brief Worker threads (0 = all cores); the result does not depend on it. */
+            unsigned threads{0};
+        };
+
+        /** \brief A partial continuous path during synthesis: where it is and how it got there. */
+        struct SynthesisBranch
+        {
+            /** \brief Current state. */
+            FlowVehicleState state;
+            /** \brief Legs so far. */
+            std::vector<FlowLeg> legs;
+        };
+
+        /** \brief The continuous path of a synthesis with its counters. */
+        struct SynthesisResult
+        {
+            /** \brief True if a branch reached the goal within its tolerance. */
+            bool reached{false};
+            /** \brief The fastest complete branch (or the one that got furthest, when none completed). */
+            SynthesisBranch best;
+            /** \brief Stages completed (state lines crossed in order). */
+            std::size_t stages{0};
+            /** \brief Control propagations and shots integrated. */
+            std::size_t integrations{0};
+            /** \brief Why it failed, when it did. */
+            std::string failure;
+            /** \brief Wall time (s). */
+            double seconds{0.0};
+        };
+
+        /** \brief Branching synthesis: from the start at the departure, hold every control until the next state
+            line of Lambda is crossed, keep the N branches closest to the schedule, repeat, then reach the goal by
+            a final shot when the last crossing is not already within its tolerance; the fastest branch wins. On a
+            roadmap the legs are shots along Lambda at the actual times. */
+        SynthesisResult synthesiseBranching(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                            const SynthesisSettings &settings, const StopRequest &stop = StopRequest());
+
+        /** \brief The pinned Plan of a synthesised path: a waypoint at every control change (state-line crossings
+            and sawtooth inversions), one segment per leg, the joined trajectory, the EnergyModel energy over the
+            chain, and the discrete block (node names, schedule, T_Lambda). */
+        Plan assembleFlowPlan(const FlowGraph &graph, const DiscreteSolution &discrete, const SynthesisBranch &branch,
+                              bool reached, const std::string &plannerName);
+
+        /** \brief PF-TDSP planning (thesis ch. 5-6): build a time-dependent graph over the flow (state-line grid or
+            PRM* roadmap), solve the exact optimal travel-time policy for every departure, then synthesise an
+            executable path that keeps to the discrete schedule by branching. Works on a GliderTrimStateSpace
+            (glider, sawtooth between the depth limits) or on a RealVectorStateSpace of dimension 2 or 3 (ASV, x y
+            [z]); the problem's goal must be a GoalRegion whose samples give the goal position, its threshold the
+            tolerance. Time-optimal; a static flow gives one-piece profiles. */
+        class PFTDSP : public ompl::base::Planner
+        {
+        public:
+            /** \brief Build for a space, a flow, an environment (may be null) and the vehicle with its controls. */
+            PFTDSP(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
+                   const FlowGraphVehicle &vehicle);
+            ~PFTDSP() override;
+
+            /** \brief Build, solve, synthesise; honours \a ptc in each phase. */
+            ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+            /** \brief Forget the graph and the plan. */
+            void clear() override;
+            /** \brief The graph's nodes as vertices and its edges (weighted by their first piece). */
+            void getPlannerData(ompl::base::PlannerData &data) const override;
+
+            /** \brief The last plan (empty before solve()). */
+            const Plan &plan() const { return plan_; }
+            /** \brief The last graph (null before solve()). */
+            const std::shared_ptr<const FlowGraph> &graph() const { return graph_; }
+            /** \brief The last discrete solution. */
+            const DiscreteSolution &discrete() const { return discrete_; }
+
+            /** \brief Graph builder settings (the declared parameters write into them). */
+            FlowGraphSettings &graphSettings() { return graphSettings_; }
+            /** \brief Synthesis settings. */
+            SynthesisSettings &synthesisSettings() { return synthesisSettings_; }
+            /** \brief Departure time t0 (s). */
+            void setDeparture(double t) { departure_ = t; }
+            /** \brief Departure time t0 (s). */
+            double getDeparture() const { return departure_; }
+            /** \brief Departure window [earliest, latest] (s): plan for the policy's best departure in it. */
+            void setDepartureWindow(const std::optional<std::pair<double, double>> &window) { window_ = window; }
+            /** \brief If true a glider reaches the goal at any depth. */
+            void setGoalAnyDepth(bool anyDepth) { goalAnyDepth_ = anyDepth; }
+
+        private:
+            FlowFieldPtr flow_;
+            EnvironmentPtr environment_;
+            FlowGraphVehicle vehicle_;
+            FlowGraphSettings graphSettings_;
+            SynthesisSettings synthesisSettings_;
+            double departure_{0.0};
+            std::optional<std::pair<double, double>> window_;
+            bool goalAnyDepth_{false};
+            std::shared_ptr<const FlowGraph> graph_;
+            DiscreteSolution discrete_;
+            Plan plan_;
+        };
+
+        /** \brief Plan a scenario with PFTDSP: the vehicle, flow, environment, start, goal, departure (or window)
+            and planner.params of the scenario (graph, cells "nx,ny", samples, partitions, horizon_s, headings,
+            glide_angles_deg, branches, merge_tolerance_s, max_edge_duration_s, radius, threads), within its time
+            limit. */
+        Plan planPftdspScenario(const Scenario &scenario);
+    }  // namespace glider
+}  // namespace ompl
+
+#endif
