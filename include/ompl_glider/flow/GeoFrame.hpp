@@ -23,8 +23,13 @@ namespace ompl
 
             /** \brief (lon, lat) (deg) to (x east, y north) (m). */
             Eigen::Vector2d toLocal(double lon, double lat) const;
-            /** \brief (x east, y north) (m) to (lon, lat) (deg). */
+            /** \brief (x east, y north) (m) to (lon, lat) (deg): the point on the ellipsoid whose tangent-plane
+                coordinates are (x, y). Longitudes are continuous around lon0 (within lon0 +- 180). */
             Eigen::Vector2d toGeographic(double x, double y) const;
+            /** \brief Newton refinement of toGeographic from a nearby (lon, lat) guess (deg), without calling
+                GeographicLib: each iteration costs a few trigonometric functions. One iteration from a guess within
+                ~100 m is exact to well below a millimetre. */
+            Eigen::Vector2d refineGeographic(double x, double y, const Eigen::Vector2d &guess, int iterations) const;
             /** \brief Origin longitude (deg). */
             double lon0() const { return lon0_; }
             /** \brief Origin latitude (deg). */

@@ -1,0 +1,175 @@
+#ifndef OMPL_GLIDER_FLOW_GRIDDED_FLOW_
+#define OMPL_GLIDER_FLOW_GRIDDED_FLOW_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+#include "ompl_glider/flow/FlowField.hpp"
+#include "ompl_glider/flow/GeoFrame.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        /** \brief Maps local (x east, y north) metres to a grid's horizontal coordinates (a along the x axis of
+            the grid, b along its y axis), e.g. (lon, lat). Must be thread-safe for concurrent const calls. */
+        class HorizontalMapping
+        {
+        public:
+            virtual ~HorizontalMapping() = default;
+            /** \brief Local (x, y) (m) to grid coordinates (a, b). */
+            virtual Eigen::Vector2d toGrid(double x, double y) const = 0;
+            /** \brief Grid coordinates (a, b) to local (x, y) (m). */
+            virtual Eigen::Vector2d toLocal(double a, double b) const = 0;
+        };
+
+        /** \brief (lon, lat) grid coordinates through a GeoFrame, inverted fast: a precomputed table of the exact
+            inverse over the local bounding box of a lon/lat rectangle gives a guess that one GeoFrame Newton step
+            (a few trigonometric functions, no GeographicLib call) makes exact to double precision. */
+        class GeographicMapping : public HorizontalMapping
+        {
+        public:
+            /** \brief Mapping for queries around the rectangle [lonMin, lonMax] x [latMin, latMax] (deg). */
+            GeographicMapping(const GeoFrame &frame, double lonMin, double lonMax, double latMin, double latMax);
+            /** \brief Local (x, y) (m) to (lon, lat) (deg). */
+            Eigen::Vector2d toGrid(double x, double y) const override;
+            /** \brief (lon, lat) (deg) to local (x, y) (m). */
+            Eigen::Vector2d toLocal(double lon, double lat) const override { return frame_.toLocal(lon, lat); }
+            /** \brief The frame. */
+            const GeoFrame &frame() const { return frame_; }
+
+        private:
+            GeoFrame frame_;
+            double x0_, y0_, invStep_;
+            int nx_, ny_;
+            int newtonSteps_;
+            std::vector<Eigen::Vector2d> table_;
+        };
+
+        /** \brief A current on a (time, depth, y, x) grid: trilinear in space, linear in time, with a land/fill
+            mask. A query whose interpolation stencil gives non-zero weight to a land node is land (isLand true);
+            its velocity is interpolated from the stencil's water nodes only (renormalised weights; zero if none),
+            so an integrator can carry on while the validity checker rejects the state. Outside the horizontal
+            coverage is land too (no data is no water) and the velocity holds the nearest edge; above the first
+            and below the last depth layer the velocity holds that layer. Thread-safe for const queries. */
+        class GriddedFlow : public FlowField
+        {
+        public:
+            /** \brief What a time outside [first, last] grid time does. */
+            enum class BeyondWindow
+            {
+                /** \brief Throw OutOfDomainError naming the time and the window. */
+                Error,
+                /** \brief Hold the nearest field (the thesis's assumption beyond the forecast). */
+                Hold
+            };
+
+            /** \brief The grid as built by a caller. Axes ascend strictly; a single-value axis is constant along
+                it. Horizontal axes are local metres, or the mapping's grid coordinates (e.g. lon, lat in deg). */
+            struct Grid
+            {
+                /** \brief Times (s from departure). */
+                std::vector<double> times;
+                /** \brief Depths (m, positive down). */
+                std::vector<double> depths;
+                /** \brief y (north) axis: metres, or b coordinates (e.g. latitude) with a mapping. */
+                std::vector<double> ys;
+                /** \brief x (east) axis: metres, or a coordinates (e.g. longitude) with a mapping. */
+                std::vector<double> xs;
+                /** \brief East velocity (m/s) at [((it * nz + iz) * ny + iy) * nx + ix]; ignored at land nodes. */
+                std::vector<float> u;
+                /** \brief North velocity (m/s), same layout. */
+                std::vector<float> v;
+                /** \brief Up velocity (m/s), same layout; empty means zero. */
+                std::vector<float> w;
+                /** \brief Land/fill flag per node [(iz * ny + iy) * nx + ix], non-zero = land; empty = all water. */
+                std::vector<std::uint8_t> land;
+            };
+
+            /** \brief Build from a grid. Throws InputError "NAME: problem" for inconsistent sizes, non-ascending
+                axes or non-finite water values. \a name appears in messages (e.g. the file path). */
+            explicit GriddedFlow(const Grid &grid, BeyondWindow beyond = BeyondWindow::Error,
+                                 std::string name = "gridded flow",
+                                 std::shared_ptr<const HorizontalMapping> mapping = nullptr,
+                                 std::string typeName = "gridded");
+
+            /** \brief Interpolated velocity; see the class comment for land and edges. */
+            Eigen::Vector3d velocity(const Eigen::Vector3d &p, double t) const override;
+            /** \brief True if there is more than one time. */
+            bool isTimeVarying() const override { return times_.size() > 1; }
+            /** \brief Largest node speed over water nodes: interpolation is a convex combination of them. */
+            double maxSpeed() const override { return maxSpeed_; }
+            /** \brief Local bounding box of the horizontal coverage; depth from the surface (the first layer is
+                held up to it) to the last layer; the data's time window, or unbounded in time when holding. */
+            FlowExtent extent() const override { return extent_; }
+            /** \brief True on land or fill, or outside the horizontal coverage. */
+            bool isLand(const Eigen::Vector3d &p) const override;
+            /** \brief "gridded", or the name given (e.g. "netcdf"). */
+            std::string typeName() const override { return typeName_; }
+
+            /** \brief The data's time window [first, last] (s), whatever the policy. */
+            std::pair<double, double> timeWindow() const { return {times_.front(), times_.back()}; }
+            /** \brief The policy beyond the time window. */
+            BeyondWindow beyondWindow() const { return beyond_; }
+            /** \brief Grid times (s). */
+            const std::vector<double> &times() const { return times_; }
+            /** \brief Grid depths (m). */
+            const std::vector<double> &depths() const { return depths_; }
+            /** \brief Grid y (or b) axis. */
+            const std::vector<double> &ys() const { return y_.values; }
+            /** \brief Grid x (or a) axis. */
+            const std::vector<double> &xs() const { return x_.values; }
+            /** \brief Velocity stored at a node. */
+            Eigen::Vector3d nodeVelocity(std::size_t it, std::size_t iz, std::size_t iy, std::size_t ix) const;
+            /** \brief Whether a node is land. */
+            bool nodeIsLand(std::size_t iz, std::size_t iy, std::size_t ix) const;
+            /** \brief Local position (x, y, z) of a node (through the mapping if any). */
+            Eigen::Vector3d nodePosition(std::size_t iz, std::size_t iy, std::size_t ix) const;
+            /** \brief The horizontal mapping (null: axes are local metres). */
+            const std::shared_ptr<const HorizontalMapping> &mapping() const { return mapping_; }
+
+        private:
+            /** An ascending axis with a constant-time lookup when it is uniform. */
+            struct Axis
+            {
+                std::vector<double> values;
+                bool uniform{false};
+                double first{0.0}, invStep{0.0};
+                void setup(const std::vector<double> &v, const std::string &what, const std::string &name);
+                /** Lower index and fraction in [0, 1], clamped; returns false if q is outside [first, last]. */
+                bool locate(double q, std::size_t &i, double &f) const;
+                std::size_t size() const { return values.size(); }
+            };
+
+            struct Stencil
+            {
+                std::size_t base;     // spatial index of the lower corner
+                std::size_t step[3];  // node offsets along x, y, z (0 on a single-value axis)
+                double weight[8];     // corner weights, corner bits (x, y, z)
+                bool inside;          // within the horizontal coverage
+            };
+
+            Stencil stencil(const Eigen::Vector3d &p) const;
+            /** Whether a corner with non-zero weight is land, and the renormalised water weights if so. */
+            bool landWeights(Stencil &s) const;
+
+            std::vector<double> times_;
+            std::vector<double> depths_;
+            Axis t_, z_, y_, x_;
+            std::size_t nx_, ny_, nz_, spatial_;
+            std::vector<float> data_;             // (u, v, w) per node, interleaved
+            std::vector<std::uint8_t> land_;      // per spatial node
+            std::vector<std::uint8_t> cellLand_;  // per spatial node as lower corner: any land among its 8 corners
+            BeyondWindow beyond_;
+            std::string name_;
+            std::string typeName_;
+            std::shared_ptr<const HorizontalMapping> mapping_;
+            double maxSpeed_{0.0};
+            FlowExtent extent_;
+        };
+    }  // namespace glider
+}  // namespace ompl
+
+#endif

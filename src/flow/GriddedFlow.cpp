@@ -1,0 +1,361 @@
+#include "ompl_glider/flow/GriddedFlow.hpp"
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include "ompl_glider/util/Error.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            /** Fractions this close to a node snap onto it, so a query at a node gives zero weight (and no land
+                contact) to its neighbours despite rounding in the coordinate transforms. */
+            constexpr double snap = 1e-9;
+
+            std::string number(double value)
+            {
+                std::ostringstream out;
+                out.precision(10);
+                out << value;
+                return out.str();
+            }
+        }  // namespace
+
+        // ------------------------------------------------------------------------------ GeographicMapping
+
+        GeographicMapping::GeographicMapping(const GeoFrame &frame, double lonMin, double lonMax, double latMin,
+                                             double latMax)
+            : frame_(frame)
+        {
+            // Bounding box of the rectangle's outline in the local frame, with a margin for queries just outside.
+            double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
+            const int samples = 64;
+            for (int i = 0; i <= samples; ++i)
+            {
+                const double s = static_cast<double>(i) / samples;
+                const double lon = lonMin + s * (lonMax - lonMin), lat = latMin + s * (latMax - latMin);
+                for (const Eigen::Vector2d &q : {frame_.toLocal(lon, latMin), frame_.toLocal(lon, latMax),
+                                                 frame_.toLocal(lonMin, lat), frame_.toLocal(lonMax, lat)})
+                {
+                    xMin = std::min(xMin, q.x());
+                    xMax = std::max(xMax, q.x());
+                    yMin = std::min(yMin, q.y());
+                    yMax = std::max(yMax, q.y());
+                }
+            }
+            const double margin = 0.05 * std::max(xMax - xMin, yMax - yMin) + 1000.0;
+            xMin -= margin;
+            xMax += margin;
+            yMin -= margin;
+            yMax += margin;
+            // At most 256 nodes a side: the bilinear table is then off by h^2 / (8 R) (0.3 m for h = 4 km), and
+            // one Newton step squares that relative error away.
+            const double step = std::max(std::max(xMax - xMin, yMax - yMin) / 255.0, 100.0);
+            nx_ = static_cast<int>(std::ceil((xMax - xMin) / step)) + 1;
+            ny_ = static_cast<int>(std::ceil((yMax - yMin) / step)) + 1;
+            x0_ = xMin;
+            y0_ = yMin;
+            invStep_ = 1.0 / step;
+            newtonSteps_ = step > 20000.0 ? 2 : 1;
+            table_.resize(static_cast<std::size_t>(nx_) * ny_);
+            for (int j = 0; j < ny_; ++j)
+                for (int i = 0; i < nx_; ++i)
+                    table_[static_cast<std::size_t>(j) * nx_ + i] = frame_.toGeographic(x0_ + i * step, y0_ + j * step);
+        }
+
+        Eigen::Vector2d GeographicMapping::toGrid(double x, double y) const
+        {
+            const double sx = std::clamp((x - x0_) * invStep_, 0.0, nx_ - 1.0);
+            const double sy = std::clamp((y - y0_) * invStep_, 0.0, ny_ - 1.0);
+            const int i = std::min(static_cast<int>(sx), nx_ - 2), j = std::min(static_cast<int>(sy), ny_ - 2);
+            const double fx = sx - i, fy = sy - j;
+            const Eigen::Vector2d *row = &table_[static_cast<std::size_t>(j) * nx_ + i];
+            const Eigen::Vector2d guess =
+                (1 - fy) * ((1 - fx) * row[0] + fx * row[1]) + fy * ((1 - fx) * row[nx_] + fx * row[nx_ + 1]);
+            const Eigen::Vector2d exact = frame_.refineGeographic(x, y, guess, newtonSteps_);
+            return exact.allFinite() ? exact : guess;
+        }
+
+        // ------------------------------------------------------------------------------ GriddedFlow::Axis
+
+        void GriddedFlow::Axis::setup(const std::vector<double> &v, const std::string &what, const std::string &name)
+        {
+            if (v.empty())
+                throw InputError(name + ": the " + what + " axis is empty");
+            for (std::size_t i = 0; i < v.size(); ++i)
+            {
+                if (!std::isfinite(v[i]))
+                    throw InputError(name + ": " + what + " value " + std::to_string(i) + " is not finite");
+                if (i > 0 && !(v[i] > v[i - 1]))
+                    throw InputError(name + ": the " + what + " axis is not strictly ascending at index " +
+                                     std::to_string(i) + " (" + number(v[i - 1]) + ", " + number(v[i]) + ")");
+            }
+            values = v;
+            first = v.front();
+            uniform = false;
+            if (v.size() > 1)
+            {
+                const double step = (v.back() - v.front()) / static_cast<double>(v.size() - 1);
+                uniform = true;
+                for (std::size_t i = 0; i < v.size(); ++i)
+                    if (std::abs(v[i] - (first + step * static_cast<double>(i))) > 1e-12 * std::abs(v.back() - first))
+                        uniform = false;
+                invStep = 1.0 / step;
+            }
+        }
+
+        bool GriddedFlow::Axis::locate(double q, std::size_t &i, double &f) const
+        {
+            const std::size_t n = values.size();
+            if (n == 1)
+            {
+                i = 0;
+                f = 0.0;
+                return true;
+            }
+            double s;
+            if (uniform)
+                s = (q - first) * invStep;
+            else
+            {
+                const auto it = std::upper_bound(values.begin(), values.end(), q);
+                const std::size_t k =
+                    std::min<std::size_t>(std::max<std::ptrdiff_t>(it - values.begin(), 1) - 1, n - 2);
+                s = static_cast<double>(k) + (q - values[k]) / (values[k + 1] - values[k]);
+            }
+            const double last = static_cast<double>(n - 1);
+            const bool inside = s >= -snap && s <= last + snap;
+            s = std::clamp(s, 0.0, last);
+            const double r = std::round(s);
+            if (std::abs(s - r) < snap)
+                s = r;
+            i = std::min(static_cast<std::size_t>(s), n - 2);
+            f = s - static_cast<double>(i);
+            return inside;
+        }
+
+        // ------------------------------------------------------------------------------ GriddedFlow
+
+        GriddedFlow::GriddedFlow(const Grid &grid, BeyondWindow beyond, std::string name,
+                                 std::shared_ptr<const HorizontalMapping> mapping, std::string typeName)
+            : beyond_(beyond), name_(std::move(name)), typeName_(std::move(typeName)), mapping_(std::move(mapping))
+        {
+            t_.setup(grid.times, "time", name_);
+            z_.setup(grid.depths, "depth", name_);
+            y_.setup(grid.ys, "y", name_);
+            x_.setup(grid.xs, "x", name_);
+            times_ = grid.times;
+            depths_ = grid.depths;
+            nx_ = x_.size();
+            ny_ = y_.size();
+            nz_ = z_.size();
+            spatial_ = nx_ * ny_ * nz_;
+            const std::size_t total = spatial_ * t_.size();
+            auto checkSize = [&](const std::vector<float> &values, const char *what, bool optional)
+            {
+                if (optional && values.empty())
+                    return;
+                if (values.size() != total)
+                    throw InputError(name_ + ": " + what + " has " + std::to_string(values.size()) +
+                                     " values, the grid needs " + std::to_string(total));
+            };
+            checkSize(grid.u, "u", false);
+            checkSize(grid.v, "v", false);
+            checkSize(grid.w, "w", true);
+            if (!grid.land.empty() && grid.land.size() != spatial_)
+                throw InputError(name_ + ": the land mask has " + std::to_string(grid.land.size()) +
+                                 " values, the grid needs " + std::to_string(spatial_));
+            land_ = grid.land.empty() ? std::vector<std::uint8_t>(spatial_, 0) : grid.land;
+
+            data_.assign(total * 3, 0.0f);
+            double best = 0.0;
+            for (std::size_t n = 0; n < total; ++n)
+            {
+                if (land_[n % spatial_])
+                    continue;
+                const float w = grid.w.empty() ? 0.0f : grid.w[n];
+                if (!std::isfinite(grid.u[n]) || !std::isfinite(grid.v[n]) || !std::isfinite(w))
+                    throw InputError(name_ + ": non-finite velocity at water node " + std::to_string(n) +
+                                     " (mark it as land/fill instead)");
+                data_[3 * n] = grid.u[n];
+                data_[3 * n + 1] = grid.v[n];
+                data_[3 * n + 2] = w;
+                best = std::max(best, Eigen::Vector3d(grid.u[n], grid.v[n], w).norm());
+            }
+            // The bound is evaluated in double from float nodes; nudge it up by a float ulp so that rounding in
+            // the interpolation can never exceed it.
+            maxSpeed_ = best * (1.0 + 1e-6);
+
+            cellLand_.assign(spatial_, 0);
+            for (std::size_t iz = 0; iz < nz_; ++iz)
+                for (std::size_t iy = 0; iy < ny_; ++iy)
+                    for (std::size_t ix = 0; ix < nx_; ++ix)
+                    {
+                        std::uint8_t any = 0;
+                        for (std::size_t c = 0; c < 8; ++c)
+                        {
+                            const std::size_t jx = std::min(ix + (c & 1), nx_ - 1);
+                            const std::size_t jy = std::min(iy + ((c >> 1) & 1), ny_ - 1);
+                            const std::size_t jz = std::min(iz + ((c >> 2) & 1), nz_ - 1);
+                            any |= land_[(jz * ny_ + jy) * nx_ + jx];
+                        }
+                        cellLand_[(iz * ny_ + iy) * nx_ + ix] = any ? 1 : 0;
+                    }
+
+            // Extent: the horizontal coverage's local bounding box (the outline of a mapped grid is curved).
+            if (mapping_)
+            {
+                double xMin = 1e300, xMax = -1e300, yMin = 1e300, yMax = -1e300;
+                auto add = [&](double a, double b)
+                {
+                    const Eigen::Vector2d q = mapping_->toLocal(a, b);
+                    xMin = std::min(xMin, q.x());
+                    xMax = std::max(xMax, q.x());
+                    yMin = std::min(yMin, q.y());
+                    yMax = std::max(yMax, q.y());
+                };
+                for (double a : x_.values)
+                {
+                    add(a, y_.values.front());
+                    add(a, y_.values.back());
+                }
+                for (double b : y_.values)
+                {
+                    add(x_.values.front(), b);
+                    add(x_.values.back(), b);
+                }
+                extent_.lower.head<2>() << xMin, yMin;
+                extent_.upper.head<2>() << xMax, yMax;
+            }
+            else
+            {
+                extent_.lower.head<2>() << x_.values.front(), y_.values.front();
+                extent_.upper.head<2>() << x_.values.back(), y_.values.back();
+            }
+            extent_.lower.z() = std::min(0.0, depths_.front());
+            extent_.upper.z() = depths_.back();
+            if (beyond_ == BeyondWindow::Error)
+            {
+                extent_.timeBegin = times_.front();
+                extent_.timeEnd = times_.back();
+            }
+        }
+
+        GriddedFlow::Stencil GriddedFlow::stencil(const Eigen::Vector3d &p) const
+        {
+            double a = p.x(), b = p.y();
+            if (mapping_)
+            {
+                const Eigen::Vector2d g = mapping_->toGrid(a, b);
+                a = g.x();
+                b = g.y();
+            }
+            Stencil s;
+            std::size_t ix, iy, iz;
+            double fx, fy, fz;
+            s.inside = x_.locate(a, ix, fx) & y_.locate(b, iy, fy);
+            z_.locate(p.z(), iz, fz);
+            s.base = (iz * ny_ + iy) * nx_ + ix;
+            s.step[0] = nx_ > 1 ? 1 : 0;
+            s.step[1] = ny_ > 1 ? nx_ : 0;
+            s.step[2] = nz_ > 1 ? nx_ * ny_ : 0;
+            const double wx[2] = {1.0 - fx, fx}, wy[2] = {1.0 - fy, fy}, wz[2] = {1.0 - fz, fz};
+            for (int c = 0; c < 8; ++c)
+                s.weight[c] = wx[c & 1] * wy[(c >> 1) & 1] * wz[(c >> 2) & 1];
+            return s;
+        }
+
+        bool GriddedFlow::landWeights(Stencil &s) const
+        {
+            bool touched = false;
+            double sum = 0.0;
+            for (int c = 0; c < 8; ++c)
+            {
+                if (s.weight[c] == 0.0)
+                    continue;
+                const std::size_t node =
+                    s.base + (c & 1) * s.step[0] + ((c >> 1) & 1) * s.step[1] + ((c >> 2) & 1) * s.step[2];
+                if (land_[node])
+                {
+                    s.weight[c] = 0.0;
+                    touched = true;
+                }
+                sum += s.weight[c];
+            }
+            if (touched)
+                for (double &w : s.weight)
+                    w = sum > 0.0 ? w / sum : 0.0;
+            return touched;
+        }
+
+        Eigen::Vector3d GriddedFlow::velocity(const Eigen::Vector3d &p, double t) const
+        {
+            if (!p.allFinite() || !std::isfinite(t))
+                throw OutOfDomainError(name_ + ": non-finite query (" + number(p.x()) + ", " + number(p.y()) + ", " +
+                                       number(p.z()) + ") at t " + number(t));
+            std::size_t it;
+            double ft;
+            if (!t_.locate(t, it, ft) && beyond_ == BeyondWindow::Error)
+                throw OutOfDomainError(name_ + ": time " + number(t) + " s (" + number(t / 86400.0) +
+                                       " d) from departure is outside the forecast window [" + number(times_.front()) +
+                                       ", " + number(times_.back()) + "] s ([" + number(times_.front() / 86400.0) +
+                                       ", " + number(times_.back() / 86400.0) + "] d)");
+            Stencil s = stencil(p);
+            if (cellLand_[s.base])
+                landWeights(s);
+            std::size_t offset[8];
+            for (int c = 0; c < 8; ++c)
+                offset[c] = s.base + (c & 1) * s.step[0] + ((c >> 1) & 1) * s.step[1] + ((c >> 2) & 1) * s.step[2];
+            double acc[3] = {0.0, 0.0, 0.0};
+            const double wt[2] = {1.0 - ft, ft};
+            for (int k = 0; k < 2; ++k)
+            {
+                if (wt[k] == 0.0)
+                    continue;
+                const float *slice = data_.data() + 3 * (it + (t_.size() > 1 ? k : 0)) * spatial_;
+                for (int c = 0; c < 8; ++c)
+                {
+                    const double w = wt[k] * s.weight[c];
+                    if (w == 0.0)
+                        continue;
+                    const float *node = slice + 3 * offset[c];
+                    acc[0] += w * node[0];
+                    acc[1] += w * node[1];
+                    acc[2] += w * node[2];
+                }
+            }
+            return {acc[0], acc[1], acc[2]};
+        }
+
+        bool GriddedFlow::isLand(const Eigen::Vector3d &p) const
+        {
+            if (!p.allFinite())
+                return true;
+            Stencil s = stencil(p);
+            if (!s.inside)
+                return true;
+            return cellLand_[s.base] && landWeights(s);
+        }
+
+        Eigen::Vector3d GriddedFlow::nodeVelocity(std::size_t it, std::size_t iz, std::size_t iy, std::size_t ix) const
+        {
+            const float *node = data_.data() + 3 * (it * spatial_ + (iz * ny_ + iy) * nx_ + ix);
+            return {node[0], node[1], node[2]};
+        }
+
+        bool GriddedFlow::nodeIsLand(std::size_t iz, std::size_t iy, std::size_t ix) const
+        {
+            return land_[(iz * ny_ + iy) * nx_ + ix] != 0;
+        }
+
+        Eigen::Vector3d GriddedFlow::nodePosition(std::size_t iz, std::size_t iy, std::size_t ix) const
+        {
+            Eigen::Vector2d q(x_.values[ix], y_.values[iy]);
+            if (mapping_)
+                q = mapping_->toLocal(q.x(), q.y());
+            return {q.x(), q.y(), depths_[iz]};
+        }
+    }  // namespace glider
+}  // namespace ompl
