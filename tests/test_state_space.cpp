@@ -29,9 +29,15 @@ namespace
     }
 }  // namespace
 
+// OMPL's seed can only be set before its first random number, so once for the whole module.
+struct SeedOmpl
+{
+    SeedOmpl() { ompl::RNG::setSeed(7); }
+};
+BOOST_TEST_GLOBAL_FIXTURE(SeedOmpl);
+
 BOOST_AUTO_TEST_CASE(passes_ompl_sanity_checks)
 {
-    ompl::RNG::setSeed(7);
     auto full = makeSpace({0, -100, 0}, {1000, 100, 200});
     full->setup();
     BOOST_CHECK_NO_THROW(full->sanityChecks());
@@ -231,8 +237,9 @@ BOOST_AUTO_TEST_CASE(grid_sampler_positions_and_connecting_attitudes)
         BOOST_CHECK_EQUAL(a.ballast, model.ballastFor(a.glideAngle));
         BOOST_CHECK(a.heading == 0.0 || std::fabs(a.heading) == M_PI);
     }
-    // Two cells of x per cell of depth adds atan(7.413 / 20) = 20.33 deg climbs and dives.
-    BOOST_CHECK_EQUAL(gridConnectingAttitudes(model, bounds, spacing, 2).size(), 8u);
+    // Two cells away adds the slopes atan(7.413 / 20) = 20.33 deg and atan(14.826 / 10) = 56.0 deg (< 60 deg),
+    // each climbing and diving, east and west; (2, 2) repeats (1, 1).
+    BOOST_CHECK_EQUAL(gridConnectingAttitudes(model, bounds, spacing, 2).size(), 12u);
 
     const auto states = sampleGridStates(bounds, spacing, attitudes);
     BOOST_CHECK_EQUAL(states.size(), positions.size() * attitudes.size());
@@ -245,7 +252,6 @@ BOOST_AUTO_TEST_CASE(grid_sampler_positions_and_connecting_attitudes)
 
 BOOST_AUTO_TEST_CASE(ompl_samplers_draw_steady_glides)
 {
-    ompl::RNG::setSeed(3);
     auto space = makeSpace({0, 0, 5}, {100, 100, 5});
     auto sampler = space->allocStateSampler();
     ob::ScopedState<GliderTrimStateSpace> s(space), near(space);

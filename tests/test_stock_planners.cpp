@@ -44,14 +44,24 @@ namespace
         return pdef;
     }
 
+    // OMPL's seed can only be set before its first random number, so once for the whole module.
+    struct SeedOmpl
+    {
+        SeedOmpl()
+        {
+            ompl::RNG::setSeed(11);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
+    };
+
     /** A 0.05 m/s north-east current: weak next to the glider's ~0.3-0.5 m/s. */
     const Eigen::Vector3d current(0.035, 0.035, 0.0);
 }  // namespace
 
+BOOST_TEST_GLOBAL_FIXTURE(SeedOmpl);
+
 BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
 {
-    ompl::RNG::setSeed(11);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto context = base_test::makeContext(lower, upper, current);
     auto si = makeGeometricSpaceInformation(context);
     auto pdef = makeProblem(si, context);
@@ -87,8 +97,6 @@ BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
 
 BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
 {
-    ompl::RNG::setSeed(5);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto context = base_test::makeContext(lower, upper, current);
     ControlSettings settings;
     settings.propagationStep = 10.0;
