@@ -1,12 +1,17 @@
-// `ompl_glider plan [SCENARIO] --out DIR [--quiet]`: load and validate a scenario and print its summary. The
-// planning engineer extends runPlan() to plan; the loading, the default-scenario lookup and the summary stay here.
+// `ompl_glider plan [SCENARIO] --out DIR [--quiet] [--validate-only]`: load and validate a scenario, print its
+// summary, plan it (io/Solve.hpp), check the plan's consistency, write DIR/result.json and print energy, duration,
+// distance and inversions (and, for a thesis-4.3.4-like scenario, the sawtooth baselines).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include "ompl_glider/cli/Commands.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/ScenarioSummary.hpp"
+#include "ompl_glider/io/Solve.hpp"
+#include "ompl_glider/planners/PlanCheck.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
 
@@ -21,6 +26,9 @@ namespace ompl
                 std::string scenario;
                 std::string out;
                 bool quiet{false};
+                bool validateOnly{false};
+                double timeLimit{0.0};
+                std::vector<std::string> params;
             };
 
             /** The bundled default mission: in the source tree (a build), else in the install's share directory. */
@@ -43,27 +51,130 @@ namespace ompl
                 throw InputError("no scenario given and the default scenario is missing (looked in " + tried + ")");
             }
 
+            std::string fixed(const char *format, double v)
+            {
+                char buffer[64];
+                std::snprintf(buffer, sizeof buffer, format, v);
+                return buffer;
+            }
+
+            /** The figures a pilot reads first, and the consistency verdict. */
+            std::string planSummary(const Plan &plan, const PlanCheckReport &check)
+            {
+                std::string out = "plan (" + plan.planner + "): ";
+                out += plan.solved ? "reaches the goal\n"
+                                   : (plan.approximate ? "APPROXIMATE, misses the goal: " : "FAILED: ") +
+                                         plan.failureReason + "\n";
+                const EnergyBreakdown &e = plan.energy;
+                out += "  energy      " + fixed("%.4f J", e.total()) + "  (buoyancy " + fixed("%.4f", e.buoyancy) +
+                       ", moving mass " + fixed("%.4f", e.movingMass) + ", heading " + fixed("%.4f", e.heading) +
+                       ", hotel " + fixed("%.4f", e.hotel) + ")\n";
+                out +=
+                    "  duration    " + fixed("%.1f s", plan.duration()) + fixed(" (%.2f h)\n", plan.duration() / 3600);
+                out += "  distance    " + fixed("%.1f m", plan.length()) + " along the trajectory\n";
+                out += "  inversions  " + std::to_string(plan.inversions()) + "\n";
+                out += "  waypoints   " + std::to_string(plan.waypoints.size()) + "\n";
+                auto stat = [&plan](const char *key)
+                {
+                    const auto it = plan.stats.find(key);
+                    return it == plan.stats.end() ? 0.0 : it->second;
+                };
+                out += "  search      " + fixed("%.0f samples", stat("samples")) +
+                       fixed(" at %.0f positions, ", stat("positions")) + fixed("%.0f shots", stat("shots")) +
+                       fixed(" (%.0f feasible), ", stat("shots_feasible")) +
+                       fixed("%.0f pairs pruned by reach, ", stat("pruned")) +
+                       fixed("%.0f collision checks, ", stat("collision_checks")) +
+                       fixed("%.2f s", stat("solve_time_s")) + fixed(" on %.0f threads\n", stat("threads"));
+                if (!plan.waypoints.empty())
+                    out += "  consistency " + check.summary() +
+                           fixed(" (worst landing error %.3g m)\n", check.worstLandingError);
+                return out;
+            }
+
             void runPlan(const PlanOptions &options)
             {
                 const std::string path = options.scenario.empty() ? defaultScenarioPath() : options.scenario;
-                const Scenario scenario = loadScenario(path);
+                ScenarioLoadOptions load;
+                load.checkPlannerName = checkSolvablePlanner;
+                const Scenario scenario = loadScenario(path, load);
                 const std::string summary = summarizeScenario(scenario);
                 if (!options.quiet)
                     std::cout << summary << std::flush;
+                const std::filesystem::path out(options.out);
+                if (options.validateOnly)
+                {
+                    if (!options.out.empty())
+                        writeFileAtomically((out / "summary.txt").string(), summary);
+                    return;
+                }
+
+                SolveOptions solve;
+                if (options.timeLimit > 0.0)
+                    solve.timeLimit = options.timeLimit;
+                for (const std::string &kv : options.params)
+                {
+                    const auto eq = kv.find('=');
+                    if (eq == std::string::npos || eq == 0)
+                        throw InputError("--set '" + kv + "': expected KEY=VALUE");
+                    solve.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+                }
+                const Plan plan = solveScenario(scenario, solve);
+                PlanCheckReport check;
+                if (!plan.waypoints.empty())
+                {
+                    const PlanCheckTarget target{scenario.start.position, scenario.goal.position,
+                                                 scenario.goal.tolerance, scenario.goal.anyDepth};
+                    check = checkPlan(plan, *planningFlow(scenario), scenario.gliderModel(), scenario.energyModel(),
+                                      target);
+                }
+                std::string report = planSummary(plan, check);
+                if (hasSawtoothBaselines(scenario))
+                {
+                    const auto table = sawtoothBaselines(scenario);
+                    report += "\nregular sawtooth baselines (thesis 4.3.4):\n" + formatSawtoothTable(table);
+                    if (const auto best = cheapestSawtooth(table, true))
+                        report +=
+                            "cheapest sawtooth on the planner's grid: " + fixed("%.4f J", best->plan.energy.total()) +
+                            fixed(" (%.0f cycles/km", best->cyclesPerKm) + fixed(", %.3f m); plan ", best->depth) +
+                            fixed("%+.4f J\n", plan.energy.total() - best->plan.energy.total());
+                    const double bound =
+                        inversionLowerBound(scenario.gliderModel(), scenario.energy,
+                                            (scenario.goal.position - scenario.start.position).head<2>().norm());
+                    report += "physical lower bound on pumping: " + fixed("%.2f J", bound) + "; plan " +
+                              fixed("%.2f J above it\n", plan.energy.total() - bound);
+                }
+                if (!options.quiet)
+                    std::cout << "\n" << report << std::flush;
                 if (!options.out.empty())
-                    writeFileAtomically((std::filesystem::path(options.out) / "summary.txt").string(), summary);
+                {
+                    writeResultJson(plan, scenario, (out / "result.json").string());
+                    writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
+                }
+                if (!plan.solved)
+                    throw CLI::RuntimeError("ompl_glider plan: " + (plan.failureReason.empty() ? std::string("no plan")
+                                                                                               : plan.failureReason),
+                                            3);
             }
         }  // namespace
 
         void addPlanCommand(CLI::App &app)
         {
             auto options = std::make_shared<PlanOptions>();
-            auto *sub = app.add_subcommand("plan", "Load and validate a scenario and print its summary");
+            auto *sub = app.add_subcommand("plan", "Plan a scenario and write DIR/result.json");
             sub->add_option("scenario", options->scenario,
                             "Scenario file (YAML or JSON; see docs/scenario.md). Default: the bundled "
                             "scenarios/default.yaml (Newcastle to Sydney on the demo EAC forecast)");
-            sub->add_option("--out", options->out, "Output directory (created if missing); gets summary.txt");
+            sub->add_option(
+                "--out", options->out,
+                "Output directory (created if missing); gets result.json, flow_samples.json and summary.txt");
             sub->add_flag("--quiet", options->quiet, "Print nothing on success");
+            sub->add_flag("--validate-only", options->validateOnly,
+                          "Only load, validate and summarise the scenario (no planning)");
+            sub->add_option("--time-limit", options->timeLimit,
+                            "Planner time limit (s), instead of planner.time_limit_s")
+                ->check(CLI::PositiveNumber);
+            sub->add_option("--set", options->params,
+                            "Planner parameter KEY=VALUE over planner.params (repeatable), e.g. --set threads=2");
             sub->callback([options] { runPlan(*options); });
         }
     }  // namespace glider

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace ompl
@@ -18,11 +19,20 @@ namespace ompl
                     return std::nullopt;
                 return static_cast<long>(r);
             }
+
+            ShooterSettings unlimitedChanges(ShooterSettings settings)
+            {
+                settings.maxGlideChange = 4.0 * M_PI;
+                settings.maxHeadingChange = 4.0 * M_PI;
+                return settings;
+            }
         }  // namespace
 
         SawtoothBaseline::SawtoothBaseline(const TrimShooter &shooter, const PlanBuilder &builder,
                                            const VehicleState &start, const VehicleState &goal, double departureTime)
             : shooter_(shooter),
+              free_(shooter.model(), shooter.energyModel(), shooter.flow(), shooter.environment(),
+                    unlimitedChanges(shooter.settings())),
               builder_(builder),
               start_(start),
               goal_(goal),
@@ -39,6 +49,41 @@ namespace ompl
             return halfCycle * std::tan(shooter_.model().glideAngleMin());
         }
 
+        bool SawtoothBaseline::withinLimits(const Attitude &node, const Attitude &trim) const
+        {
+            const ShooterSettings &limits = shooter_.settings();
+            return std::abs(trim.glideAngle - node.glideAngle) <= limits.maxGlideChange &&
+                   std::abs(wrapAngle(trim.heading - node.heading)) <= limits.maxHeadingChange;
+        }
+
+        std::optional<Attitude> SawtoothBaseline::turningAttitude(const Attitude &in, const Attitude &out,
+                                                                  double depth) const
+        {
+            const GliderModel &model = shooter_.model();
+            const EnergyModel &energy = shooter_.energyModel();
+            std::vector<Attitude> candidates{in, out};
+            // An inversion from -gamma to +gamma may exceed the glide-change limit; a node attitude in between
+            // (0.1 degree steps over the allowed glide angles) makes it two admissible changes.
+            const double step = 0.1 * M_PI / 180.0;
+            for (double g = model.glideAngleMin(); g <= model.glideAngleMax(); g += step)
+                for (double sign : {-1.0, 1.0})
+                    candidates.push_back({sign * g, in.heading, model.ballastFor(sign * g)});
+            std::optional<Attitude> best;
+            double bestCost = std::numeric_limits<double>::infinity();
+            for (const Attitude &a : candidates)
+            {
+                if (!withinLimits(a, in) || !withinLimits(a, out))
+                    continue;
+                const double cost = energy.transition(in, a, depth).total() + energy.transition(a, out, depth).total();
+                if (cost < bestCost)
+                {
+                    bestCost = cost;
+                    best = a;
+                }
+            }
+            return best;
+        }
+
         SawtoothResult SawtoothBaseline::make(double cyclesPerKm, double depth) const
         {
             SawtoothResult result;
@@ -49,34 +94,45 @@ namespace ompl
                 throw std::invalid_argument("SawtoothBaseline: " + std::to_string(cyclesPerKm) +
                                             " cycles/km is not a whole number of cycles over the track");
             const long turns = 2 * *cycles;
-            std::vector<VehicleState> nodes{start_};
+            std::vector<VehicleState> nodes(turns + 1);
+            nodes.front() = start_;
+            nodes.back() = goal_;
+            for (long k = 1; k < turns; ++k)
+            {
+                const double s = static_cast<double>(k) / static_cast<double>(turns);
+                nodes[k].position.head<2>() =
+                    start_.position.head<2>() + s * (goal_.position.head<2>() - start_.position.head<2>());
+                nodes[k].position.z() = start_.position.z() + (k % 2 == 1 ? depth : 0.0);
+            }
+            // The legs' trims follow from the turning points alone; the node attitudes are chosen afterwards.
             std::vector<PlanLeg> legs;
+            Attitude previous = start_.attitude;
             for (long k = 1; k <= turns; ++k)
             {
-                const VehicleState &from = nodes.back();
-                const double s = static_cast<double>(k) / static_cast<double>(turns);
-                Shot shot;
-                VehicleState to;
-                if (k == turns)
-                {
-                    to = goal_;
-                    shot = shooter_.shoot(from, goal_, departureTime_);
-                }
-                else
-                {
-                    to.position.head<2>() =
-                        start_.position.head<2>() + s * (goal_.position.head<2>() - start_.position.head<2>());
-                    to.position.z() = start_.position.z() + (k % 2 == 1 ? depth : 0.0);
-                    shot = shooter_.shoot(from, to.position, departureTime_);
-                    to.attitude = shot.trim;
-                }
+                const Shot shot =
+                    free_.shoot(VehicleState{nodes[k - 1].position, previous}, nodes[k].position, departureTime_);
                 if (!shot.feasible())
                 {
-                    result.reason = std::string("leg ") + std::to_string(k) + ": " + toString(shot.status);
+                    result.reason = "leg " + std::to_string(k) + ": " + toString(shot.status);
                     return result;
                 }
                 legs.push_back({shot.trim, shot.duration});
-                nodes.push_back(to);
+                previous = shot.trim;
+            }
+            if (!withinLimits(start_.attitude, legs.front().trim) || !withinLimits(goal_.attitude, legs.back().trim))
+            {
+                result.reason = "change limits at the start or the goal";
+                return result;
+            }
+            for (long k = 1; k < turns; ++k)
+            {
+                const auto a = turningAttitude(legs[k - 1].trim, legs[k].trim, nodes[k].position.z());
+                if (!a)
+                {
+                    result.reason = "turn " + std::to_string(k) + ": no attitude within the change limits";
+                    return result;
+                }
+                nodes[k].attitude = *a;
             }
             result.plan = builder_.build(nodes, legs, departureTime_);
             result.plan.solved = true;
@@ -92,8 +148,8 @@ namespace ompl
             {
                 // A hair deeper than the limit, so that rounding cannot push the glide angle below gamma_min.
                 const double shallowest = shallowestDepth(f) * (1.0 + 1e-9);
-                for (double d = shallowest; d <= settings.maxDepth + 1e-9; d += settings.depthStep)
-                    rows.push_back(make(f, d));
+                for (int k = 0; shallowest + k * settings.depthStep <= settings.maxDepth + 1e-9; ++k)
+                    rows.push_back(make(f, shallowest + k * settings.depthStep));
                 if (!settings.grid)
                     continue;
                 const double dx = settings.grid->x();
@@ -101,9 +157,10 @@ namespace ompl
                 const auto cycles = wholeNumber(f * length_ / 1000.0);
                 if (!cycles || !wholeNumber(length_ / (2.0 * *cycles * dx)))
                     continue;
-                for (double d = std::ceil(shallowest / dz - 1e-9) * dz; d <= settings.maxDepth + 1e-9; d += dz)
+                const long first = static_cast<long>(std::ceil(shallowest / dz - 1e-9));
+                for (long k = first; k * dz <= settings.maxDepth + 1e-9; ++k)
                 {
-                    SawtoothResult row = make(f, d);
+                    SawtoothResult row = make(f, k * dz);
                     row.onGrid = true;
                     rows.push_back(std::move(row));
                 }

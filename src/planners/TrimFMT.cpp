@@ -117,20 +117,6 @@ namespace ompl
                 bool stop_{false};
             };
 
-            Eigen::Vector3d parseSpacing(const std::string &text)
-            {
-                std::string s = text;
-                std::replace(s.begin(), s.end(), ',', ' ');
-                std::istringstream in(s);
-                Eigen::Vector3d v;
-                if (!(in >> v[0] >> v[1] >> v[2]))
-                    throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
-                std::string rest;
-                if (in >> rest)
-                    throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
-                return v;
-            }
-
             /** \brief The attitudes for goal nodes at a goal position without a required attitude: those of the
                 first sample position when the sampler repeats one attitude set at every position (structured,
                 grid), else climbs and dives at 15 and 30 degrees (within the limits) towards eight headings. */
@@ -158,6 +144,20 @@ namespace ompl
                 return attitudes;
             }
         }  // namespace
+
+        Eigen::Vector3d parseGridSpacing(const std::string &text)
+        {
+            std::string s = text;
+            std::replace(s.begin(), s.end(), ',', ' ');
+            std::istringstream in(s);
+            Eigen::Vector3d v;
+            if (!(in >> v[0] >> v[1] >> v[2]))
+                throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
+            std::string rest;
+            if (in >> rest)
+                throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
+            return v;
+        }
 
         struct TrimFMT::Impl
         {
@@ -708,7 +708,7 @@ namespace ompl
 
         void TrimFMT::setGridSpacing(const std::string &text)
         {
-            gridSpacing_ = parseSpacing(text);
+            gridSpacing_ = parseGridSpacing(text);
         }
 
         std::string TrimFMT::getGridSpacing() const

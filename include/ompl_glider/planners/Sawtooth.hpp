@@ -45,8 +45,9 @@ namespace ompl
         /** \brief Regular sawtooth baselines between a start and a goal node at the same depth (thesis 4.3.4): the
             glider dives from the start depth to a fixed inversion depth and climbs back at one glide angle per
             half cycle, for a whole number of cycles along the horizontal line from start to goal. Each leg is a
-            TrimShooter shot (so the baseline also works in a current); every turning node holds the trim it arrived
-            with, so no moving-mass or heading cost is spent where none is needed. */
+            TrimShooter shot (so the baseline also works in a current). Every turning node takes the cheapest attitude
+            within the change limits of both trims: the arriving trim when the inversion is within the glide-change
+            limit, else an attitude in between (a -17 to +17 degree inversion exceeds 30 degrees in one change). */
         class SawtoothBaseline
         {
         public:
@@ -72,7 +73,14 @@ namespace ompl
             std::vector<SawtoothResult> table(const SawtoothTableSettings &settings) const;
 
         private:
+            /** \brief The change limits of the shooter between a node attitude and a trim. */
+            bool withinLimits(const Attitude &node, const Attitude &trim) const;
+            /** \brief The cheapest node attitude at a turning point within the limits of both trims. */
+            std::optional<Attitude> turningAttitude(const Attitude &in, const Attitude &out, double depth) const;
+
             const TrimShooter &shooter_;
+            /** \brief The shooter without change limits: a leg's trim depends on its ends only. */
+            TrimShooter free_;
             const PlanBuilder &builder_;
             VehicleState start_;
             VehicleState goal_;

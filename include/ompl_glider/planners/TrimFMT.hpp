@@ -28,6 +28,10 @@ namespace ompl
             bool exact{false};
         };
 
+        /** \brief Parse a grid spacing "dx,dy,dz" (m; commas or spaces). Throws std::invalid_argument for anything but
+            three numbers. */
+        Eigen::Vector3d parseGridSpacing(const std::string &text);
+
         /** \brief Trim-based FMT* (thesis 4.2) for energy-optimal glider paths in a static flow.
 
             Samples (random, the thesis's structured N_p x N_a x 2, or a grid) become nodes; a node may connect to

@@ -1,0 +1,195 @@
+#include "ompl_glider/io/Solve.hpp"
+
+#include <cmath>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include "ompl_glider/base/GliderGoal.hpp"
+#include "ompl_glider/base/GliderSetup.hpp"
+#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/planners/TrimFMT.hpp"
+#include "ompl_glider/util/Error.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            /** \brief A time-varying flow seen at one instant. */
+            class FrozenFlow : public FlowField
+            {
+            public:
+                FrozenFlow(FlowFieldPtr flow, double time) : flow_(std::move(flow)), time_(time) {}
+                Eigen::Vector3d velocity(const Eigen::Vector3d &p, double /*t*/) const override
+                {
+                    return flow_->velocity(p, time_);
+                }
+                bool isTimeVarying() const override { return false; }
+                double maxSpeed() const override { return flow_->maxSpeed(); }
+                FlowExtent extent() const override
+                {
+                    FlowExtent e = flow_->extent();
+                    e.timeBegin = -std::numeric_limits<double>::infinity();
+                    e.timeEnd = std::numeric_limits<double>::infinity();
+                    return e;
+                }
+                bool isLand(const Eigen::Vector3d &p) const override { return flow_->isLand(p); }
+                std::string typeName() const override { return flow_->typeName() + " (frozen)"; }
+
+            private:
+                FlowFieldPtr flow_;
+                double time_;
+            };
+
+            ShooterSettings shooterSettings(const Scenario &scenario)
+            {
+                ShooterSettings settings;
+                settings.maxGlideChange = scenario.maxGlideChange;
+                settings.maxHeadingChange = scenario.maxHeadingChange;
+                return settings;
+            }
+
+            std::string joined(const std::vector<std::string> &names)
+            {
+                std::string out;
+                for (const auto &n : names)
+                    out += (out.empty() ? "" : ", ") + n;
+                return out;
+            }
+        }  // namespace
+
+        std::vector<std::string> solvablePlanners()
+        {
+            return {"TrimFMT"};
+        }
+
+        std::string checkSolvablePlanner(const std::string &name)
+        {
+            for (const auto &known : solvablePlanners())
+                if (known == name)
+                    return "";
+            return "unknown planner '" + name + "' (known: " + joined(solvablePlanners()) + ")";
+        }
+
+        FlowFieldPtr planningFlow(const Scenario &scenario)
+        {
+            if (!scenario.flow)
+                throw InputError(scenario.where("flow") + "no flow");
+            if (!scenario.flow->isTimeVarying())
+                return scenario.flow;
+            return std::make_shared<FrozenFlow>(scenario.flow, scenario.departureTime);
+        }
+
+        Plan solveScenario(const Scenario &scenario, const SolveOptions &options)
+        {
+            if (const std::string problem = checkSolvablePlanner(scenario.planner.name); !problem.empty())
+                throw InputError(scenario.where("planner.name") + problem);
+            if (scenario.vehicleType != "glider")
+                throw InputError(scenario.where("vehicle.type") + "TrimFMT plans for a glider, not an '" +
+                                 scenario.vehicleType + "'");
+            if (scenario.objective != "energy")
+                throw InputError(scenario.where("objective") + "TrimFMT minimises energy, not '" + scenario.objective +
+                                 "'");
+            if (!scenario.environment)
+                throw InputError(scenario.where("bounds") + "no environment");
+
+            const GliderModel model = scenario.gliderModel();
+            const EnergyModel energy = scenario.energyModel();
+            const FlowFieldPtr flow = planningFlow(scenario);
+            const ShooterSettings settings = shooterSettings(scenario);
+            const GliderContext context =
+                makeGliderContext(model, energy, flow, scenario.environment, settings, scenario.departureTime,
+                                  scenario.environment->lower(), scenario.environment->upper());
+            const auto si = makeGeometricSpaceInformation(context);
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            ompl::base::ScopedState<> start(si);
+            context.space->fromVehicleState(scenario.start, start.get());
+            pdef->addStartState(start);
+            pdef->setGoal(std::make_shared<GliderGoal>(si, scenario.goal.position, scenario.goal.tolerance,
+                                                       scenario.goal.anyDepth, scenario.goal.attitude));
+            pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
+
+            auto planner = std::make_shared<TrimFMT>(si, context.cache);
+            planner->setProblemDefinition(pdef);
+            planner->setSeed(scenario.planner.seed);
+            auto apply = [&](const std::string &key, const std::string &value, const std::string &where)
+            {
+                if (!planner->params().hasParam(key))
+                {
+                    std::vector<std::string> names;
+                    planner->params().getParamNames(names);
+                    throw InputError(where + "unknown TrimFMT parameter '" + key + "' (known: " + joined(names) + ")");
+                }
+                if (!planner->params().setParam(key, value))
+                    throw InputError(where + "bad value '" + value + "' for TrimFMT parameter '" + key + "'");
+            };
+            for (const auto &[key, value] : scenario.planner.params)
+                apply(key, value, scenario.where("planner.params." + key));
+            for (const auto &[key, value] : options.params)
+                apply(key, value, "planner parameter override: ");
+            planner->setup();
+
+            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+            const ompl::base::PlannerStatus status =
+                planner->solve(ompl::base::timedPlannerTerminationCondition(limit));
+
+            Plan plan;
+            if (planner->solution())
+            {
+                const TrimFMTSolution &chain = *planner->solution();
+                PlanBuilder builder(model, energy, flow, settings.integrator);
+                plan = builder.build(chain.nodes, chain.legs, scenario.departureTime);
+            }
+            else
+                plan.departureTime = scenario.departureTime;
+            plan.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+            plan.approximate = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+            plan.planner = planner->getName();
+            plan.objective = "energy";
+            plan.vehicle = "glider";
+            plan.stats = planner->statistics();
+            plan.stats["time_limit_s"] = limit;
+            if (!plan.solved)
+                plan.failureReason = plan.approximate ? "the goal was not reached within the time limit; this is the "
+                                                        "connected node nearest the goal"
+                                                      : std::string("no plan: ") + status.asString();
+            return plan;
+        }
+
+        bool hasSawtoothBaselines(const Scenario &scenario)
+        {
+            return scenario.vehicleType == "glider" && scenario.environment && scenario.environment->isDegenerate(1) &&
+                   std::abs(scenario.start.position.z() - scenario.goal.position.z()) < 1e-9 &&
+                   (scenario.goal.position - scenario.start.position).head<2>().norm() > 0.0;
+        }
+
+        std::vector<SawtoothResult> sawtoothBaselines(const Scenario &scenario)
+        {
+            const GliderModel model = scenario.gliderModel();
+            const EnergyModel energy = scenario.energyModel();
+            const FlowFieldPtr flow = planningFlow(scenario);
+            const ShooterSettings settings = shooterSettings(scenario);
+            const TrimShooter shooter(model, energy, flow, scenario.environment, settings);
+            const PlanBuilder builder(model, energy, flow, settings.integrator);
+            const VehicleState goal{scenario.goal.position, scenario.goal.attitude.value_or(scenario.start.attitude)};
+            const SawtoothBaseline baseline(shooter, builder, scenario.start, goal, scenario.departureTime);
+            SawtoothTableSettings table;
+            const auto sampler = scenario.planner.params.find("sampler");
+            const auto spacing = scenario.planner.params.find("grid_spacing_m");
+            if (sampler != scenario.planner.params.end() && sampler->second == "grid" &&
+                spacing != scenario.planner.params.end())
+            {
+                try
+                {
+                    const Eigen::Vector3d grid = parseGridSpacing(spacing->second);
+                    table.grid = Eigen::Vector2d(grid.x(), grid.z());
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw InputError(scenario.where("planner.params.grid_spacing_m") + e.what());
+                }
+            }
+            return baseline.table(table);
+        }
+    }  // namespace glider
+}  // namespace ompl
