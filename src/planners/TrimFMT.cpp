@@ -143,6 +143,17 @@ namespace ompl
                 }
                 return attitudes;
             }
+
+            /** \brief In a vertical plane (one horizontal axis fixed) only the two headings along the plane keep a
+                glide in it, so a sampled heading is snapped to the nearer of them; elsewhere it is kept. */
+            double inPlaneHeading(const GliderTrimStateSpace &space, double heading)
+            {
+                const bool fixedX = space.isDegenerate(0), fixedY = space.isDegenerate(1);
+                if (fixedX == fixedY)
+                    return heading;
+                const double along = fixedY ? 0.0 : M_PI / 2.0;
+                return std::abs(wrapAngle(heading - along)) <= M_PI / 2.0 ? along : wrapAngle(along + M_PI);
+            }
         }  // namespace
 
         Eigen::Vector3d parseGridSpacing(const std::string &text)
@@ -828,10 +839,11 @@ namespace ompl
             for (const VehicleState &g : goals)
                 im.addNode(g, goal);
             std::size_t validSamples = 0;
-            for (const VehicleState &v : samples)
+            for (VehicleState v : samples)
             {
                 if (ptc())
                     break;
+                v.attitude.heading = inPlaneHeading(*space, v.attitude.heading);
                 validSamples += im.addNode(v, goal) >= 0;
             }
             std::size_t goalNodes = 0;
@@ -924,7 +936,7 @@ namespace ompl
             OMPL_INFORM("%s: %s solution of %zu nodes, %.4f J, after %zu shots (%zu pruned) in %.2f s",
                         getName().c_str(), approximate ? "approximate" : "exact", solution_->nodes.size(),
                         solution_->cost, im.shots_, im.pruned_, seconds);
-            return {!approximate, approximate};
+            return {true, approximate};
         }
 
         void TrimFMT::getPlannerData(ompl::base::PlannerData &data) const
