@@ -150,9 +150,17 @@ namespace ompl
             plan.stats = planner->statistics();
             plan.stats["time_limit_s"] = limit;
             if (!plan.solved)
-                plan.failureReason = plan.approximate ? "the goal was not reached within the time limit; this is the "
-                                                        "connected node nearest the goal"
-                                                      : std::string("no plan: ") + status.asString();
+            {
+                const bool interrupted = plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0;
+                if (!plan.approximate)
+                    plan.failureReason = std::string("no plan: ") + status.asString();
+                else if (interrupted)
+                    plan.failureReason = "the time limit ended the search before it reached the goal; the plan ends "
+                                         "at the connected node nearest the goal";
+                else
+                    plan.failureReason = "no chain of feasible shots between these samples reaches the goal (more "
+                                         "samples may); the plan ends at the connected node nearest the goal";
+            }
             return plan;
         }
 
