@@ -227,6 +227,8 @@ namespace ompl
                 }
                 if (startBlock && startBlock->isMap() && (startBlock->has("lon") || startBlock->has("lat")))
                 {
+                    if (startBlock->has("x") || startBlock->has("y"))
+                        startBlock->fail("give either x, y (m) or lon, lat (deg), not both");
                     makeFrame(*startBlock, startBlock->require("lon").number(), startBlock->require("lat").number());
                     return;
                 }

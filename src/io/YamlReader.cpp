@@ -180,7 +180,10 @@ namespace ompl
                 std::size_t bestDistance = 3;
                 for (const char *a : allowed)
                 {
-                    const std::size_t d = editDistance(key, a);
+                    // A key given without its unit suffix ("heading" for "heading_deg") counts as a near miss.
+                    const std::string candidate(a);
+                    const bool unitless = candidate.rfind(key + "_", 0) == 0;
+                    const std::size_t d = unitless ? 1 : editDistance(key, candidate);
                     if (d < bestDistance)
                     {
                         bestDistance = d;
