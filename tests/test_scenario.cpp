@@ -246,6 +246,10 @@ objective: time
     BOOST_TEST(s.start.position == Vector3d(0.5, 1.5, 0));
     BOOST_TEST(s.start.attitude.heading == 90 * deg, tt::tolerance(1e-12));
     BOOST_TEST(s.name == "bad");  // the file's stem when no name is given
+    // no vehicle block: the glider defaults still hold
+    const Scenario noVehicle = load(withLines({{2, ""}, {3, ""}, {4, ""}}));
+    BOOST_TEST(noVehicle.glideAngleMin / deg == 3.7395, tt::tolerance(1e-4));
+    BOOST_TEST(noVehicle.glideAngleMax / deg == 60.0, tt::tolerance(1e-12));
     BOOST_TEST(summarizeScenario(s).find("surface vessel at 0.50 m/s") != std::string::npos);
 }
 
@@ -454,4 +458,32 @@ BOOST_AUTO_TEST_CASE(bad_inputs_name_file_line_and_key)
             BOOST_TEST(message.find('\n') == std::string::npos);
         }
     }
+}
+
+BOOST_AUTO_TEST_CASE(bundled_scenarios_load_and_are_feasible)
+{
+    std::size_t loaded = 0;
+    for (const auto &entry : std::filesystem::recursive_directory_iterator(OMPL_GLIDER_SOURCE_DIR "/scenarios"))
+    {
+        const auto ext = entry.path().extension();
+        if (!entry.is_regular_file() || (ext != ".yaml" && ext != ".json"))
+            continue;
+        BOOST_TEST_CONTEXT(entry.path().string())
+        {
+            Scenario s;
+            try
+            {
+                s = loadScenario(entry.path().string());
+            }
+            catch (const std::exception &e)
+            {
+                BOOST_ERROR(e.what());
+                continue;
+            }
+            ++loaded;
+            BOOST_TEST(s.environment->isValid(s.start.position));
+            BOOST_TEST(summarizeScenario(s).find("INVALID") == std::string::npos);
+        }
+    }
+    BOOST_TEST(loaded >= 6u);
 }

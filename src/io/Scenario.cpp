@@ -131,6 +131,11 @@ namespace ompl
 
             void Reader::vehicle(const YamlValue &root)
             {
+                {
+                    const GliderModel defaults(s.gliderParams);
+                    s.glideAngleMin = defaults.glideAngleMin();
+                    s.glideAngleMax = defaults.glideAngleMax();
+                }
                 auto block = root.get("vehicle");
                 if (!block)
                     return;
