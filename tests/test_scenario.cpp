@@ -487,3 +487,22 @@ BOOST_AUTO_TEST_CASE(bundled_scenarios_load_and_are_feasible)
     }
     BOOST_TEST(loaded >= 6u);
 }
+
+BOOST_AUTO_TEST_CASE(missing_or_garbage_netcdf_files_name_the_key)
+{
+    const auto dir = tempDir();
+    const std::string garbage = (dir / "garbage.nc").string(), missing = (dir / "missing.nc").string();
+    std::ofstream(garbage) << "CDF\x01 this is not a NetCDF file";
+    for (const std::string &file : {garbage, missing})
+    {
+        BOOST_TEST_CONTEXT(file)
+        {
+            const std::string flow = errorOf(withLine(6, "  type: netcdf\n  path: " + file));
+            BOOST_TEST(flow.rfind("bad.yaml:7: key 'flow.path': " + file, 0) == 0, flow);
+            const std::string seabed = errorOf(withLine(13, "  seabed: {type: netcdf, path: " + file + "}") +
+                                               "origin: {lon: 152, lat: -33}\n");
+            BOOST_TEST(seabed.rfind("bad.yaml:13: key 'environment.seabed.path': " + file, 0) == 0, seabed);
+        }
+    }
+    std::filesystem::remove_all(dir);
+}
