@@ -486,6 +486,12 @@ namespace ompl
                 }
                 const auto hits = [&](const Mesh &mesh, double zShift)
                 {
+                    // Most obstacles are far from most segments: a box test spares building the segment's BVH.
+                    const fcl::Vector3d shift(0.0, 0.0, zShift);
+                    fcl::AABBd box(a + shift, b + shift);
+                    box.expand(fcl::Vector3d::Constant(segmentWidth));
+                    if (!box.overlap(mesh.aabb_local))
+                        return false;
                     const Mesh segment = segmentMesh(a, b, zShift);
                     fcl::CollisionResultd result;
                     return fcl::collide(&segment, identity, &mesh, identity, request, result) > 0;
@@ -507,29 +513,31 @@ namespace ompl
             const fcl::Sphered point(0.0);
             const fcl::Transform3d identity = fcl::Transform3d::Identity();
             const fcl::DistanceRequestd request;
-            const auto distance = [&](const Mesh &mesh, double zShift)
-            {
-                fcl::Transform3d at = identity;
-                at.translation() = fcl::Vector3d(p.x(), p.y(), p.z() + zShift);
-                fcl::DistanceResultd result;
-                return std::max(0.0, fcl::distance(&point, at, &mesh, identity, request, result));
-            };
             double best = std::numeric_limits<double>::infinity();
-            if (impl_->seabed)
+            // The signed distance to one obstacle's surface; \a inside comes from the exact point test.
+            const auto consider = [&](const Mesh &mesh, double zShift, bool inside)
             {
-                const double d = distance(*impl_->seabed, seabedClearance_);
-                best = std::min(best, p.z() > seabedDepth(p.x(), p.y()) - seabedClearance_ ? -d : d);
-            }
+                const fcl::Vector3d q(p.x(), p.y(), p.z() + zShift);
+                if (!inside)
+                {
+                    // Outside its box, a surface is at least as far as the box: skip it if that cannot win.
+                    const fcl::Vector3d gap =
+                        (mesh.aabb_local.min_ - q).cwiseMax(q - mesh.aabb_local.max_).cwiseMax(0.0);
+                    if (gap.norm() >= best)
+                        return;
+                }
+                fcl::Transform3d at = identity;
+                at.translation() = q;
+                fcl::DistanceResultd result;
+                const double d = std::max(0.0, fcl::distance(&point, at, &mesh, identity, request, result));
+                best = std::min(best, inside ? -d : d);
+            };
             for (std::size_t i = 0; i < islands_.size(); ++i)
-            {
-                const double d = distance(*impl_->islands[i], 0.0);
-                best = std::min(best, insideIsland(i, p.head<2>()) ? -d : d);
-            }
+                consider(*impl_->islands[i], 0.0, insideIsland(i, p.head<2>()));
             for (std::size_t i = 0; i < zones_.size(); ++i)
-            {
-                const double d = distance(*impl_->zones[i], 0.0);
-                best = std::min(best, (p.head<2>() - zones_[i].center).norm() < zones_[i].radius ? -d : d);
-            }
+                consider(*impl_->zones[i], 0.0, (p.head<2>() - zones_[i].center).norm() < zones_[i].radius);
+            if (impl_->seabed)
+                consider(*impl_->seabed, seabedClearance_, p.z() > seabedDepth(p.x(), p.y()) - seabedClearance_);
             return best;
         }
     }  // namespace glider
