@@ -5,7 +5,7 @@
 name: default
 description: >-
   Glider from off Newcastle (152.5E, 33.23S) to off Sydney (152.0E, 34.03S) across the EAC on the bundled demo
-  HYCOM-style forecast (thesis 7.1); energy-optimal, trim-based FMT*, depth samples 50 to 650 m every 200 m.
+  HYCOM-style forecast (thesis 7.1); energy-optimal, trim-based FMT*, between 50 m and 650 m deep.
 vehicle:
   type: glider                  # table A.1 parameters and energy coefficients
   max_glide_change_deg: 30      # thesis 4.4 / 7.1.1
@@ -19,16 +19,14 @@ origin: {lon: 152.25, lat: -33.63}  # midway between start and goal
 bounds:
   lon: [151.8, 152.8]
   lat: [-34.3, -32.95]
-  z: [0, 700]
+  z: [50, 650]                  # thesis 7.1.1: nodes between 50 m and 650 m deep
 environment:
   seabed: {type: netcdf, path: ../data/eac_bathymetry.nc}
   seabed_clearance_m: 10
 start: {lon: 152.5, lat: -33.23, z: 50}
 goal: {lon: 152.0, lat: -34.03, z: 50, tolerance_m: 2000}
 objective: energy
-planner:
+planner:                        # thesis 7.1.1 samples depths every 200 m from 50 m to 650 m
   name: TrimFMT
   time_limit_s: 120
   seed: 1
-  params:
-    depth_samples: [50, 250, 450, 650]  # thesis 7.1.1: every 200 m from 50 m to 650 m
