@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -505,4 +506,50 @@ BOOST_AUTO_TEST_CASE(missing_or_garbage_netcdf_files_name_the_key)
         }
     }
     std::filesystem::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(mutated_scenarios_fail_cleanly)
+{
+    // Byte-level mutations of a good scenario: each either loads or gives one located line, never another exception.
+    std::mt19937 rng(2024);
+    const std::string alphabet = "{}[],:-#'\"\n .0123456789abcxyz\t&*!|>%@`";
+    std::size_t loaded = 0, rejected = 0;
+    for (int k = 0; k < 3000; ++k)
+    {
+        std::string text = base;
+        const int edits = 1 + static_cast<int>(rng() % 4);
+        for (int e = 0; e < edits; ++e)
+        {
+            const std::size_t at = rng() % text.size();
+            switch (rng() % 3)
+            {
+                case 0:
+                    text.erase(at, 1 + rng() % 3);
+                    break;
+                case 1:
+                    text.insert(at, 1, alphabet[rng() % alphabet.size()]);
+                    break;
+                default:
+                    text[at] = alphabet[rng() % alphabet.size()];
+            }
+        }
+        try
+        {
+            load(text);
+            ++loaded;
+        }
+        catch (const InputError &e)
+        {
+            ++rejected;
+            const std::string message = e.what();
+            BOOST_TEST((message.rfind("bad.yaml:", 0) == 0 && message.find('\n') == std::string::npos),
+                       "mutation " << k << ": " << message);
+        }
+        catch (const std::exception &e)
+        {
+            BOOST_ERROR("mutation " << k << " threw a non-input error: " << e.what() << "\n" << text);
+        }
+    }
+    BOOST_TEST(loaded > 50u);
+    BOOST_TEST(rejected > 1000u);
 }
