@@ -1,0 +1,464 @@
+// The bundled synthetic EAC data set. The field is analytic (demo::current, demo::elevation) and sampled onto
+// HYCOM, CMEMS and GEBCO conventions; docs/data.md describes it and data/README.md gives the command.
+#include "ompl_glider/flow/DemoData.hpp"
+#include <netcdf.h>
+#include <netcdf_mem.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+#include "NetcdfFile.hpp"
+#include "ompl_glider/util/AtomicFile.hpp"
+#include "ompl_glider/util/Error.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            constexpr double degree = 3.14159265358979323846 / 180.0;
+            constexpr double kmPerDegreeLat = 110.574;
+            constexpr double kmPerDegreeLonEquator = 111.320;
+
+            double smoothstep(double s)
+            {
+                s = std::clamp(s, 0.0, 1.0);
+                return s * s * (3.0 - 2.0 * s);
+            }
+
+            /** The coastline's longitude every half degree of latitude from 37S to 26S: the NSW and south
+                Queensland coast, simplified (and kept west of the mission end points). */
+            constexpr double coastLat0 = -37.0, coastStep = 0.5;
+            constexpr std::array<double, 23> coastLon = {149.95, 150.05, 150.15, 150.35, 150.75, 150.92, 151.18, 151.40,
+                                                         151.72, 152.20, 152.52, 152.88, 153.02, 153.10, 153.22, 153.35,
+                                                         153.50, 153.62, 153.52, 153.45, 153.42, 153.15, 153.10};
+
+            /** Catmull-Rom spline of the coastline: longitude and d(lon)/d(lat) at a latitude. */
+            std::pair<double, double> coast(double lat)
+            {
+                const double s = std::clamp((lat - coastLat0) / coastStep, 0.0, coastLon.size() - 1.0 - 1e-12);
+                const std::size_t i = static_cast<std::size_t>(s);
+                const double f = s - static_cast<double>(i);
+                auto at = [](std::ptrdiff_t k)
+                {
+                    return coastLon[static_cast<std::size_t>(
+                        std::clamp<std::ptrdiff_t>(k, 0, static_cast<std::ptrdiff_t>(coastLon.size()) - 1))];
+                };
+                const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(i);
+                const double p0 = at(k - 1), p1 = at(k), p2 = at(k + 1), p3 = at(k + 2);
+                const double m1 = 0.5 * (p2 - p0), m2 = 0.5 * (p3 - p1);
+                const double f2 = f * f, f3 = f2 * f;
+                const double value =
+                    (2 * f3 - 3 * f2 + 1) * p1 + (f3 - 2 * f2 + f) * m1 + (-2 * f3 + 3 * f2) * p2 + (f3 - f2) * m2;
+                const double slope =
+                    (6 * f2 - 6 * f) * p1 + (3 * f2 - 4 * f + 1) * m1 + (-6 * f2 + 6 * f) * p2 + (3 * f2 - 2 * f) * m2;
+                return {value, slope / coastStep};
+            }
+
+            /** Distance offshore (km, negative inland) normal to the coast, and the coast's southward unit tangent
+                (east, north). */
+            struct CoastFrame
+            {
+                double distance;
+                Eigen::Vector2d south;
+            };
+
+            CoastFrame coastFrame(double lon, double lat)
+            {
+                const auto [lonCoast, dLonDLat] = coast(lat);
+                const double kmPerDegreeLon = kmPerDegreeLonEquator * std::cos(lat * degree);
+                const Eigen::Vector2d north(dLonDLat * kmPerDegreeLon, kmPerDegreeLat);
+                const double cosAngle = north.y() / north.norm();
+                return {(lon - lonCoast) * kmPerDegreeLon * cosAngle, -north.normalized()};
+            }
+
+            /** Shelf width (km): about 22 km off northern NSW widening to 32 km off Sydney. */
+            double shelfWidth(double lat)
+            {
+                return 22.0 + 10.0 * smoothstep((-30.0 - lat) / 3.0);
+            }
+
+            /** An eddy drifting linearly: centre, radius (km), peak speed (m/s, > 0 counter-clockwise), e-folding
+                depth (m). */
+            struct Eddy
+            {
+                double lon0, lat0, lonRate, latRate;  // deg, deg per day
+                double radius, speed, depthScale;
+            };
+
+            // Warm-core (anticyclonic: counter-clockwise in the southern hemisphere) eddy off Sydney drifting
+            // south-south-west ~4 km/day, and a cold-core (cyclonic: clockwise) eddy off Coffs Harbour drifting
+            // south ~7 km/day.
+            const Eddy warmEddy{153.10, -34.10, -0.012, -0.035, 75.0, 0.9, 700.0};
+            const Eddy coldEddy{153.95, -30.40, -0.010, -0.060, 45.0, -0.5, 400.0};
+
+            Eigen::Vector2d eddyVelocity(const Eddy &e, double lon, double lat, double depth, double day)
+            {
+                const double lonC = e.lon0 + e.lonRate * day, latC = e.lat0 + e.latRate * day;
+                const double dx = (lon - lonC) * kmPerDegreeLonEquator * std::cos(latC * degree);
+                const double dy = (lat - latC) * kmPerDegreeLat;
+                const double r2 = (dx * dx + dy * dy) / (e.radius * e.radius);
+                // Gaussian eddy: tangential speed peaks (at e.speed) on r = radius.
+                const double s = e.speed * std::exp(0.5 * (1.0 - r2)) / e.radius * std::exp(-depth / e.depthScale);
+                return {-s * dy, s * dx};
+            }
+
+            // ---------------------------------------------------------------------------------- writing
+
+            /** A NetCDF file built in memory and written atomically on close. */
+            class Writer
+            {
+            public:
+                explicit Writer(std::string path) : path_(std::move(path))
+                {
+                    check(nc_create_mem(path_.c_str(), NC_NETCDF4 | NC_CLOBBER, 1 << 20, &id_), "cannot create");
+                }
+                ~Writer()
+                {
+                    if (open_)
+                    {
+                        NC_memio memio;
+                        if (nc_close_memio(id_, &memio) == NC_NOERR)
+                            std::free(memio.memory);
+                    }
+                }
+                int id() const { return id_; }
+                void check(int status, const std::string &what) const
+                {
+                    if (status != NC_NOERR)
+                        throw InputError(path_ + ": " + what + " (" + nc_strerror(status) + ")");
+                }
+                int dimension(const std::string &name, std::size_t length)
+                {
+                    int dim;
+                    check(nc_def_dim(id_, name.c_str(), length, &dim), "cannot define dimension " + name);
+                    return dim;
+                }
+                int variable(const std::string &name, nc_type type, const std::vector<int> &dims)
+                {
+                    int var;
+                    check(nc_def_var(id_, name.c_str(), type, static_cast<int>(dims.size()), dims.data(), &var),
+                          "cannot define variable " + name);
+                    return var;
+                }
+                /** Shuffle + deflate, chunked by horizontal slab. */
+                void compress(int var, const std::vector<std::size_t> &chunks)
+                {
+                    check(nc_def_var_chunking(id_, var, NC_CHUNKED, chunks.data()), "cannot chunk");
+                    check(nc_def_var_deflate(id_, var, 1, 1, 9), "cannot compress");
+                }
+                void text(int var, const std::string &name, const std::string &value)
+                {
+                    check(nc_put_att_text(id_, var, name.c_str(), value.size(), value.c_str()),
+                          "cannot write attribute " + name);
+                }
+                void number(int var, const std::string &name, nc_type type, double value)
+                {
+                    check(nc_put_att_double(id_, var, name.c_str(), type, 1, &value), "cannot write attribute " + name);
+                }
+                void endDefinitions() { check(nc_enddef(id_), "cannot end definitions"); }
+                void put(int var, const std::vector<double> &values)
+                {
+                    check(nc_put_var_double(id_, var, values.data()), "cannot write data");
+                }
+                void put(int var, const std::vector<short> &values)
+                {
+                    check(nc_put_var_short(id_, var, values.data()), "cannot write data");
+                }
+                void put(int var, const std::vector<float> &values)
+                {
+                    check(nc_put_var_float(id_, var, values.data()), "cannot write data");
+                }
+                void close()
+                {
+                    NC_memio memio;
+                    open_ = false;
+                    check(nc_close_memio(id_, &memio), "cannot finish");
+                    const std::string bytes(static_cast<const char *>(memio.memory), memio.size);
+                    std::free(memio.memory);
+                    writeFileAtomically(path_, bytes);
+                }
+
+            private:
+                std::string path_;
+                int id_{-1};
+                bool open_{true};
+            };
+
+            std::vector<double> range(double first, double step, std::size_t n)
+            {
+                std::vector<double> v(n);
+                for (std::size_t i = 0; i < n; ++i)
+                    v[i] = first + step * static_cast<double>(i);
+                return v;
+            }
+
+            void globalAttributes(Writer &w, const std::string &title)
+            {
+                w.text(NC_GLOBAL, "Conventions", "CF-1.6");
+                w.text(NC_GLOBAL, "title", title);
+                w.text(NC_GLOBAL, "source", "ompl_glider make-demo-data (synthetic, analytic; not a real forecast)");
+                w.text(NC_GLOBAL, "comment",
+                       "Synthetic East Australian Current for ompl_glider's demo missions; see docs/data.md.");
+            }
+
+            void latLonAttributes(Writer &w, int lat, int lon)
+            {
+                w.text(lat, "standard_name", "latitude");
+                w.text(lat, "units", "degrees_north");
+                w.text(lat, "axis", "Y");
+                w.text(lon, "standard_name", "longitude");
+                w.text(lon, "units", "degrees_east");
+                w.text(lon, "axis", "X");
+            }
+
+            /** Water nodes: below sea level and not below the seabed. */
+            bool isWater(double lon, double lat, double depth)
+            {
+                return -demo::elevation(lon, lat) >= std::max(depth, 1e-9);
+            }
+
+            struct ForecastGrid
+            {
+                std::vector<double> times, depths, lats, lons;  // times in days after the epoch
+            };
+
+            /** Samples the current at every node, NaN on land and below the seabed. */
+            void sample(const ForecastGrid &g, std::vector<double> &u, std::vector<double> &v)
+            {
+                const std::size_t nz = g.depths.size(), ny = g.lats.size(), nx = g.lons.size();
+                u.assign(g.times.size() * nz * ny * nx, std::nan(""));
+                v = u;
+                for (std::size_t it = 0; it < g.times.size(); ++it)
+                    for (std::size_t iz = 0; iz < nz; ++iz)
+                        for (std::size_t iy = 0; iy < ny; ++iy)
+                            for (std::size_t ix = 0; ix < nx; ++ix)
+                            {
+                                if (!isWater(g.lons[ix], g.lats[iy], g.depths[iz]))
+                                    continue;
+                                const Eigen::Vector2d c =
+                                    demo::current(g.lons[ix], g.lats[iy], g.depths[iz], g.times[it]);
+                                const std::size_t n = ((it * nz + iz) * ny + iy) * nx + ix;
+                                u[n] = c.x();
+                                v[n] = c.y();
+                            }
+            }
+
+            void writeHycom(const std::string &path, double epoch)
+            {
+                ForecastGrid g;
+                g.times = range(0.0, 1.0, 16);
+                g.depths = range(0.0, 165.0, 7);
+                g.lats = range(-36.0, 0.05, 181);
+                g.lons = range(151.0, 0.035, 101);
+                Writer w(path);
+                globalAttributes(w, "Synthetic EAC forecast, HYCOM GOFS 3.1 layout (water_u/water_v packed shorts)");
+                const int dt = w.dimension("time", g.times.size()), dz = w.dimension("depth", g.depths.size());
+                const int dy = w.dimension("lat", g.lats.size()), dx = w.dimension("lon", g.lons.size());
+                const int vt = w.variable("time", NC_DOUBLE, {dt}), vz = w.variable("depth", NC_DOUBLE, {dz});
+                const int vy = w.variable("lat", NC_DOUBLE, {dy}), vx = w.variable("lon", NC_DOUBLE, {dx});
+                w.text(vt, "long_name", "Valid Time");
+                w.text(vt, "units", "hours since 2000-01-01 00:00:00");
+                w.text(vt, "calendar", "gregorian");
+                w.text(vt, "axis", "T");
+                w.text(vz, "long_name", "Depth");
+                w.text(vz, "standard_name", "depth");
+                w.text(vz, "units", "m");
+                w.text(vz, "positive", "down");
+                w.text(vz, "axis", "Z");
+                latLonAttributes(w, vy, vx);
+                std::vector<int> velocity;
+                for (const auto &[name, longName, standard] :
+                     {std::array<std::string, 3>{"water_u", "Eastward Water Velocity", "eastward_sea_water_velocity"},
+                      std::array<std::string, 3>{"water_v", "Northward Water Velocity",
+                                                 "northward_sea_water_velocity"}})
+                {
+                    const int var = w.variable(name, NC_SHORT, {dt, dz, dy, dx});
+                    w.compress(var, {1, 1, g.lats.size(), g.lons.size()});
+                    w.text(var, "long_name", longName);
+                    w.text(var, "standard_name", standard);
+                    w.text(var, "units", "m/s");
+                    w.number(var, "_FillValue", NC_SHORT, -30000);
+                    w.number(var, "missing_value", NC_SHORT, -30000);
+                    w.number(var, "scale_factor", NC_FLOAT, 0.001);
+                    w.number(var, "add_offset", NC_FLOAT, 0.0);
+                    velocity.push_back(var);
+                }
+                w.endDefinitions();
+                const double hoursFrom2000 = (epoch - *netcdf::parseIsoTime("2000-01-01T00:00:00Z")) / 3600.0;
+                std::vector<double> hours;
+                for (double day : g.times)
+                    hours.push_back(hoursFrom2000 + 24.0 * day);
+                w.put(vt, hours);
+                w.put(vz, g.depths);
+                w.put(vy, g.lats);
+                w.put(vx, g.lons);
+                std::vector<double> u, v;
+                sample(g, u, v);
+                // The stored scale_factor is a float, as in HYCOM: pack with exactly the value readers apply.
+                const double scale = static_cast<double>(0.001f);
+                for (std::size_t c = 0; c < 2; ++c)
+                {
+                    const std::vector<double> &values = c == 0 ? u : v;
+                    std::vector<short> packed(values.size());
+                    for (std::size_t n = 0; n < values.size(); ++n)
+                        packed[n] =
+                            std::isnan(values[n]) ? short(-30000) : static_cast<short>(std::lround(values[n] / scale));
+                    w.put(velocity[c], packed);
+                }
+                w.close();
+            }
+
+            void writeCmems(const std::string &path, double epoch)
+            {
+                ForecastGrid g;
+                // Daily means stamped at noon, on the 1/12 degree grid and (a subset of) the depth levels of
+                // Copernicus Marine's global analysis and forecast.
+                g.times = range(0.5, 1.0, 16);
+                g.depths = {0.494025, 47.37369, 155.8507, 318.1274, 541.0889, 763.3331, 1045.854};
+                g.lats = range(-36.0, 1.0 / 12.0, 109);
+                g.lons = range(151.0, 1.0 / 12.0, 43);
+                Writer w(path);
+                globalAttributes(w, "Synthetic EAC forecast, Copernicus Marine (CMEMS) layout (uo/vo float)");
+                const int dt = w.dimension("time", g.times.size()), dz = w.dimension("depth", g.depths.size());
+                const int dy = w.dimension("latitude", g.lats.size()), dx = w.dimension("longitude", g.lons.size());
+                const int vt = w.variable("time", NC_DOUBLE, {dt}), vz = w.variable("depth", NC_FLOAT, {dz});
+                const int vy = w.variable("latitude", NC_FLOAT, {dy}), vx = w.variable("longitude", NC_FLOAT, {dx});
+                w.text(vt, "standard_name", "time");
+                w.text(vt, "units", "hours since 1950-01-01");
+                w.text(vt, "calendar", "gregorian");
+                w.text(vt, "axis", "T");
+                w.text(vz, "standard_name", "depth");
+                w.text(vz, "units", "m");
+                w.text(vz, "positive", "down");
+                w.text(vz, "axis", "Z");
+                latLonAttributes(w, vy, vx);
+                std::vector<int> velocity;
+                for (const auto &[name, longName, standard] :
+                     {std::array<std::string, 3>{"uo", "Eastward velocity", "eastward_sea_water_velocity"},
+                      std::array<std::string, 3>{"vo", "Northward velocity", "northward_sea_water_velocity"}})
+                {
+                    const int var = w.variable(name, NC_FLOAT, {dt, dz, dy, dx});
+                    w.compress(var, {1, 1, g.lats.size(), g.lons.size()});
+                    w.text(var, "long_name", longName);
+                    w.text(var, "standard_name", standard);
+                    w.text(var, "units", "m s-1");
+                    w.number(var, "_FillValue", NC_FLOAT, 1e20);
+                    velocity.push_back(var);
+                }
+                w.endDefinitions();
+                const double hoursFrom1950 = (epoch - *netcdf::parseIsoTime("1950-01-01T00:00:00Z")) / 3600.0;
+                std::vector<double> hours;
+                for (double day : g.times)
+                    hours.push_back(hoursFrom1950 + 24.0 * day);
+                w.put(vt, hours);
+                w.put(vz, g.depths);
+                w.put(vy, g.lats);
+                w.put(vx, g.lons);
+                std::vector<double> u, v;
+                // Sample at the coordinates as stored (float), so that the file's values belong to its nodes.
+                ForecastGrid stored = g;
+                for (auto *axis : {&stored.depths, &stored.lats, &stored.lons})
+                    for (double &x : *axis)
+                        x = static_cast<float>(x);
+                sample(stored, u, v);
+                for (std::size_t c = 0; c < 2; ++c)
+                {
+                    const std::vector<double> &values = c == 0 ? u : v;
+                    std::vector<float> out(values.size());
+                    for (std::size_t n = 0; n < values.size(); ++n)
+                        out[n] = std::isnan(values[n]) ? 1e20f : static_cast<float>(values[n]);
+                    w.put(velocity[c], out);
+                }
+                w.close();
+            }
+
+            void writeBathymetry(const std::string &path)
+            {
+                // One arc-minute, GEBCO's layout: elevation(lat, lon) as short metres.
+                const std::vector<double> lats = range(-36.0, 1.0 / 60.0, 541), lons = range(151.0, 1.0 / 60.0, 211);
+                Writer w(path);
+                globalAttributes(w, "Synthetic NSW shelf and slope bathymetry, GEBCO layout");
+                const int dy = w.dimension("lat", lats.size()), dx = w.dimension("lon", lons.size());
+                const int vy = w.variable("lat", NC_DOUBLE, {dy}), vx = w.variable("lon", NC_DOUBLE, {dx});
+                latLonAttributes(w, vy, vx);
+                const int ve = w.variable("elevation", NC_SHORT, {dy, dx});
+                w.compress(ve, {lats.size(), lons.size()});
+                w.text(ve, "long_name", "Elevation relative to sea level");
+                w.text(ve, "standard_name", "height_above_mean_sea_level");
+                w.text(ve, "units", "m");
+                w.number(ve, "_FillValue", NC_SHORT, 32767);
+                w.endDefinitions();
+                w.put(vy, lats);
+                w.put(vx, lons);
+                std::vector<short> elevation(lats.size() * lons.size());
+                for (std::size_t i = 0; i < lats.size(); ++i)
+                    for (std::size_t j = 0; j < lons.size(); ++j)
+                        elevation[i * lons.size() + j] =
+                            static_cast<short>(std::lround(demo::elevation(lons[j], lats[i])));
+                w.put(ve, elevation);
+                w.close();
+            }
+        }  // namespace
+
+        namespace demo
+        {
+            const char *epochIso()
+            {
+                return "2024-01-01T00:00:00Z";
+            }
+
+            double elevation(double lon, double lat)
+            {
+                const double d = coastFrame(lon, lat).distance;
+                if (d <= 0.0)
+                    return std::min(1200.0, 15.0 + 8.0 * -d);  // a coastal plain rising to the ranges
+                const double shelf = shelfWidth(lat);
+                if (d <= shelf)
+                    return -(10.0 + 140.0 * d / shelf);  // 150 m at the shelf break
+                // The slope falls to the Tasman abyssal plain (~4800 m), with gentle canyons along it.
+                const double slope = 4650.0 * std::tanh((d - shelf) / 45.0);
+                return -(150.0 + slope * (1.0 + 0.04 * std::sin(2.0 * 3.14159265358979 * lat / 0.7)));
+            }
+
+            Eigen::Vector2d current(double lon, double lat, double depth, double day)
+            {
+                const CoastFrame frame = coastFrame(lon, lat);
+                const double shelf = shelfWidth(lat);
+                // The EAC: a southward jet 18 km outside the shelf break, 1.3 m/s pulsing +-10% over 9 days, weakening
+                // to 30% south of its separation near 32.6S.
+                const double core = shelf + 18.0;
+                const double separation = 0.3 + 0.7 * smoothstep((lat + 33.2) / 1.2);
+                const double jet = 1.3 * (1.0 + 0.1 * std::sin(2.0 * 3.14159265358979 * day / 9.0)) * separation *
+                                   std::exp(-std::pow((frame.distance - core) / 22.0, 2)) * std::exp(-depth / 350.0);
+                Eigen::Vector2d v = jet * frame.south;
+                // The separated EAC turning east (the Tasman Front), offshore of the jet core.
+                const double frontLat = -32.6 + 0.01 * day;
+                v.x() += 0.7 * std::exp(-std::pow((lat - frontLat) / 0.25, 2)) *
+                         smoothstep((frame.distance - core) / 40.0) * std::exp(-depth / 400.0);
+                v += eddyVelocity(warmEddy, lon, lat, depth, day);
+                v += eddyVelocity(coldEddy, lon, lat, depth, day);
+                return v;
+            }
+        }  // namespace demo
+
+        DemoDataFiles writeDemoData(const std::string &directory)
+        {
+            std::error_code ec;
+            std::filesystem::create_directories(directory, ec);
+            if (ec)
+                throw InputError(directory + ": cannot create the directory (" + ec.message() + ")");
+            const std::filesystem::path dir(directory);
+            DemoDataFiles files{(dir / "eac_hycom.nc").string(), (dir / "eac_cmems.nc").string(),
+                                (dir / "eac_bathymetry.nc").string()};
+            const double epoch = *netcdf::parseIsoTime(demo::epochIso());
+            writeHycom(files.hycom, epoch);
+            writeCmems(files.cmems, epoch);
+            writeBathymetry(files.bathymetry);
+            return files;
+        }
+    }  // namespace glider
+}  // namespace ompl
