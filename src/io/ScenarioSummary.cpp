@@ -191,7 +191,10 @@ namespace ompl
                     << length(shallow) << ".." << length(deep) << ", " << land << " land nodes";
             }
             out << ", clearance " << length(env.seabedClearance()) << "\n";
-            out << "obstacles  " << env.islands().size() << " islands, " << env.zones().size() << " restricted zones"
+            const auto count = [](std::size_t n, const char *noun)
+            { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); };
+            out << "obstacles  " << count(env.islands().size(), "island") << ", "
+                << count(env.zones().size(), "restricted zone")
                 << (env.hasLandMask() ? ", land mask from the flow" : "") << "\n";
 
             out << "start      " << position(s, s.start.position, false) << "\n";
