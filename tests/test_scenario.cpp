@@ -553,3 +553,28 @@ BOOST_AUTO_TEST_CASE(mutated_scenarios_fail_cleanly)
     BOOST_TEST(loaded > 50u);
     BOOST_TEST(rejected > 1000u);
 }
+
+BOOST_AUTO_TEST_CASE(netcdf_land_is_an_obstacle)
+{
+    const std::string data = OMPL_GLIDER_SOURCE_DIR "/data/";
+    const auto text = [&](const std::string &start)
+    {
+        return "flow: {type: netcdf, path: " + data + "eac_hycom.nc}\n" +
+               "environment:\n  seabed: {type: netcdf, path: " + data + "eac_bathymetry.nc}\n" +
+               "bounds: {lon: [151.05, 152.6], lat: [-34.2, -33.0], z: [0, 600]}\n" + "start: " + start +
+               "\ngoal: {lon: 152.4, lat: -34.0, z: 20}\n";
+    };
+    const Scenario s = load(text("{lon: 152.5, lat: -33.23, z: 20}"));
+    BOOST_TEST(s.geo->lon0() == 152.5);  // no origin: the frame sits at the start
+    BOOST_TEST(s.environment->hasLandMask());
+    BOOST_TEST(s.environment->seabedClearance() == 10.0);
+    const Eigen::Vector2d inland = s.geo->toLocal(151.1, -33.5);
+    const std::string why = s.environment->whyInvalid(Vector3d(inland.x(), inland.y(), 0));
+    BOOST_TEST(why.rfind("on land", 0) == 0, why);
+    // a straight leg from off Newcastle to inland Sydney crosses the coast
+    BOOST_TEST(!s.environment->isPathValid({s.start.position, Vector3d(inland.x(), inland.y(), 20)}));
+    BOOST_TEST(s.environment->isPathValid({s.start.position, s.goal.position}));
+    const std::string onLand = errorOf(text("{lon: 151.1, lat: -33.5, z: 0}"));
+    BOOST_TEST(onLand.rfind("bad.yaml:5: key 'start': start (", 0) == 0, onLand);
+    BOOST_TEST(onLand.find("is not valid: on land") != std::string::npos, onLand);
+}
