@@ -131,6 +131,11 @@ namespace ompl
 
             void Reader::vehicle(const YamlValue &root)
             {
+                {
+                    const GliderModel defaults(s.gliderParams);
+                    s.glideAngleMin = defaults.glideAngleMin();
+                    s.glideAngleMax = defaults.glideAngleMax();
+                }
                 auto block = root.get("vehicle");
                 if (!block)
                     return;
@@ -227,6 +232,8 @@ namespace ompl
                 }
                 if (startBlock && startBlock->isMap() && (startBlock->has("lon") || startBlock->has("lat")))
                 {
+                    if (startBlock->has("x") || startBlock->has("y"))
+                        startBlock->fail("give either x, y (m) or lon, lat (deg), not both");
                     makeFrame(*startBlock, startBlock->require("lon").number(), startBlock->require("lat").number());
                     return;
                 }
