@@ -308,18 +308,16 @@ namespace ompl
             std::size_t offset[8];
             for (int c = 0; c < 8; ++c)
                 offset[c] = s.base + (c & 1) * s.step[0] + ((c >> 1) & 1) * s.step[1] + ((c >> 2) & 1) * s.step[2];
+            // Land nodes hold zeros and carry zero weight, so the sum needs no branches.
             double acc[3] = {0.0, 0.0, 0.0};
             const double wt[2] = {1.0 - ft, ft};
-            for (int k = 0; k < 2; ++k)
+            const int slices = (t_.size() > 1 && ft != 0.0) ? 2 : 1;
+            for (int k = 0; k < slices; ++k)
             {
-                if (wt[k] == 0.0)
-                    continue;
-                const float *slice = data_.data() + 3 * (it + (t_.size() > 1 ? k : 0)) * spatial_;
+                const float *slice = data_.data() + 3 * (it + static_cast<std::size_t>(k)) * spatial_;
                 for (int c = 0; c < 8; ++c)
                 {
                     const double w = wt[k] * s.weight[c];
-                    if (w == 0.0)
-                        continue;
                     const float *node = slice + 3 * offset[c];
                     acc[0] += w * node[0];
                     acc[1] += w * node[1];
