@@ -36,6 +36,11 @@ namespace ompl
             int maxIterations{30};
             /** \brief Fraction of tolerance that Newton aims for before it stops iterating. */
             double newtonTarget{0.01};
+            /** \brief Newton's last resort in a non-uniform flow, when the closed forms lead nowhere: a coarse table
+                of this many glide angles x seedHeadings over the allowed trims seeds it (0 disables). */
+            int seedGlideAngles{3};
+            /** \brief Headings of the seed table. */
+            int seedHeadings{6};
             /** \brief Lookup table: number of glide angles per sign. */
             int lookupGlideAngles{30};
             /** \brief Lookup table: number of headings. */
