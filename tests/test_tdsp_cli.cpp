@@ -137,7 +137,7 @@ BOOST_AUTO_TEST_CASE(bad_graphs_are_refused)
 {
     const std::string ok = R"({"from": "s0", "to": "s1", "times": [0], "values": [1]})";
     expectRejected("unknown_node", withEdges(R"({"from": "s0", "to": "s9", "times": [0], "values": [1]})"),
-                   "edges[0]: to: unknown node 's9'");
+                   "edges[0] (s0 -> s9): to: unknown node 's9'");
     expectRejected("non_ascending",
                    withEdges(ok + R"(, {"from": "s0", "to": "s0", "times": [0, 2, 2], "values": [1, 2, 3]})"),
                    "edges[1] (s0 -> s0): times not strictly ascending");
@@ -165,6 +165,11 @@ BOOST_AUTO_TEST_CASE(bad_graphs_are_refused)
                    "nodes[1]: node 's0' is listed twice");
     expectRejected("typo_key", withEdges(ok, R"(, "querys": [])"), "unknown key 'querys'");
     expectRejected("missing_values", withEdges(R"({"from": "s0", "to": "s1", "times": [0]})"), "missing key 'values'");
+    // Errors give the line where the offending element starts.
+    expectRejected("line_number",
+                   "{\"nodes\": [\"s0\", \"s1\"],\n \"goals\": [\"s1\"],\n \"edges\": [\n  " + ok +
+                       ",\n  {\"from\": \"s1\",\n   \"to\": \"s0\", \"times\": [0], \"values\": [-2]}]}",
+                   "line_number.json:5: edges[1] (s1 -> s0): values[0] = -2");
     expectRejected("syntax", "{\"nodes\": [\"s0\",", "parse error");
     // A missing input file is refused the same way.
     const std::string out = workDir + "missing.result.json";

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
+#include <iterator>
+#include <unordered_map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -20,15 +22,121 @@ namespace ompl
             using Json = nlohmann::json;
             using OrderedJson = nlohmann::ordered_json;
 
-            /** Error context: the file and the JSON key path of the element being checked. */
+            /** A character iterator that counts the newlines it has passed, so that SAX events know their line. */
+            struct LineCountingIterator
+            {
+                using iterator_category = std::input_iterator_tag;
+                using value_type = char;
+                using difference_type = std::ptrdiff_t;
+                using pointer = const char *;
+                using reference = const char &;
+
+                const char *p;
+                std::size_t *line;
+
+                reference operator*() const { return *p; }
+                LineCountingIterator &operator++()
+                {
+                    if (*p == '\n')
+                        ++*line;
+                    ++p;
+                    return *this;
+                }
+                bool operator==(const LineCountingIterator &o) const { return p == o.p; }
+                bool operator!=(const LineCountingIterator &o) const { return p != o.p; }
+            };
+
+            /** SAX pass recording the line where each top-level value and each element of a top-level array
+                starts, keyed like the error messages ("edges", "edges[3]"). */
+            class LineRecorder : public nlohmann::json_sax<Json>
+            {
+            public:
+                LineRecorder(const std::size_t &line, std::unordered_map<std::string, std::size_t> &lines)
+                    : line_(line), lines_(lines)
+                {
+                }
+                bool null() override { return value(); }
+                bool boolean(bool) override { return value(); }
+                bool number_integer(number_integer_t) override { return value(); }
+                bool number_unsigned(number_unsigned_t) override { return value(); }
+                bool number_float(number_float_t, const string_t &) override { return value(); }
+                bool string(string_t &) override { return value(); }
+                bool binary(binary_t &) override { return value(); }
+                bool start_object(std::size_t) override
+                {
+                    value();
+                    stack_.push_back({false, 0, {}});
+                    return true;
+                }
+                bool key(string_t &k) override
+                {
+                    stack_.back().key = k;
+                    return true;
+                }
+                bool end_object() override
+                {
+                    stack_.pop_back();
+                    return true;
+                }
+                bool start_array(std::size_t) override
+                {
+                    value();
+                    stack_.push_back({true, 0, {}});
+                    return true;
+                }
+                bool end_array() override
+                {
+                    stack_.pop_back();
+                    return true;
+                }
+                bool parse_error(std::size_t, const std::string &, const nlohmann::detail::exception &) override
+                {
+                    return false;
+                }
+
+            private:
+                struct Frame
+                {
+                    bool array;
+                    std::size_t index;
+                    std::string key;
+                };
+
+                bool value()
+                {
+                    if (stack_.size() == 1 && !stack_[0].array)
+                        lines_.emplace(stack_[0].key, line_);
+                    else if (stack_.size() == 2 && !stack_[0].array && stack_[1].array)
+                        lines_.emplace(stack_[0].key + "[" + std::to_string(stack_[1].index) + "]", line_);
+                    if (!stack_.empty() && stack_.back().array)
+                        ++stack_.back().index;
+                    return true;
+                }
+
+                const std::size_t &line_;
+                std::unordered_map<std::string, std::size_t> &lines_;
+                std::vector<Frame> stack_;
+            };
+
+            /** Error context: the file, the line where the element starts and its key path. */
             struct Where
             {
                 const std::string &source;
                 std::string key;
+                const std::unordered_map<std::string, std::size_t> *lines{nullptr};
 
                 [[noreturn]] void fail(const std::string &problem) const
                 {
-                    throw InputError(source + ": " + key + ": " + problem);
+                    std::string line;
+                    if (lines)
+                    {
+                        // The key path of an element starts with its container's key path ("edges[3] (a -> b)").
+                        const std::string element = key.substr(0, key.find(' '));
+                        auto it = lines->find(element);
+                        if (it != lines->end())
+                            line = std::to_string(it->second) + ": ";
+                    }
+                    throw InputError(source + ":" + (line.empty() ? " " : line) + key + ": " + problem);
                 }
             };
 
@@ -90,7 +198,7 @@ namespace ompl
                     return empty;
                 const Json &a = require(object, key, where);
                 if (!a.is_array())
-                    Where{where.source, key}.fail("must be an array");
+                    Where{where.source, key, where.lines}.fail("must be an array");
                 return a;
             }
 
@@ -157,17 +265,25 @@ namespace ompl
                 const auto bracket = what.find("] ");
                 throw InputError(source + ": " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
             }
-            const Where top{source, "(top level)"};
+            std::unordered_map<std::string, std::size_t> lines;
+            {
+                std::size_t line = 1;
+                LineRecorder recorder(line, lines);
+                Json::sax_parse(LineCountingIterator{text.data(), &line},
+                                LineCountingIterator{text.data() + text.size(), &line}, &recorder);
+            }
+            const auto *L = &lines;
+            const Where top{source, "(top level)", L};
             checkKeys(doc, top, {"nodes", "goals", "edges", "queries", "departure_windows"});
 
             TdspProblem problem;
             auto &graph = problem.graph;
             const Json &nodes = array(doc, "nodes", top, true);
             if (nodes.empty())
-                Where{source, "nodes"}.fail("no nodes");
+                Where{source, "nodes", L}.fail("no nodes");
             for (std::size_t i = 0; i < nodes.size(); ++i)
             {
-                const Where w{source, "nodes[" + std::to_string(i) + "]"};
+                const Where w{source, "nodes[" + std::to_string(i) + "]", L};
                 if (!nodes[i].is_string())
                     w.fail("must be a string");
                 if (graph.findNode(nodes[i].get<std::string>()))
@@ -177,19 +293,21 @@ namespace ompl
 
             const Json &goals = array(doc, "goals", top, true);
             if (goals.empty())
-                Where{source, "goals"}.fail("no goals");
+                Where{source, "goals", L}.fail("no goals");
             for (std::size_t i = 0; i < goals.size(); ++i)
-                graph.addGoal(node(graph, goals[i], Where{source, "goals[" + std::to_string(i) + "]"}, "goal"));
+                graph.addGoal(node(graph, goals[i], Where{source, "goals[" + std::to_string(i) + "]", L}, "goal"));
 
             const Json &edges = array(doc, "edges", top, true);
             for (std::size_t i = 0; i < edges.size(); ++i)
             {
                 const Json &e = edges[i];
-                Where w{source, "edges[" + std::to_string(i) + "]"};
+                Where w{source, "edges[" + std::to_string(i) + "]", L};
                 checkKeys(e, w, {"from", "to", "times", "values"});
-                const std::size_t from = node(graph, require(e, "from", w), w, "from");
-                const std::size_t to = node(graph, require(e, "to", w), w, "to");
-                w.key += " (" + graph.name(from) + " -> " + graph.name(to) + ")";
+                const Json &fromName = require(e, "from", w), &toName = require(e, "to", w);
+                if (fromName.is_string() && toName.is_string())
+                    w.key += " (" + fromName.get<std::string>() + " -> " + toName.get<std::string>() + ")";
+                const std::size_t from = node(graph, fromName, w, "from");
+                const std::size_t to = node(graph, toName, w, "to");
                 const Json &times = require(e, "times", w);
                 const Json &values = require(e, "values", w);
                 if (!times.is_array() || !values.is_array())
@@ -221,7 +339,7 @@ namespace ompl
             const Json &queries = array(doc, "queries", top, false);
             for (std::size_t i = 0; i < queries.size(); ++i)
             {
-                const Where w{source, "queries[" + std::to_string(i) + "]"};
+                const Where w{source, "queries[" + std::to_string(i) + "]", L};
                 checkKeys(queries[i], w, {"from", "departure"});
                 problem.queries.push_back({node(graph, require(queries[i], "from", w), w, "from"),
                                            time(require(queries[i], "departure", w), w, "departure")});
@@ -230,7 +348,7 @@ namespace ompl
             const Json &windows = array(doc, "departure_windows", top, false);
             for (std::size_t i = 0; i < windows.size(); ++i)
             {
-                const Where w{source, "departure_windows[" + std::to_string(i) + "]"};
+                const Where w{source, "departure_windows[" + std::to_string(i) + "]", L};
                 checkKeys(windows[i], w, {"from", "earliest", "latest"});
                 TdspWindow window{node(graph, require(windows[i], "from", w), w, "from"),
                                   time(require(windows[i], "earliest", w), w, "earliest"),
