@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(passes_ompl_sanity_checks)
                                              std::numeric_limits<float>::epsilon(),
                                              GliderTrimStateSpace::sanityCheckFlags()));
     BOOST_CHECK(full->hasSymmetricDistance());
-    BOOST_CHECK(!full->hasSymmetricInterpolate());
+    BOOST_CHECK(full->hasSymmetricInterpolate());
 }
 
 BOOST_AUTO_TEST_CASE(rejects_bad_bounds)

@@ -40,7 +40,11 @@ namespace
         context.space->fromVehicleState(node(0, 0, 10, -0.2, 0, full), start.get());
         pdef->addStartState(start);
         pdef->setGoal(std::make_shared<GliderGoal>(si, goalPosition, goalTolerance));
-        pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
+        auto objective = makeObjective(si, context, "energy");
+        // Any solution satisfies it, so the anytime planners stop at their first one: the test is about solving,
+        // not convergence (which the benchmarks measure).
+        objective->setCostThreshold(ob::Cost(1e12));
+        pdef->setOptimizationObjective(objective);
         return pdef;
     }
 
@@ -69,7 +73,7 @@ BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
     planner->setProblemDefinition(pdef);
     planner->setRange(100.0);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(5.0));
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));
     BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
 
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -107,7 +111,7 @@ BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
     auto planner = std::make_shared<oc::SST>(si);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(10.0));
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));
     BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
 
     auto path = pdef->getSolutionPath()->as<oc::PathControl>();

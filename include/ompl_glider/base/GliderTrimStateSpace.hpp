@@ -25,7 +25,9 @@ namespace ompl
             costs of the objectives are directional; the distance only orders neighbours. interpolate() is straight in
             position and glide angle, takes the shortest arc in heading, and switches ballast once: where the
             interpolated glide angle changes sign (so a consistent pair yields consistent intermediate trims), else at
-            t = 1/2. The default sampler draws only trims that admit a steady glide within the glide-angle limits. */
+            t = 1/2. Interpolation is symmetric (hasSymmetricInterpolate() is true) except at the switch instant
+            itself, the same convention as OMPL's DiscreteStateSpace rounding. The default sampler draws only trims that
+           admit a steady glide within the glide-angle limits. */
         class GliderTrimStateSpace : public ompl::base::CompoundStateSpace
         {
         public:
@@ -112,8 +114,6 @@ namespace ompl
             /** \brief Straight in position and glide angle, shortest arc in heading, a single ballast switch. */
             void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                              ompl::base::State *state) const override;
-            /** \brief False: the single ballast switch happens at the glide-angle sign change seen from \a from. */
-            bool hasSymmetricInterpolate() const override { return false; }
             /** \brief Print x, y, z, glide angle and heading in degrees, and ballast. */
             void printState(const ompl::base::State *state, std::ostream &out) const override;
             /** \brief Registers the default projection onto the non-degenerate position axes. */
