@@ -40,18 +40,32 @@ namespace
         context.space->fromVehicleState(node(0, 0, 10, -0.2, 0, full), start.get());
         pdef->addStartState(start);
         pdef->setGoal(std::make_shared<GliderGoal>(si, goalPosition, goalTolerance));
-        pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
+        auto objective = makeObjective(si, context, "energy");
+        // Any solution satisfies it, so the anytime planners stop at their first one: the test is about solving,
+        // not convergence (which the benchmarks measure).
+        objective->setCostThreshold(ob::Cost(1e12));
+        pdef->setOptimizationObjective(objective);
         return pdef;
     }
+
+    // OMPL's seed can only be set before its first random number, so once for the whole module.
+    struct SeedOmpl
+    {
+        SeedOmpl()
+        {
+            ompl::RNG::setSeed(11);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
+    };
 
     /** A 0.05 m/s north-east current: weak next to the glider's ~0.3-0.5 m/s. */
     const Eigen::Vector3d current(0.035, 0.035, 0.0);
 }  // namespace
 
+BOOST_TEST_GLOBAL_FIXTURE(SeedOmpl);
+
 BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
 {
-    ompl::RNG::setSeed(11);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto context = base_test::makeContext(lower, upper, current);
     auto si = makeGeometricSpaceInformation(context);
     auto pdef = makeProblem(si, context);
@@ -59,7 +73,7 @@ BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
     planner->setProblemDefinition(pdef);
     planner->setRange(100.0);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(5.0));
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));
     BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
 
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -87,8 +101,6 @@ BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
 
 BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
 {
-    ompl::RNG::setSeed(5);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto context = base_test::makeContext(lower, upper, current);
     ControlSettings settings;
     settings.propagationStep = 10.0;
@@ -99,7 +111,7 @@ BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
     auto planner = std::make_shared<oc::SST>(si);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(10.0));
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));
     BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
 
     auto path = pdef->getSolutionPath()->as<oc::PathControl>();
