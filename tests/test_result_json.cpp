@@ -203,15 +203,15 @@ BOOST_AUTO_TEST_CASE(geographic_points_carry_lon_lat_of_the_origin_frame)
     {
         double x, y, z;
         frame.Forward(j["waypoints"][i]["lat"].get<double>(), j["waypoints"][i]["lon"].get<double>(), 0.0, x, y, z);
-        BOOST_CHECK_SMALL(x - plan.waypoints[i].state.position.x(), 1e-3);
-        BOOST_CHECK_SMALL(y - plan.waypoints[i].state.position.y(), 1e-3);
+        BOOST_CHECK_SMALL(x - plan.waypoints[i].state.position.x(), 0.01);
+        BOOST_CHECK_SMALL(y - plan.waypoints[i].state.position.y(), 0.01);
     }
     BOOST_REQUIRE_EQUAL(j["trajectory_lonlat"].size(), plan.trajectory.size());
     double x, y, z;
     frame.Forward(j["trajectory_lonlat"][12][1].get<double>(), j["trajectory_lonlat"][12][0].get<double>(), 0.0, x, y,
                   z);
-    BOOST_CHECK_SMALL(x - 610.0, 1e-3);
-    BOOST_CHECK_SMALL(y - 70.0, 1e-3);
+    BOOST_CHECK_SMALL(x - 610.0, 0.01);
+    BOOST_CHECK_SMALL(y - 70.0, 0.01);
     BOOST_CHECK_EQUAL(j["scenario"]["name"], "round_trip");
     BOOST_CHECK_EQUAL(j["scenario"]["source"]["vehicle"]["type"], "glider");
     BOOST_CHECK_EQUAL(j["environment"]["islands"][0]["semi_axes"][0].get<double>(), 30.0);

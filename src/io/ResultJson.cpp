@@ -578,6 +578,7 @@ namespace ompl
                 throw InputError(path + ": " + e.what());
             }
             result.document = std::move(document);
+            result.path = path;
             return result;
         }
     }  // namespace glider

@@ -55,6 +55,8 @@ namespace ompl
             std::string scenarioName;
             /** \brief The whole document. */
             nlohmann::json document;
+            /** \brief The file it was read from (for messages). */
+            std::string path;
         };
 
         /** \brief Read a result.json file. Throws InputError "FILE: problem" or "FILE: key 'k': problem". */
