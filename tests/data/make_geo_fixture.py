@@ -46,7 +46,7 @@ def flow(x, y, z, t):
 
 
 def seabed(x, y):
-    return min(2500.0, max(0.0, 30.0 + 0.25 * (x - coast_x(y))))
+    return min(2500.0, max(0.0, 30.0 + 0.1 * (x - coast_x(y))))
 
 
 def enu_to_lonlat(x, y):

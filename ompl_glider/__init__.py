@@ -1,0 +1,24 @@
+"""ompl_glider: energy- and time-optimal planning for underwater gliders and surface vessels in ocean currents.
+
+The plotting half (:mod:`ompl_glider.plots`) needs only NumPy and matplotlib and works from the files the command
+writes (result.json, flow_samples.json, TDSP results, Planner Arena databases). The compiled half
+(``ompl_glider._core``, pybind11) loads scenarios, plans and solves TDSP graphs in-process; it is imported lazily so
+that plotting works without it.
+"""
+
+__version__ = "0.1.0"
+
+_CORE_NAMES = ("load_scenario", "plan", "solve_tdsp", "planners", "Scenario")
+
+
+def __getattr__(name):
+    if name in _CORE_NAMES:
+        try:
+            from . import _core
+        except ImportError as error:
+            raise ImportError(
+                "ompl_glider.%s needs the compiled module ompl_glider._core; build the project with "
+                "-DOMPL_GLIDER_BUILD_PYTHON=ON and put the build's python directory on PYTHONPATH (%s)"
+                % (name, error)) from error
+        return getattr(_core, name)
+    raise AttributeError("module 'ompl_glider' has no attribute %r" % name)
