@@ -1,0 +1,243 @@
+#define BOOST_TEST_MODULE pftdsp
+#include <boost/test/unit_test.hpp>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <cmath>
+#include "FlowPlanTestSupport.hpp"
+#include "ompl_glider/base/GliderTrimStateSpace.hpp"
+#include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/planners/PFTDSP.hpp"
+
+using namespace ompl::glider;
+namespace ob = ompl::base;
+
+namespace
+{
+    constexpr double kPi = 3.14159265358979323846;
+
+    /** An ASV problem on R^2 with the planner at its defaults. */
+    struct AsvCase
+    {
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<PFTDSP> planner;
+        std::shared_ptr<const FlowField> flow;
+        double speed;
+
+        AsvCase(std::shared_ptr<const FlowField> field, double vesselSpeed, const Eigen::Vector2d &upper,
+                const Eigen::Vector2d &start, const Eigen::Vector2d &goal, double tolerance)
+            : flow(std::move(field)), speed(vesselSpeed)
+        {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+            ob::RealVectorBounds bounds(2);
+            bounds.setLow(0, 0.0);
+            bounds.setLow(1, 0.0);
+            bounds.setHigh(0, upper.x());
+            bounds.setHigh(1, upper.y());
+            space->setBounds(bounds);
+            si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker([](const ob::State *) { return true; });
+            si->setup();
+            FlowGraphVehicle vehicle;
+            vehicle.type = "asv";
+            vehicle.asvSpeed = speed;
+            planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            ob::ScopedState<> s(si), g(si);
+            s[0] = start.x();
+            s[1] = start.y();
+            g[0] = goal.x();
+            g[1] = goal.y();
+            pdef->addStartState(s);
+            auto goalState = std::make_shared<ob::GoalState>(si);
+            goalState->setState(g);
+            goalState->setThreshold(tolerance);
+            pdef->setGoal(goalState);
+            planner->setProblemDefinition(pdef);
+        }
+
+        ob::PlannerStatus solve(double seconds = 120.0)
+        {
+            planner->setup();
+            return planner->solve(ob::timedPlannerTerminationCondition(seconds));
+        }
+    };
+
+    void checkConsistent(const Plan &plan, const FlowField &flow, double speed, const Eigen::Vector3d &goal,
+                         double tolerance, const GliderModel &glider = GliderModel())
+    {
+        BOOST_REQUIRE(plan.solved);
+        BOOST_REQUIRE(!plan.segments.empty());
+        BOOST_REQUIRE_EQUAL(plan.waypoints.size(), plan.segments.size() + 1);
+        // Independent integrator settings: a fixed-step RK4, segment by segment and open loop over the chain.
+        BOOST_CHECK_LE(testsupport::replayError(plan, flow, speed, glider, 1e-3), 1e-3);
+        Eigen::Vector3d end = testsupport::replayChain(plan, flow, speed, glider, 1e-3);
+        Eigen::Vector3d miss = end - goal;
+        miss.z() = 0.0;
+        BOOST_CHECK_LE(miss.norm(), tolerance + 1e-2);
+        BOOST_CHECK_CLOSE(plan.duration(), plan.stats.at("t_sigma_s"), 1e-9);
+        BOOST_REQUIRE(plan.discrete);
+        BOOST_CHECK_EQUAL(plan.discrete->nodes.size(), plan.discrete->scheduleS.size());
+        BOOST_CHECK_CLOSE(plan.discrete->travelTimeS,
+                          plan.discrete->scheduleS.back() - plan.discrete->scheduleS.front(), 1e-9);
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(uniform_flow_time_within_three_percent_and_never_below)
+{
+    // Several currents: following, crossing and opposing (all weaker than the vessel).
+    const std::vector<Eigen::Vector2d> currents{{0.2, -0.1}, {-0.3, 0.1}, {0.0, 0.35}, {0.0, 0.0}};
+    for (const auto &w : currents)
+    {
+        auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(w.x(), w.y(), 0.0));
+        AsvCase c(flow, 0.5, {9, 3}, {0.7, 0.6}, {8.3, 2.4}, 0.05);
+        BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+        const Plan &plan = c.planner->plan();
+        const double optimum = testsupport::uniformTime(Eigen::Vector2d(7.6, 1.8), w, 0.5);
+        BOOST_TEST_MESSAGE("w = " << w.transpose() << ": T_sigma " << plan.duration() << " T* " << optimum
+                                  << " T_Lambda " << plan.discrete->travelTimeS);
+        // The final shot may stop anywhere within the goal's 5 cm, which can save up to 5 cm of travel.
+        const double slack = 0.05 / (0.5 - w.norm());
+        BOOST_CHECK_GE(plan.duration(), optimum - slack);
+        BOOST_CHECK_LE(plan.duration(), 1.03 * optimum);
+        checkConsistent(plan, *flow, 0.5, Eigen::Vector3d(8.3, 2.4, 0.0), 0.05);
+        // A static flow gives one-piece profiles.
+        BOOST_CHECK_EQUAL(plan.stats.at("graph_partitions"), 1.0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(time_varying_flow_plan_is_consistent_and_keeps_to_its_schedule)
+{
+    auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 2.0 * kPi / 30.0);
+    AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+    c.planner->params().setParam("partitions", "40");
+    c.planner->params().setParam("horizon_s", "40");
+    BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan &plan = c.planner->plan();
+    checkConsistent(plan, *flow, 0.5, Eigen::Vector3d(8.5, 2.0, 0.0), 0.5);
+    BOOST_CHECK_GT(plan.stats.at("graph_pieces"), plan.stats.at("graph_edges"));
+    // Synthesis keeps close to the discrete schedule: T_sigma near T_Lambda.
+    BOOST_CHECK_LE(std::abs(plan.duration() - plan.discrete->travelTimeS), 0.15 * plan.discrete->travelTimeS);
+    // Segments are constant headings whose ends are state-line crossings.
+    for (const auto &segment : plan.segments)
+    {
+        BOOST_CHECK_GT(segment.duration, 0.0);
+        BOOST_CHECK_EQUAL(segment.trim.glideAngle, 0.0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(best_departure_is_the_policy_minimum)
+{
+    auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 2.0 * kPi / 30.0);
+    AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+    c.planner->params().setParam("partitions", "40");
+    c.planner->params().setParam("horizon_s", "40");
+    c.planner->params().setParam("departure_window_s", "0,20");
+    BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan best = c.planner->plan();
+    const double t0 = best.stats.at("best_departure_s");
+    BOOST_CHECK_GE(t0, 0.0);
+    BOOST_CHECK_LE(t0, 20.0);
+    BOOST_CHECK_EQUAL(best.departureTime, t0);
+    // No departure in the window has a shorter discrete travel time.
+    for (double t : {0.0, 3.0, 7.5, 12.0, 19.0})
+    {
+        c.planner->clear();
+        c.planner->params().setParam("departure_window_s", "");
+        c.planner->setDeparture(t);
+        c.planner->getProblemDefinition()->clearSolutionPaths();
+        c.solve();
+        BOOST_CHECK_GE(c.planner->discrete().travelTime, best.discrete->travelTimeS - 1e-9);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(vortex_sequence_loiters_and_stays_consistent)
+{
+    // The thesis's 6.3.1 case at reduced resolution (fewer headings and partitions keep the test fast).
+    std::shared_ptr<const FlowField> flow = makeAnalyticFlow("vortex_sequence", {});
+    AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+    c.planner->params().setParam("headings", "36");
+    c.planner->params().setParam("partitions", "60");
+    c.planner->params().setParam("horizon_s", "60");
+    c.planner->params().setParam("branches", "10");
+    BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan &plan = c.planner->plan();
+    checkConsistent(plan, *flow, 0.5, Eigen::Vector3d(8.5, 2.0, 0.0), 0.5);
+    // The westward current near the goal cannot be stemmed before the last vortex appears (t >= 25).
+    BOOST_CHECK_GT(plan.waypoints.back().t, 25.0);
+    BOOST_TEST_MESSAGE("6.3.1 reduced: T_Lambda " << plan.discrete->travelTimeS << " T_sigma " << plan.duration());
+}
+
+BOOST_AUTO_TEST_CASE(glider_saws_in_three_d_and_pays_for_inversions)
+{
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
+    const GliderModel model;
+    auto space = std::make_shared<GliderTrimStateSpace>(model, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 3, 1));
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    FlowGraphVehicle vehicle;
+    vehicle.type = "glider";
+    vehicle.glider = model;
+    vehicle.headings = 36;
+    auto planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
+    planner->setGoalAnyDepth(true);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    VehicleState start, goal;
+    start.position = {0.5, 1.0, 0.0};
+    start.attitude = {-0.4, 0.0, model.params().mbMax};
+    goal.position = {8.5, 2.0, 0.5};
+    goal.attitude = start.attitude;
+    ob::ScopedState<> s(si), g(si);
+    space->fromVehicleState(start, s.get());
+    space->fromVehicleState(goal, g.get());
+    pdef->addStartState(s);
+    auto goalState = std::make_shared<ob::GoalState>(si);
+    goalState->setState(g);
+    goalState->setThreshold(0.5);
+    pdef->setGoal(goalState);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan &plan = planner->plan();
+    BOOST_CHECK_EQUAL(plan.vehicle, "glider");
+    checkConsistent(plan, *flow, 0.0, goal.position, 0.5, model);
+    BOOST_CHECK_GE(plan.inversions(), 2);
+    BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
+    BOOST_CHECK_GT(plan.energy.hotel, 0.0);
+    for (const auto &segment : plan.segments)
+    {
+        BOOST_CHECK(model.admitsSteadyGlide(segment.trim.glideAngle, segment.trim.ballast));
+        BOOST_CHECK_GE(std::min(segment.from.z(), segment.to.z()), -1e-3);
+        BOOST_CHECK_LE(std::max(segment.from.z(), segment.to.z()), 1.0 + 1e-3);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(termination_and_determinism)
+{
+    auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 0.2);
+    AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+    c.planner->params().setParam("partitions", "20");
+    c.planner->params().setParam("horizon_s", "40");
+    c.planner->params().setParam("headings", "24");
+    c.planner->setup();
+    BOOST_CHECK_EQUAL(c.planner->solve(ob::PlannerTerminationCondition([] { return true; })),
+                      ob::PlannerStatus::TIMEOUT);
+    BOOST_CHECK(!c.planner->plan().solved);
+
+    c.planner->params().setParam("threads", "1");
+    c.planner->clear();
+    c.solve();
+    const Plan one = c.planner->plan();
+    c.planner->params().setParam("threads", "2");
+    c.planner->clear();
+    c.planner->getProblemDefinition()->clearSolutionPaths();
+    c.solve();
+    const Plan two = c.planner->plan();
+    BOOST_REQUIRE(one.solved && two.solved);
+    BOOST_REQUIRE_EQUAL(one.segments.size(), two.segments.size());
+    for (std::size_t i = 0; i < one.segments.size(); ++i)
+    {
+        BOOST_CHECK_EQUAL(one.segments[i].duration, two.segments[i].duration);
+        BOOST_CHECK_EQUAL(one.segments[i].trim.heading, two.segments[i].trim.heading);
+    }
+}
