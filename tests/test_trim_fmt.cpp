@@ -225,7 +225,7 @@ BOOST_AUTO_TEST_CASE(parameters_are_declared_and_checked)
     TrimFMT planner(problem.si, problem.context.cache);
     for (const char *name :
          {"sampler", "num_positions", "num_angle_pairs", "num_samples", "grid_spacing_m", "grid_angles",
-          "grid_angle_steps", "max_edge_duration_s", "threads", "shot_method", "seed", "goal_samples"})
+          "grid_angle_steps", "max_edge_duration_s", "threads", "shot_method", "seed", "goal_samples", "shot_seeds"})
         BOOST_TEST(planner.params().hasParam(name), name);
     BOOST_TEST(planner.getSpecs().directed);
     BOOST_TEST(planner.getSpecs().optimizingPaths);

@@ -228,7 +228,7 @@ namespace ompl
             };
 
             Impl(const ompl::base::SpaceInformationPtr &si, const TrimShooter &original, ShotMethod method,
-                 double maxDuration, double departure, unsigned int threads)
+                 double maxDuration, unsigned int seeds, double departure, unsigned int threads)
                 : si_(si),
                   space_(si->getStateSpace()->as<GliderTrimStateSpace>()),
                   model_(original.model()),
@@ -239,7 +239,7 @@ namespace ompl
                   maxHeadingChange_(original.settings().maxHeadingChange),
                   integrator_(original.settings().integrator),
                   shooter_(original.model(), original.energyModel(), original.flow(), nullptr,
-                           relaxed(original.settings(), method, maxDuration)),
+                           relaxed(original.settings(), method, maxDuration, seeds)),
                   departure_(departure),
                   pool_(threads)
             {
@@ -253,9 +253,11 @@ namespace ompl
 
             /** \brief The shooter settings for position-level shots: no environment and no change limits (both are
                 applied per node pair afterwards), the requested method and longest duration. */
-            static ShooterSettings relaxed(ShooterSettings settings, ShotMethod method, double maxDuration)
+            static ShooterSettings relaxed(ShooterSettings settings, ShotMethod method, double maxDuration,
+                                           unsigned int seeds)
             {
                 settings.method = method;
+                settings.seedGlideAngles = static_cast<int>(seeds);
                 settings.maxDuration = maxDuration;
                 settings.maxGlideChange = 4.0 * M_PI;
                 settings.maxHeadingChange = 4.0 * M_PI;
@@ -676,7 +678,9 @@ namespace ompl
             : ompl::base::Planner(si, "TrimFMT"),
               cache_(std::move(cache)),
               maxEdgeDuration_(cache_ ? cache_->shooter().settings().maxDuration : 3600.0),
-              shotMethod_(cache_ ? cache_->shooter().settings().method : ShotMethod::Newton)
+              shotMethod_(cache_ ? cache_->shooter().settings().method : ShotMethod::Newton),
+              shotSeeds_(cache_ ? static_cast<unsigned int>(std::max(0, cache_->shooter().settings().seedGlideAngles))
+                                : 0)
         {
             if (!cache_)
                 throw std::invalid_argument("TrimFMT: no shot cache");
@@ -703,6 +707,7 @@ namespace ompl
             declareParam<unsigned int>("threads", this, &TrimFMT::setThreads, &TrimFMT::getThreads, "0:1:64");
             declareParam<std::string>("shot_method", this, &TrimFMT::setShotMethod, &TrimFMT::getShotMethod,
                                       "newton,lookup");
+            declareParam<unsigned int>("shot_seeds", this, &TrimFMT::setShotSeeds, &TrimFMT::getShotSeeds, "0:1:10");
             declareParam<unsigned long>("seed", this, &TrimFMT::setSeed, &TrimFMT::getSeed);
             declareParam<unsigned int>("goal_samples", this, &TrimFMT::setGoalSamples, &TrimFMT::getGoalSamples,
                                        "1:1:1000");
@@ -781,7 +786,7 @@ namespace ompl
             const auto *space = si_->getStateSpace()->as<GliderTrimStateSpace>();
             const GliderModel &model = space->model();
             const unsigned int threads = threads_ > 0 ? threads_ : std::max(1u, std::thread::hardware_concurrency());
-            impl_ = std::make_unique<Impl>(si_, cache_->shooter(), shotMethod_, maxEdgeDuration_,
+            impl_ = std::make_unique<Impl>(si_, cache_->shooter(), shotMethod_, maxEdgeDuration_, shotSeeds_,
                                            cache_->departureTime(), threads);
             solution_.reset();
             stats_.clear();

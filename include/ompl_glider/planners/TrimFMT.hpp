@@ -111,6 +111,11 @@ namespace ompl
             void setShotMethod(const std::string &name);
             /** \brief The shot method. */
             std::string getShotMethod() const;
+            /** \brief Glide angles of the shooter's last-resort seed table (0 disables it: an unreachable target
+                then fails fast, at the risk of missing a reachable one that Newton from the closed forms misses). */
+            void setShotSeeds(unsigned int n) { shotSeeds_ = n; }
+            /** \brief Glide angles of the shooter's seed table. */
+            unsigned int getShotSeeds() const { return shotSeeds_; }
             /** \brief Seed of the sample generators. */
             void setSeed(unsigned long seed) { seed_ = seed; }
             /** \brief Seed of the sample generators. */
@@ -140,6 +145,7 @@ namespace ompl
             double maxEdgeDuration_;
             unsigned int threads_{0};
             ShotMethod shotMethod_{ShotMethod::Newton};
+            unsigned int shotSeeds_;
             unsigned long seed_{1};
             unsigned int goalSamples_{64};
             std::optional<TrimFMTSolution> solution_;
