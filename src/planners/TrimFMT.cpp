@@ -475,7 +475,9 @@ namespace ompl
                     const int r = bwd_[b].first;
                     const std::size_t e = bwd_[b].second;
                     const Edge &edge = edges_[e];
-                    if (openAt_[r].empty() || edge.status != Feasible)
+                    // An edge already found blocked cannot be the best parent's: skipping it lets x connect to the
+                    // best collision-free parent now instead of waiting for the blocked one to close.
+                    if (openAt_[r].empty() || edge.status != Feasible || edge.collision == Blocked)
                         continue;
                     // The departure part of the edge cost depends on the parent only; find the best parent here.
                     double bestFrom = kInf;

@@ -42,10 +42,10 @@ namespace ompl
             A shot's trim and duration depend only on the two positions and the departure time, so shots are made
             and cached once per ordered pair of sample positions, in parallel; the node attitudes enter through the
             change limits and the pinned EnergyModel transitions, which are cheap. Pairs farther apart than the
-            shooter's conservative reachBound() are pruned without shooting. Lazy: only the chosen best-parent edge
-            is collision-checked (its integrated trajectory against the environment and the bounds). Results do not
-            depend on the number of threads: every parallel step writes by index and is reduced in index order,
-            ties broken by node index.
+            shooter's conservative reachBound() are pruned without shooting. Lazy: only the chosen best-parent edge is
+           collision-checked (its integrated trajectory against the environment and the bounds); an edge once found
+           blocked is no longer a parent candidate. Results do not depend on the number of threads: every parallel step
+           writes by index and is reduced in index order, ties broken by node index.
 
             Departure time: every shot departs at the cache's departure time, which is exact for static flows. */
         class TrimFMT : public ompl::base::Planner
