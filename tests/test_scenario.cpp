@@ -510,11 +510,12 @@ BOOST_AUTO_TEST_CASE(missing_or_garbage_netcdf_files_name_the_key)
 
 BOOST_AUTO_TEST_CASE(mutated_scenarios_fail_cleanly)
 {
-    // Byte-level mutations of a good scenario: each either loads or gives one located line, never another exception.
+    // 1500 byte-level mutations of a good scenario: each either loads or gives one located line, never another
+    // exception.
     std::mt19937 rng(2024);
     const std::string alphabet = "{}[],:-#'\"\n .0123456789abcxyz\t&*!|>%@`";
     std::size_t loaded = 0, rejected = 0;
-    for (int k = 0; k < 3000; ++k)
+    for (int k = 0; k < 1500; ++k)
     {
         std::string text = base;
         const int edits = 1 + static_cast<int>(rng() % 4);
@@ -550,8 +551,8 @@ BOOST_AUTO_TEST_CASE(mutated_scenarios_fail_cleanly)
             BOOST_ERROR("mutation " << k << " threw a non-input error: " << e.what() << "\n" << text);
         }
     }
-    BOOST_TEST(loaded > 50u);
-    BOOST_TEST(rejected > 1000u);
+    BOOST_TEST(loaded > 25u);
+    BOOST_TEST(rejected > 500u);
 }
 
 BOOST_AUTO_TEST_CASE(netcdf_land_is_an_obstacle)

@@ -529,7 +529,7 @@ namespace ompl
                 fcl::Transform3d at = identity;
                 at.translation() = q;
                 fcl::DistanceResultd result;
-                const double d = std::max(0.0, fcl::distance(&point, at, &mesh, identity, request, result));
+                const double d = std::max(0.0, fcl::distance(&mesh, identity, &point, at, request, result));
                 best = std::min(best, inside ? -d : d);
             };
             for (std::size_t i = 0; i < islands_.size(); ++i)
