@@ -93,7 +93,8 @@ namespace ompl
                 }
 
                 /** \brief Solve from x0 with an initial Jacobian guess; best holds the best iterate found. Stops once
-                    |residual| <= target, or after maxIterations, or when no step reduces the residual. */
+                    |residual| <= target, after maxIterations, when no step reduces the residual, or when the
+                    residual has not halved over the last few iterations. */
                 Outcome solve(const Vector &x0, Matrix jacobian, double target, int maxIterations, Iterate &best) const
                 {
                     Outcome outcome;
@@ -102,15 +103,22 @@ namespace ompl
                         return outcome;
                     bool fresh = false;  // jacobian is a finite-difference one at current.x
                     jacobian.col(N - 1) = current.endVelocity;
+                    // Residual norms of recent iterations: a solve that has not halved its residual in
+                    // stallWindow iterations is stuck in a local minimum (an unreachable target) and gives up.
+                    constexpr int stallWindow = 4;
+                    double history[stallWindow];
                     for (int iteration = 0; iteration < maxIterations && current.norm > target; ++iteration)
                     {
+                        if (iteration >= stallWindow && current.norm > 0.5 * history[iteration % stallWindow])
+                            break;
+                        history[iteration % stallWindow] = current.norm;
                         Vector step = jacobian.colPivHouseholderQr().solve(-current.residual);
                         if (!step.allFinite())
                             step = -jacobian.transpose() * current.residual;
                         Iterate trial;
                         bool accepted = false;
                         double scale = 1.0;
-                        for (int halving = 0; halving < 6 && !accepted; ++halving, scale *= 0.5)
+                        for (int halving = 0; halving < 4 && !accepted; ++halving, scale *= 0.5)
                         {
                             const Vector x = project_(current.x + scale * step);
                             if ((x - current.x).norm() == 0.0)

@@ -278,6 +278,11 @@ namespace ompl
                 std::vector<Solver::Vector> seeds() const
                 {
                     std::vector<std::pair<double, Solver::Vector>> candidates;
+                    // Seeds only need to land near the target, so they integrate coarsely.
+                    IntegratorSettings coarse = settings.integrator;
+                    coarse.absTol = std::max(coarse.absTol, 1e-2);
+                    coarse.relTol = std::max(coarse.relTol, 1e-4);
+                    coarse.maxStep = std::max(coarse.maxStep, 240.0);
                     const int nGamma = settings.seedGlideAngles;
                     const int nPhi = settings.seedHeadings;
                     for (int i = 0; i < nGamma; ++i)
@@ -293,7 +298,7 @@ namespace ompl
                             {
                                 closestApproach(
                                     integrateConstantVelocity(flow, model.waterVelocity({gamma, phi, ballast}), start,
-                                                              t0, timeLimit, settings.integrator),
+                                                              t0, timeLimit, coarse),
                                     target, gamma, phi, distance, best);
                             }
                             catch (const OutOfDomainError &)
@@ -358,7 +363,7 @@ namespace ompl
                     };
 
                     bool triedLine = false;
-                    constexpr int restarts = 3;
+                    constexpr int restarts = 2;
                     for (int i = 0; i < restarts; ++i)
                     {
                         const UniformSolution guess = closedForm(current);
@@ -389,9 +394,9 @@ namespace ompl
                     if (still)
                         return failure;
                     const std::vector<Solver::Vector> candidates = seeds();
-                    for (std::size_t i = 0; i < candidates.size() && i < 2; ++i)
-                        if (attempt(candidates[i], uniformJacobian(model, ballast, candidates[i])))
-                            return ShotStatus::Ok;
+                    if (!candidates.empty() &&
+                        attempt(candidates.front(), uniformJacobian(model, ballast, candidates.front())))
+                        return ShotStatus::Ok;
                     return failure;
                 }
 
