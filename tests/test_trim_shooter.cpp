@@ -260,6 +260,8 @@ BOOST_AUTO_TEST_CASE(impossible_targets_have_the_right_reason)
     // Directly below and above: a glider cannot go vertically in still water.
     BOOST_TEST(statusName(calm.shoot(from, {0, 0, 300}, 0).status) == "angle_limits");
     BOOST_TEST(statusName(calm.shoot(from, {0, 0, 20}, 0).status) == "angle_limits");
+    // The start itself: a glide cannot stand still.
+    BOOST_TEST(statusName(calm.shoot(from, from.position, 0).status) == "unreachable");
     // Too far for maxDuration, and beyond the reach bound.
     BOOST_TEST(statusName(calm.shoot(from, {3500, 0, 400}, 0).status) == "unreachable");
     BOOST_TEST(calm.reachBound() == calm.settings().maxDuration * model.maxSpeed());

@@ -447,7 +447,7 @@ namespace ompl
                 throw std::invalid_argument("TrimShooter: the flow must not be null");
             if (!(settings_.tolerance > 0.0) || !(settings_.maxDuration > 0.0) || settings_.maxIterations < 1 ||
                 !(settings_.newtonTarget > 0.0 && settings_.newtonTarget <= 1.0) || settings_.lookupGlideAngles < 1 ||
-                settings_.lookupHeadings < 1)
+                settings_.seedGlideAngles < 0 || settings_.seedHeadings < 0 || settings_.lookupHeadings < 1)
                 throw std::invalid_argument("TrimShooter: invalid settings");
         }
 
@@ -478,8 +478,9 @@ namespace ompl
 
             Shot shot;
             shot.residual = (target - from.position).norm();
-            if (shot.residual > reachBound())
-                return shot;  // Unreachable
+            // A glide always moves, so the start itself is unreachable; so is anything beyond the reach bound.
+            if (!(shot.residual > 0.0) || shot.residual > reachBound())
+                return shot;
             const double timeLimit = detail::forecastLimit(*flow_, departureTime, settings_.maxDuration);
             if (!(timeLimit > 0.0))
             {

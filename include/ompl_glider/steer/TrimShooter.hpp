@@ -60,7 +60,8 @@ namespace ompl
 
             /** \brief Shoot from a node state at a departure time to a target position. The energy covers
                 from-node -> trim only (plus hotel); the to-node attitude is taken equal to the trim. Ballast follows
-                eq. 4.4: full (dive) unless the target is shallower. Throws std::invalid_argument if the from-state's
+                eq. 4.4: full (dive) unless the target is shallower. The start position itself is Unreachable (a glide
+                always moves). Throws std::invalid_argument if the from-state's
                 attitude admits no steady glide or an input is not finite. */
             Shot shoot(const VehicleState &from, const Eigen::Vector3d &target, double departureTime) const;
 
