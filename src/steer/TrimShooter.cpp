@@ -382,7 +382,9 @@ namespace ompl
                         const Solver::Vector x0 = project({guess.glideAngle, guess.heading, guess.duration});
                         if (attempt(x0, uniformJacobian(model, ballast, x0)))
                             return ShotStatus::Ok;
-                        if (still || result.trajectory.empty())
+                        // A solve that ends pressed against the change or glide-angle limits wants a trim beyond
+                        // them; other guesses of the same target want it too.
+                        if (still || result.trajectory.empty() || failure == ShotStatus::AngleLimits)
                             return failure;
                         const Eigen::Vector3d travelled = toEnu((result.trajectory.back().p - start) / result.x[2]);
                         const Eigen::Vector3d seen =
