@@ -6,6 +6,7 @@
 #include "ompl_glider/steer/TrimShooter.hpp"
 
 #include <memory>
+#include <vector>
 
 using namespace ompl::glider;
 using namespace steer_test;
@@ -109,11 +110,20 @@ BOOST_AUTO_TEST_CASE(uniform_flow_closed_form)
 
 BOOST_AUTO_TEST_CASE(gyre_and_depth_decaying_random_targets)
 {
-    const AsvModel asv(0.8);
-    for (const FlowFieldPtr &flow : {FlowFieldPtr(std::make_shared<TaylorGreenFlow>(0.5, 600.0)),
-                                     FlowFieldPtr(std::make_shared<DepthDecayingFlow>(0.4, 0.3, 100.0))})
+    struct Case
     {
-        const HeadingShooter shooter(asv, flow, nullptr);
+        double speed;
+        FlowFieldPtr flow;
+        double minFeasible;
+    };
+    // The last gyre is nearly as fast as the vessel: only mean-current restarts find most of its connections.
+    const std::vector<Case> cases = {{0.8, std::make_shared<TaylorGreenFlow>(0.5, 600.0), 0.9},
+                                     {0.8, std::make_shared<DepthDecayingFlow>(0.4, 0.3, 100.0), 0.9},
+                                     {1.0, std::make_shared<TaylorGreenFlow>(0.9, 400.0), 0.85}};
+    for (const auto &c : cases)
+    {
+        const AsvModel asv(c.speed);
+        const HeadingShooter shooter(asv, c.flow, nullptr);
         Random random(17);
         int feasible = 0;
         const int count = 120;
@@ -135,11 +145,12 @@ BOOST_AUTO_TEST_CASE(gyre_and_depth_decaying_random_targets)
             BOOST_TEST(shot.residual <= shooter.settings().tolerance);
             BOOST_TEST((shot.trajectory.back().p - goal).norm() <= shooter.settings().tolerance);
             const Eigen::Vector3d end =
-                rk4(*flow, asv.waterVelocity(shot.trim.heading), from, t0, shot.duration, 0.25, true);
+                rk4(*c.flow, asv.waterVelocity(shot.trim.heading), from, t0, shot.duration, 0.25, true);
             BOOST_TEST((end - goal).norm() <= shooter.settings().tolerance);
         }
-        BOOST_TEST_MESSAGE(flow->typeName() << ": " << feasible << " of " << count << " feasible");
-        BOOST_TEST(feasible >= count * 7 / 10);
+        BOOST_TEST_MESSAGE(c.flow->typeName()
+                           << " at " << c.flow->maxSpeed() << " m/s: " << feasible << " of " << count << " feasible");
+        BOOST_TEST(feasible >= c.minFeasible * count);
     }
 }
 

@@ -62,24 +62,6 @@ namespace ompl
                 shot.status = ShotStatus::BeyondForecast;
                 return shot;
             }
-            double heading = 0.0;
-            double duration = 0.0;
-            try
-            {
-                const Eigen::Vector3d startCurrent = flow_->velocity(from, departureTime);
-                if (!solveUniform(delta, startCurrent.head<2>(), model_.speed(), heading, duration) &&
-                    !solveUniform(delta, flow_->velocity(goal, departureTime).head<2>(), model_.speed(), heading,
-                                  duration))
-                    return shot;
-            }
-            catch (const OutOfDomainError &)
-            {
-                shot.status = ShotStatus::BeyondForecast;
-                return shot;
-            }
-            if (duration > settings_.maxDuration)
-                return shot;
-
             const bool still = flow_->maxSpeed() == 0.0;
             const auto evaluate = [&](const Solver::Vector &x, Solver::Iterate &iterate)
             {
@@ -99,19 +81,76 @@ namespace ompl
             const auto project = [&](const Solver::Vector &x)
             { return Solver::Vector(x[0], std::clamp(x[1], tMin, timeLimit)); };
             const Solver solver(evaluate, project, Solver::Vector(1e-4, 0.0));
-            const Solver::Vector x0(heading, std::min(duration, timeLimit));
-            Solver::Matrix jacobian = Solver::Matrix::Zero();
-            jacobian.col(0) = x0[1] * model_.speed() * Eigen::Vector2d(-std::sin(heading), std::cos(heading));
+
+            // As for the glider: Newton from the closed form of the start's current, then restarts from the closed
+            // form of the mean current that the best trajectory so far saw (exact for the right one).
+            Eigen::Vector2d current;
+            try
+            {
+                current = flow_->velocity(from, departureTime).head<2>();
+            }
+            catch (const OutOfDomainError &)
+            {
+                shot.status = ShotStatus::BeyondForecast;
+                return shot;
+            }
             Solver::Iterate result;
-            const auto outcome = solver.solve(x0, jacobian, settings_.newtonTarget * settings_.tolerance,
-                                              settings_.maxIterations, result);
+            bool triedGoal = false;
+            constexpr int attempts = 3;
+            for (int attempt = 0; attempt < attempts; ++attempt)
+            {
+                double heading = 0.0;
+                double duration = 0.0;
+                if (!solveUniform(delta, current, model_.speed(), heading, duration))
+                {
+                    if (still || triedGoal)
+                        break;
+                    triedGoal = true;
+                    try
+                    {
+                        current = flow_->velocity(goal, departureTime).head<2>();
+                    }
+                    catch (const OutOfDomainError &)
+                    {
+                        break;
+                    }
+                    continue;
+                }
+                if (still && duration > settings_.maxDuration)
+                    break;
+                if (still && duration > timeLimit)
+                {
+                    shot.status = ShotStatus::BeyondForecast;
+                    return shot;
+                }
+                const Solver::Vector x0 = project({heading, duration});
+                Solver::Matrix jacobian = Solver::Matrix::Zero();
+                jacobian.col(0) = x0[1] * model_.speed() * Eigen::Vector2d(-std::sin(heading), std::cos(heading));
+                Solver::Iterate best;
+                const auto outcome = solver.solve(x0, jacobian, settings_.newtonTarget * settings_.tolerance,
+                                                  settings_.maxIterations, best);
+                if (best.trajectory.empty())
+                {
+                    if (outcome.leftDomain)
+                        shot.status = ShotStatus::BeyondForecast;
+                    break;
+                }
+                const bool atTimeLimit = best.x[1] >= timeLimit && timeLimit < settings_.maxDuration;
+                shot.status = outcome.leftDomain || atTimeLimit ? ShotStatus::BeyondForecast : ShotStatus::Unreachable;
+                if (result.trajectory.empty() || best.norm < result.norm)
+                    result = std::move(best);
+                if (result.norm <= settings_.tolerance || still)
+                    break;
+                const Eigen::Vector2d seen = (result.trajectory.back().p - from).head<2>() / result.x[1] -
+                                             model_.waterVelocity(result.x[0]).head<2>();
+                if ((seen - current).norm() < 1e-9)
+                    break;
+                current = seen;
+            }
             if (result.trajectory.empty() || !(result.norm <= settings_.tolerance))
             {
-                shot.residual = result.trajectory.empty() ? shot.residual : result.norm;
-                const bool atTimeLimit = !result.trajectory.empty() && result.x[1] >= timeLimit;
-                if (outcome.leftDomain || (atTimeLimit && timeLimit < settings_.maxDuration) ||
-                    (still && duration > timeLimit))
-                    shot.status = ShotStatus::BeyondForecast;
+                if (!result.trajectory.empty())
+                    shot.residual = result.norm;
                 return shot;
             }
             shot.trim = {0.0, wrapAngle(result.x[0]), 0.0};
