@@ -39,13 +39,34 @@ namespace
             const double bearing = -kPi + 2.0 * kPi * unit(rng);
             const double horizontal = 100.0 + 850.0 * unit(rng);
             const double elevation = (3.0 + 42.0 * unit(rng)) * kPi / 180.0 * (unit(rng) < 0.5 ? -1.0 : 1.0);
-            const double up = std::clamp(horizontal * std::tan(elevation), c.from.position.z() - 400.0,
-                                         c.from.position.z());
-            c.target = c.from.position +
-                       Eigen::Vector3d(horizontal * std::cos(bearing), horizontal * std::sin(bearing), -up);
+            const double up =
+                std::clamp(horizontal * std::tan(elevation), c.from.position.z() - 400.0, c.from.position.z());
+            c.target =
+                c.from.position + Eigen::Vector3d(horizontal * std::cos(bearing), horizontal * std::sin(bearing), -up);
             const double gamma = std::clamp(elevation, -0.6, 0.6);
             const double signedGamma = std::abs(gamma) < model.glideAngleMin() ? -0.2 : gamma;
             c.from.attitude = {signedGamma, bearing, model.ballastFor(signedGamma)};
+            cases.push_back(c);
+        }
+        return cases;
+    }
+
+    // Planner-like node pairs: random positions 0-1.1 km apart and random node attitudes, so that the change limits
+    // reject most of them, as in trim-based FMT*'s all-pairs connection attempts.
+    std::vector<Case> makeNodePairs(const GliderModel &model, int count, unsigned seed)
+    {
+        std::mt19937_64 rng(seed + 1000u);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        std::vector<Case> cases;
+        for (int i = 0; i < count; ++i)
+        {
+            Case c;
+            c.from.position = {-400.0 + 800.0 * unit(rng), -400.0 + 800.0 * unit(rng), 400.0 * unit(rng)};
+            c.target = {-400.0 + 800.0 * unit(rng), -400.0 + 800.0 * unit(rng), 400.0 * unit(rng)};
+            const double magnitude =
+                model.glideAngleMin() + (model.glideAngleMax() - model.glideAngleMin()) * unit(rng);
+            const double gamma = unit(rng) < 0.5 ? -magnitude : magnitude;
+            c.from.attitude = {gamma, -kPi + 2.0 * kPi * unit(rng), model.ballastFor(gamma)};
             cases.push_back(c);
         }
         return cases;
@@ -112,8 +133,7 @@ int main(int argc, char **argv)
         {"uniform [0.2, -0.1, 0]", makeAnalyticFlow("uniform", {{"velocity", {0.2, -0.1, 0.0}}})},
         {"depth_decaying [0.3, 0.1] D=150",
          makeAnalyticFlow("depth_decaying", {{"surface_velocity", {0.3, 0.1}}, {"decay_depth", {150.0}}})},
-        {"taylor_green U=0.4 L=700",
-         makeAnalyticFlow("taylor_green", {{"speed", {0.4}}, {"cell_size", {700.0}}})},
+        {"taylor_green U=0.4 L=700", makeAnalyticFlow("taylor_green", {{"speed", {0.4}}, {"cell_size", {700.0}}})},
     };
 
     std::printf("bench_shooter: %d random targets per flow (<= 1 km), seed %u, lookup table 30 x 72\n", count, seed);
@@ -147,7 +167,8 @@ int main(int argc, char **argv)
                 lookupAll.push_back(l.shots[i].residual);
         }
         std::printf("\n  flow %s\n", flow.label.c_str());
-        std::printf("    newton: %8.1f shots/s  feasible %3d / %zu\n", n.shotsPerSecond(), newtonFeasible, cases.size());
+        std::printf("    newton: %8.1f shots/s  feasible %3d / %zu\n", n.shotsPerSecond(), newtonFeasible,
+                    cases.size());
         std::printf("    lookup: %8.1f shots/s  feasible %3d / %zu (residual <= 0.1 m)\n", l.shotsPerSecond(),
                     lookupFeasible, cases.size());
         printResiduals("newton, feasible shots", newtonOk);
@@ -159,5 +180,21 @@ int main(int argc, char **argv)
     }
     std::printf("\n  all flows: newton %.3f s, lookup %.3f s per pass over the targets (speed-up x%.1f)\n", totalNewton,
                 totalLookup, totalLookup / totalNewton);
+
+    // Newton on planner-like pairs, against Newton on the aligned targets above, in the same flow.
+    const FlowFieldPtr gyre = flows.back().field;
+    const TrimShooter newton(model, energy, gyre, nullptr);
+    const std::vector<Case> pairs = makeNodePairs(model, 4 * count, seed);
+    const Run aligned = run(newton, cases, 1.0);
+    const Run planner = run(newton, pairs, 1.0);
+    int byStatus[5] = {0, 0, 0, 0, 0};
+    for (const auto &shot : planner.shots)
+        ++byStatus[static_cast<int>(shot.status)];
+    std::printf("\n  planner-like node pairs in %s (random attitudes, default change limits), newton only:\n",
+                flows.back().label.c_str());
+    std::printf("    %zu pairs: ok %d, angle_limits %d, unreachable %d\n", pairs.size(), byStatus[0], byStatus[2],
+                byStatus[1]);
+    std::printf("    %.1f shots/s against %.1f on the aligned targets (x%.2f)\n", planner.shotsPerSecond(),
+                aligned.shotsPerSecond(), planner.shotsPerSecond() / aligned.shotsPerSecond());
     return 0;
 }
