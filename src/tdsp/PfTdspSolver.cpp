@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -41,7 +43,43 @@ namespace ompl
             }
         }
 
-        bool PfTdspSolver::solve(std::size_t maxIterations)
+        std::vector<std::size_t> PfTdspSolver::sweepOrder() const
+        {
+            // Static lower bound on the distance to a goal (each edge at its fastest), by Dijkstra over reversed
+            // edges; nodes that cannot reach a goal even so come last.
+            const std::size_t n = graph_.numNodes();
+            std::vector<double> bound(n, PiecewiseConstant::infinity);
+            using Item = std::pair<double, std::size_t>;
+            std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+            for (std::size_t g : graph_.goals())
+            {
+                bound[g] = 0.0;
+                open.emplace(0.0, g);
+            }
+            while (!open.empty())
+            {
+                const auto [d, v] = open.top();
+                open.pop();
+                if (d != bound[v])
+                    continue;
+                for (std::size_t u : predecessors_[v])
+                    for (std::size_t e : graph_.outEdges(u))
+                        if (graph_.edge(e).to == v && d + graph_.edge(e).travelTime.minValue() < bound[u])
+                        {
+                            bound[u] = d + graph_.edge(e).travelTime.minValue();
+                            open.emplace(bound[u], u);
+                        }
+            }
+            std::vector<std::size_t> order;
+            for (std::size_t s = 0; s < n; ++s)
+                if (!graph_.isGoal(s))
+                    order.push_back(s);
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t a, std::size_t b) { return bound[a] < bound[b]; });
+            return order;
+        }
+
+        bool PfTdspSolver::solve(std::size_t maxIterations, Schedule schedule)
         {
             const std::size_t n = graph_.numNodes();
             travel_.assign(n, PiecewiseConstant());
@@ -49,26 +87,38 @@ namespace ompl
             next_.assign(n, PiecewiseConstant());
             converged_ = false;
             iterations_ = 0;
-            // Goals changed "at iteration 0": their predecessors are the first to relax.
-            std::vector<char> changedBefore(n, 0), changedNow(n, 0);
+            predecessors_.assign(n, {});
+            for (std::size_t e = 0; e < graph_.numEdges(); ++e)
+            {
+                auto &p = predecessors_[graph_.edge(e).to];
+                if (std::find(p.begin(), p.end(), graph_.edge(e).from) == p.end())
+                    p.push_back(graph_.edge(e).from);
+            }
+            // A node is dirty when a successor changed after its last relaxation; only dirty nodes are relaxed,
+            // which changes the cost of an iteration but not its result.
+            std::vector<char> dirty(n, 0);
+            auto markPredecessors = [&](std::size_t s)
+            {
+                for (std::size_t p : predecessors_[s])
+                    if (!graph_.isGoal(p))
+                        dirty[p] = 1;
+            };
             for (std::size_t g : graph_.goals())
             {
                 travel_[g] = PiecewiseConstant::constant(0.0, std::numeric_limits<double>::lowest());
-                changedBefore[g] = 1;
+                markPredecessors(g);
             }
-            std::vector<std::size_t> swapped;
-            while (iterations_ < maxIterations)
+            const std::vector<std::size_t> order = sweepOrder();
+            std::vector<std::size_t> changed;
+            while (iterations_ < maxIterations && std::find(dirty.begin(), dirty.end(), 1) != dirty.end())
             {
                 ++iterations_;
-                swapped.clear();
-                for (std::size_t s = 0; s < n; ++s)
+                changed.clear();
+                for (std::size_t s : order)
                 {
-                    if (graph_.isGoal(s))
+                    if (!dirty[s])
                         continue;
-                    const auto &out = graph_.outEdges(s);
-                    if (std::none_of(out.begin(), out.end(),
-                                     [&](std::size_t e) { return changedBefore[graph_.edge(e).to] != 0; }))
-                        continue;
+                    dirty[s] = 0;
                     relaxNode(s);
                     // The policy is refreshed even when T_s stays, so ties resolve against the latest iterates.
                     auto &pol = policy_[s];
@@ -82,23 +132,24 @@ namespace ompl
                         }
                     next_[s] = acc_;
                     next_[s].mergeEqualNeighbours();
-                    if (next_[s] != travel_[s])
+                    if (next_[s] == travel_[s])
+                        continue;
+                    if (schedule == Schedule::GaussSeidel)
                     {
-                        changedNow[s] = 1;
-                        swapped.push_back(s);
+                        std::swap(travel_[s], next_[s]);
+                        markPredecessors(s);
                     }
+                    else
+                        changed.push_back(s);
                 }
-                // Jacobi update: every node of this iteration read the previous iterates.
-                for (std::size_t s : swapped)
-                    std::swap(travel_[s], next_[s]);
-                std::swap(changedBefore, changedNow);
-                std::fill(changedNow.begin(), changedNow.end(), 0);
-                if (swapped.empty())
+                // Jacobi: every node of this iteration read the previous iterates.
+                for (std::size_t s : changed)
                 {
-                    converged_ = true;
-                    break;
+                    std::swap(travel_[s], next_[s]);
+                    markPredecessors(s);
                 }
             }
+            converged_ = std::find(dirty.begin(), dirty.end(), 1) == dirty.end();
             next_.clear();
             return converged_;
         }

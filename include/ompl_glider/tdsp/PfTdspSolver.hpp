@@ -45,27 +45,41 @@ namespace ompl
         };
 
         /** \brief Algorithm 1 of the thesis: PF-based value iteration for the non-FIFO time-dependent shortest path
-            problem without waiting. Starting from T^0 = 0 at goals and +infinity elsewhere, it iterates
-            T_s^{k+1}(t) = min over edges (s, s') of C_ss'(t) + T_s'^k(t + C_ss'(t)), so T^k is the least travel
-            time over walks of at most k edges. The sequence is non-increasing and, because every edge takes at
-            least min C > 0, reaches its fixed point T* after finitely many iterations; convergence is detected by
-            exact equality of the canonical functions. A node is recomputed only when a successor changed in the
-            previous iteration, which changes the cost but not the iterates. */
+            problem without waiting. Starting from T = 0 at goals and +infinity elsewhere, it relaxes
+            T_s(t) <- min over edges (s, s') of C_ss'(t) + T_s'(t + C_ss'(t)) until nothing changes. The iterates
+            never increase and, because every edge takes at least min C > 0, reach the fixed point T* after
+            finitely many iterations; convergence is detected by exact equality of the canonical functions. A node
+            is relaxed only when a successor changed since its last relaxation, which changes the cost of an
+            iteration but not its result.
+
+            Two schedules reach the same T*. Schedule::Jacobi is algorithm 1 as written: iteration k + 1 reads only
+            iteration k, so T^k is the least travel time over walks of at most k edges and the iteration count is
+            the thesis's. Schedule::GaussSeidel (the default) sweeps the nodes nearest the goal first (by a static
+            lower bound) and uses every new function at once, which needs fewer, cheaper iterations. */
         class PfTdspSolver
         {
         public:
+            /** \brief Order of the relaxations within an iteration. */
+            enum class Schedule
+            {
+                /** \brief Iteration k + 1 reads only iteration k (algorithm 1 as written). */
+                Jacobi,
+                /** \brief Nodes nearest the goal first, new functions used at once. */
+                GaussSeidel
+            };
+
             /** \brief Solve on \a graph, which must outlive the solver. */
             explicit PfTdspSolver(const TimeDependentGraph &graph);
 
             /** \brief Iterate to the fixed point or \a maxIterations; returns converged(). Without convergence the
-                functions are upper bounds (walks of at most maxIterations edges) and the policy still realises
-                them. */
-            bool solve(std::size_t maxIterations = 100000);
+                functions are upper bounds (with Jacobi: over walks of at most maxIterations edges) and following
+                the policy still reaches a goal within them. */
+            bool solve(std::size_t maxIterations = 100000, Schedule schedule = Schedule::GaussSeidel);
 
             /** \brief True if the last solve() reached the fixed point. */
             bool converged() const { return converged_; }
 
-            /** \brief Iterations performed, including the one that found no change. */
+            /** \brief Iterations (sweeps over the dirty nodes) performed; the last one found no change. */
             std::size_t iterations() const { return iterations_; }
 
             /** \brief Number of pieces of T_s. */
@@ -92,12 +106,16 @@ namespace ompl
             const TimeDependentGraph &graph() const { return graph_; }
 
         private:
+            /** \brief Non-goal nodes by increasing static lower bound on the distance to a goal. */
+            std::vector<std::size_t> sweepOrder() const;
+
             /** \brief Compute T_s^{k+1} and its labels from the current iterates into the scratch buffers. */
             void relaxNode(std::size_t node);
 
             const TimeDependentGraph &graph_;
             std::vector<PiecewiseConstant> travel_;
             std::vector<TdspPolicy> policy_;
+            std::vector<std::vector<std::size_t>> predecessors_;
             bool converged_{false};
             std::size_t iterations_{0};
 
