@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE pf_tdsp_solver
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -142,7 +143,9 @@ BOOST_AUTO_TEST_CASE(iteration_cap_gives_realisable_upper_bounds)
 {
     Figure52 fig;
     PfTdspSolver solver(fig.graph);
-    BOOST_TEST(!solver.solve(2));
+    BOOST_CHECK(solver.status() == PfTdspSolver::Status::Unsolved);
+    BOOST_TEST(!solver.solve(2, PfTdspSolver::Schedule::Jacobi));
+    BOOST_CHECK(solver.status() == PfTdspSolver::Status::IterationCap);
     BOOST_TEST(solver.iterations() == 2u);
     // T^2: walks of at most two edges.
     checkFunction(solver.travelTime(fig.s0), {0.0, 1.9, 3.5}, {5.1, 2.8, 1.2});
@@ -225,4 +228,68 @@ BOOST_AUTO_TEST_CASE(graph_validation)
     BOOST_TEST(g.findNode("a").value() == a);
     BOOST_TEST(!g.findNode("b").has_value());
     BOOST_TEST(g.minTravelTime() == inf);
+}
+
+BOOST_AUTO_TEST_CASE(jacobi_iterates_are_walks_of_at_most_k_edges)
+{
+    // A chain a -> b -> c -> goal: under Jacobi, T_a is finite only from the third iteration on; Gauss-Seidel in
+    // goal-first order gets it in the first. Both end at the same T*.
+    TimeDependentGraph g;
+    const auto a = g.addNode("a"), b = g.addNode("b"), c = g.addNode("c"), goal = g.addNode("goal");
+    g.addGoal(goal);
+    g.addEdge(a, b, PiecewiseConstant::constant(1.0, 0.0));
+    g.addEdge(b, c, PiecewiseConstant::constant(1.0, 0.0));
+    g.addEdge(c, goal, PiecewiseConstant::constant(1.0, 0.0));
+    PfTdspSolver jacobi(g), gauss(g);
+    jacobi.solve(2, PfTdspSolver::Schedule::Jacobi);
+    BOOST_TEST(jacobi.travelTime(a).empty());
+    BOOST_TEST(jacobi.travelTime(b)(0.0) == 2.0);
+    gauss.solve(1, PfTdspSolver::Schedule::GaussSeidel);
+    BOOST_TEST(gauss.travelTime(a)(0.0) == 3.0);
+    BOOST_TEST(jacobi.solve(100, PfTdspSolver::Schedule::Jacobi));
+    BOOST_TEST(jacobi.iterations() == 3u);  // one per edge of the longest walk; nothing is dirty after
+    BOOST_TEST(gauss.solve());
+    BOOST_TEST(gauss.iterations() == 1u);
+    for (std::size_t s = 0; s < g.numNodes(); ++s)
+        BOOST_CHECK(jacobi.travelTime(s) == gauss.travelTime(s));
+}
+
+BOOST_AUTO_TEST_CASE(breakpoint_budget_stops_with_valid_bounds)
+{
+    Figure52 fig;
+    PfTdspSolver solver(fig.graph);
+    PfTdspSolver::Options options;
+    options.maxBreakpoints = 3;
+    BOOST_TEST(!solver.solve(options));
+    BOOST_CHECK(solver.status() == PfTdspSolver::Status::BreakpointCap);
+    BOOST_TEST(solver.totalBreakpoints() > 3u);
+    const double t = solver.travelTime(fig.s0)(1.0);
+    const TdspPath p = solver.path(fig.s0, 1.0);
+    BOOST_TEST(p.times.back() - 1.0 <= t + 1e-12);
+    options.maxBreakpoints = 100;
+    BOOST_TEST(solver.solve(options));
+    BOOST_TEST(solver.totalBreakpoints() == 5u);
+}
+
+BOOST_AUTO_TEST_CASE(quantized_graph_rounds_to_a_power_of_two_lattice)
+{
+    Figure52 fig;
+    const TimeDependentGraph q = fig.graph.quantized(0.25);
+    // 5.1 -> 5.25 (up), 1.2 -> 1.25, 3.5 stays, self-loop 1.6 -> 1.75.
+    BOOST_CHECK(q.edge(fig.direct).travelTime == PiecewiseConstant({0.0, 3.5}, {5.25, 1.25}));
+    BOOST_CHECK(q.edge(fig.loop).travelTime == PiecewiseConstant::constant(1.75, 0.0));
+    BOOST_TEST(q.isGoal(fig.s1));
+    BOOST_TEST(q.name(fig.s0) == "s0");
+    // Breakpoints round to the nearest lattice point; a piece rounding leaves empty disappears.
+    TimeDependentGraph g;
+    const auto a = g.addNode("a");
+    g.addEdge(a, a, PiecewiseConstant({0.1, 0.2, 0.9}, {1.0, 2.0, 3.0}));
+    BOOST_CHECK(g.quantized(1.0).edge(0).travelTime == PiecewiseConstant({0.0, 1.0}, {2.0, 3.0}));
+    BOOST_CHECK_THROW(g.quantized(0.3), std::invalid_argument);
+    BOOST_CHECK_THROW(g.quantized(0.0), std::invalid_argument);
+    // On the lattice every breakpoint of the solution is a multiple of the step.
+    PfTdspSolver solver(q);
+    BOOST_REQUIRE(solver.solve());
+    for (double t : solver.travelTime(fig.s0).times())
+        BOOST_TEST(std::fmod(t, 0.25) == 0.0);
 }

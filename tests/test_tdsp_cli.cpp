@@ -32,12 +32,12 @@ namespace
         std::string err;
     };
 
-    Run runTdsp(const std::string &graph, const std::string &out)
+    Run runTdsp(const std::string &graph, const std::string &out, const std::string &extra = "")
     {
         fs::create_directories(workDir);
         const std::string errFile = workDir + "stderr.txt";
         const std::string cmd = std::string("'") + OMPL_GLIDER_CLI + "' tdsp --graph '" + graph + "' --out '" + out +
-                                "' > /dev/null 2> '" + errFile + "'";
+                                "' " + extra + " > /dev/null 2> '" + errFile + "'";
         const int status = std::system(cmd.c_str());
         return {status, slurp(errFile)};
     }
@@ -178,4 +178,28 @@ BOOST_AUTO_TEST_CASE(bad_graphs_are_refused)
     BOOST_TEST(r.status != 0);
     BOOST_TEST(!fs::exists(out));
     BOOST_TEST(r.err.find("cannot read") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(resolution_and_breakpoint_budget)
+{
+    // --resolution 0.25: 5.1 -> 5.25, 1.2 -> 1.25, 1.6 -> 1.75 (rounded up), exact on the lattice. From 0, two
+    // self-loops now reach 3.5 exactly: 1.75 + 1.75 + 1.25 = 4.75 beats 5.25.
+    const std::string out = workDir + "example_quantized.result.json";
+    BOOST_REQUIRE_EQUAL(runTdsp(dataDir + "example_5_2.json", out, "--resolution 0.25").status, 0);
+    const json r = json::parse(slurp(out));
+    BOOST_TEST(r["travel_time"]["s0"]["values"][0].get<double>() == 4.75);
+    BOOST_TEST(r["departure_windows"][0]["travel_time"].get<double>() == 1.25);
+
+    const std::string bad = workDir + "example_bad_resolution.result.json";
+    fs::remove(bad);
+    Run run = runTdsp(dataDir + "example_5_2.json", bad, "--resolution 0.3");
+    BOOST_TEST(run.status != 0);
+    BOOST_TEST(!fs::exists(bad));
+    BOOST_TEST(run.err.find("must be a power of two") != std::string::npos, run.err);
+
+    run = runTdsp(dataDir + "grid_3x3.json", bad, "--max-breakpoints 5");
+    BOOST_TEST(run.status != 0);
+    BOOST_TEST(!fs::exists(bad));
+    BOOST_TEST(run.err.find("outgrew 5 breakpoints") != std::string::npos, run.err);
+    BOOST_TEST(run.err.find("--resolution") != std::string::npos, run.err);
 }

@@ -197,6 +197,11 @@ namespace
                     }
                 }
         }
+        // Algorithm 1's Jacobi schedule reaches the same fixed point.
+        PfTdspSolver jacobi(g);
+        BOOST_REQUIRE(jacobi.solve(100000, PfTdspSolver::Schedule::Jacobi));
+        for (std::size_t s = 0; s < raw.nodes; ++s)
+            BOOST_CHECK(jacobi.travelTime(s) == solver.travelTime(s));
         // The DOT baseline at the lattice resolution gives the very same functions.
         DotSolver dot(g, step);
         dot.solve();

@@ -21,14 +21,6 @@ namespace ompl
 
         PfTdspSolver::PfTdspSolver(const TimeDependentGraph &graph) : graph_(graph) {}
 
-        std::size_t PfTdspSolver::totalBreakpoints() const
-        {
-            std::size_t n = 0;
-            for (const auto &f : travel_)
-                n += f.size();
-            return n;
-        }
-
         void PfTdspSolver::relaxNode(std::size_t node)
         {
             acc_.clear();
@@ -81,12 +73,21 @@ namespace ompl
 
         bool PfTdspSolver::solve(std::size_t maxIterations, Schedule schedule)
         {
+            Options options;
+            options.maxIterations = maxIterations;
+            options.schedule = schedule;
+            return solve(options);
+        }
+
+        bool PfTdspSolver::solve(const Options &options)
+        {
             const std::size_t n = graph_.numNodes();
             travel_.assign(n, PiecewiseConstant());
             policy_.assign(n, TdspPolicy());
             next_.assign(n, PiecewiseConstant());
-            converged_ = false;
+            status_ = Status::Unsolved;
             iterations_ = 0;
+            totalBreakpoints_ = graph_.goals().size();
             predecessors_.assign(n, {});
             for (std::size_t e = 0; e < graph_.numEdges(); ++e)
             {
@@ -110,7 +111,16 @@ namespace ompl
             }
             const std::vector<std::size_t> order = sweepOrder();
             std::vector<std::size_t> changed;
-            while (iterations_ < maxIterations && std::find(dirty.begin(), dirty.end(), 1) != dirty.end())
+            auto accept = [&](std::size_t s)
+            {
+                totalBreakpoints_ += next_[s].size();
+                totalBreakpoints_ -= travel_[s].size();
+                std::swap(travel_[s], next_[s]);
+                markPredecessors(s);
+            };
+            bool overBudget = false;
+            while (!overBudget && iterations_ < options.maxIterations &&
+                   std::find(dirty.begin(), dirty.end(), 1) != dirty.end())
             {
                 ++iterations_;
                 changed.clear();
@@ -118,6 +128,11 @@ namespace ompl
                 {
                     if (!dirty[s])
                         continue;
+                    if (totalBreakpoints_ > options.maxBreakpoints)
+                    {
+                        overBudget = true;
+                        break;
+                    }
                     dirty[s] = 0;
                     relaxNode(s);
                     // The policy is refreshed even when T_s stays, so ties resolve against the latest iterates.
@@ -134,24 +149,23 @@ namespace ompl
                     next_[s].mergeEqualNeighbours();
                     if (next_[s] == travel_[s])
                         continue;
-                    if (schedule == Schedule::GaussSeidel)
-                    {
-                        std::swap(travel_[s], next_[s]);
-                        markPredecessors(s);
-                    }
+                    if (options.schedule == Schedule::GaussSeidel)
+                        accept(s);
                     else
                         changed.push_back(s);
                 }
                 // Jacobi: every node of this iteration read the previous iterates.
                 for (std::size_t s : changed)
-                {
-                    std::swap(travel_[s], next_[s]);
-                    markPredecessors(s);
-                }
+                    accept(s);
             }
-            converged_ = std::find(dirty.begin(), dirty.end(), 1) == dirty.end();
+            if (overBudget)
+                status_ = Status::BreakpointCap;
+            else if (std::find(dirty.begin(), dirty.end(), 1) != dirty.end())
+                status_ = Status::IterationCap;
+            else
+                status_ = Status::Converged;
             next_.clear();
-            return converged_;
+            return converged();
         }
 
         TdspPath PfTdspSolver::path(std::size_t node, double t0) const

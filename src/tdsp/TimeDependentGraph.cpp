@@ -1,6 +1,7 @@
 #include "ompl_glider/tdsp/TimeDependentGraph.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -49,6 +50,36 @@ namespace ompl
             if (it == index_.end())
                 return std::nullopt;
             return it->second;
+        }
+
+        TimeDependentGraph TimeDependentGraph::quantized(double step) const
+        {
+            int exponent = 0;
+            if (!(step > 0.0) || !std::isfinite(step) || std::frexp(step, &exponent) != 0.5)
+                throw std::invalid_argument("quantized: the step must be a positive power of two");
+            TimeDependentGraph q;
+            for (const auto &name : names_)
+                q.addNode(name);
+            for (std::size_t g : goals_)
+                q.addGoal(g);
+            for (const auto &e : edges_)
+            {
+                std::vector<double> times, values;
+                for (std::size_t i = 0; i < e.travelTime.size(); ++i)
+                {
+                    const double t = std::round(e.travelTime.times()[i] / step) * step;
+                    const double v = e.travelTime.values()[i];
+                    if (!times.empty() && times.back() == t)
+                    {
+                        times.pop_back();
+                        values.pop_back();
+                    }
+                    times.push_back(t);
+                    values.push_back(v == PiecewiseConstant::infinity ? v : std::max(1.0, std::ceil(v / step)) * step);
+                }
+                q.addEdge(e.from, e.to, PiecewiseConstant(std::move(times), std::move(values)));
+            }
+            return q;
         }
 
         double TimeDependentGraph::minTravelTime() const

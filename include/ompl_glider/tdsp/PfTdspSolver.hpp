@@ -68,16 +68,48 @@ namespace ompl
                 GaussSeidel
             };
 
+            /** \brief How solve() ended. */
+            enum class Status
+            {
+                /** \brief Not solved yet. */
+                Unsolved,
+                /** \brief The fixed point T* was reached. */
+                Converged,
+                /** \brief Stopped at the iteration cap. */
+                IterationCap,
+                /** \brief Stopped because the functions outgrew the breakpoint budget. */
+                BreakpointCap
+            };
+
+            /** \brief Limits and schedule of solve(). */
+            struct Options
+            {
+                /** \brief Iteration cap. */
+                std::size_t maxIterations{100000};
+                /** \brief Relaxation order. */
+                Schedule schedule{Schedule::GaussSeidel};
+                /** \brief Budget for the total number of pieces over all T_s (memory: about 32 bytes each). With
+                    real-valued edge times the exact functions can grow combinatorially with the graph's diameter;
+                    TimeDependentGraph::quantized() bounds them. */
+                std::size_t maxBreakpoints{20000000};
+            };
+
             /** \brief Solve on \a graph, which must outlive the solver. */
             explicit PfTdspSolver(const TimeDependentGraph &graph);
 
-            /** \brief Iterate to the fixed point or \a maxIterations; returns converged(). Without convergence the
-                functions are upper bounds (with Jacobi: over walks of at most maxIterations edges) and following
-                the policy still reaches a goal within them. */
+            /** \brief Iterate to the fixed point or a limit; returns converged(). Short of convergence the functions
+                are upper bounds (with Jacobi and the iteration cap: over walks of at most maxIterations edges) and
+                following the policy still reaches a goal within them. */
+            bool solve(const Options &options);
+
+            /** \brief solve() with default options but the given cap and schedule. */
             bool solve(std::size_t maxIterations = 100000, Schedule schedule = Schedule::GaussSeidel);
 
+            /** \brief How the last solve() ended. */
+            Status status() const { return status_; }
+
             /** \brief True if the last solve() reached the fixed point. */
-            bool converged() const { return converged_; }
+            bool converged() const { return status_ == Status::Converged; }
 
             /** \brief Iterations (sweeps over the dirty nodes) performed; the last one found no change. */
             std::size_t iterations() const { return iterations_; }
@@ -86,7 +118,7 @@ namespace ompl
             std::size_t breakpoints(std::size_t node) const { return travel_[node].size(); }
 
             /** \brief Sum of breakpoints(s) over all nodes. */
-            std::size_t totalBreakpoints() const;
+            std::size_t totalBreakpoints() const { return totalBreakpoints_; }
 
             /** \brief T_s: travel time to the nearest goal for every departure time (0 at goals, from
                 std::numeric_limits<double>::lowest() on). */
@@ -116,8 +148,9 @@ namespace ompl
             std::vector<PiecewiseConstant> travel_;
             std::vector<TdspPolicy> policy_;
             std::vector<std::vector<std::size_t>> predecessors_;
-            bool converged_{false};
+            Status status_{Status::Unsolved};
             std::size_t iterations_{0};
+            std::size_t totalBreakpoints_{0};
 
             // Scratch buffers reused across all nodes and iterations, so the inner loop does not allocate once
             // their capacities have grown.

@@ -72,6 +72,15 @@ namespace ompl
             /** \brief Latest breakpoint over all edges: from it on every edge is constant (0 without edges). */
             double lastBreakpoint() const;
 
+            /** \brief The graph with every breakpoint rounded to the nearest multiple of \a step and every finite
+                travel time rounded up to a positive multiple (pieces that rounding empties disappear). \a step must
+                be a power of two (e.g. 64 s or 2^-6 day), so that all later sums stay exact in double and every
+                travel-time function has breakpoints only on the lattice: at most (horizon / step + 1) pieces. This
+                bounds the solver's work on graphs whose real-valued edge times make the exact functions grow
+                combinatorially; the answers are exact for the rounded graph. Throws std::invalid_argument for any
+                other step. */
+            TimeDependentGraph quantized(double step) const;
+
             /** \brief Earliest breakpoint over all edges: before it no edge can be taken (0 without edges). */
             double firstBreakpoint() const;
 
