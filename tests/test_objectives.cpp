@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ompl/base/ScopedState.h>
 #include "base_test_support.hpp"
+#include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/Objectives.hpp"
 
 namespace ob = ompl::base;
@@ -122,4 +123,23 @@ BOOST_AUTO_TEST_CASE(transition_energy_is_charged)
     BOOST_CHECK_GT(shot.energy.movingMass, 0.0);
     BOOST_CHECK_GT(shot.energy.heading, 0.0);
     BOOST_CHECK_CLOSE(f.energy.motionCost(f.a.get(), f.b.get()).value(), shot.energy.total(), 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(heuristics_are_admissible_bounds)
+{
+    Fixture f(Eigen::Vector3d(0.1, 0.0, 0.0));
+    const VehicleState from = node(0, 0, 10, -0.15, 0, full);
+    const VehicleState to = node(400, 0, 60, -0.15, 0, full);
+    f.set(from, to);
+    const GliderModel model;
+    const double fastest = model.maxSpeed() + 0.1;  // through the water plus the current's bound
+    const double distance = std::sqrt(400.0 * 400.0 + 50.0 * 50.0);
+    BOOST_CHECK_CLOSE(f.time.motionCostHeuristic(f.a.get(), f.b.get()).value(), distance / fastest, 1e-9);
+    BOOST_CHECK_CLOSE(f.energy.motionCostHeuristic(f.a.get(), f.b.get()).value(), 1.0 * distance / fastest, 1e-9);
+
+    // To a goal ball of 20 m around 'to': the gap is the distance less the radius; inside the ball it is 0.
+    GliderGoal goal(f.si, to.position, 20.0);
+    BOOST_CHECK_CLOSE(f.time.costToGo(f.a.get(), &goal).value(), (distance - 20.0) / fastest, 1e-9);
+    BOOST_CHECK_EQUAL(f.energy.costToGo(f.b.get(), &goal).value(), 0.0);
+    BOOST_CHECK_LE(f.energy.costToGo(f.a.get(), &goal).value(), f.energy.motionCost(f.a.get(), f.b.get()).value());
 }

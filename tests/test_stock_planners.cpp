@@ -1,6 +1,7 @@
 // OMPL's stock planners on the glider adapters: geometric RRT* (costed by the energy objective, edges validated
 // along their shots) and control SST (trims as controls, propagated through the flow) each solve a short glider
-// problem. Every edge of their paths is re-checked with an independent TrimShooter or re-integration.
+// problem, and the other stock planners of the registry (PRM*, FMT*, BIT*, KPIECE1; control RRT, KPIECE1) run. Every
+// edge of their paths is re-checked with an independent TrimShooter or re-integration.
 #define BOOST_TEST_MODULE stock_planners
 #include <boost/test/unit_test.hpp>
 
@@ -8,8 +9,14 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -140,4 +147,50 @@ BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
     }
     // SST's cost is the energy objective over the same edges, read from the propagator's recorded shots.
     BOOST_CHECK_CLOSE(path->asGeometric().cost(pdef->getOptimizationObjective()).value(), energy, 1e-6);
+}
+
+namespace
+{
+    /** Run a planner briefly; whatever it returns, every edge of an exact path must pass the glider checks. */
+    void runBriefly(const ob::PlannerPtr &planner, const ob::ProblemDefinitionPtr &pdef, bool control)
+    {
+        BOOST_TEST_CONTEXT(planner->getName())
+        {
+            planner->setProblemDefinition(pdef);
+            BOOST_REQUIRE_NO_THROW(planner->setup());
+            ob::PlannerStatus status;
+            BOOST_REQUIRE_NO_THROW(status = planner->solve(ob::timedPlannerTerminationCondition(1.5)));
+            BOOST_CHECK(status != ob::PlannerStatus::CRASH && status != ob::PlannerStatus::INVALID_START &&
+                        status != ob::PlannerStatus::INVALID_GOAL &&
+                        status != ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+            if (status != ob::PlannerStatus::EXACT_SOLUTION)
+                return;
+            const auto &si = planner->getSpaceInformation();
+            const auto &states = control ? pdef->getSolutionPath()->as<oc::PathControl>()->getStates()
+                                         : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
+            for (std::size_t i = 0; i < states.size(); ++i)
+            {
+                BOOST_CHECK(si->isValid(states[i]));
+                if (!control && i + 1 < states.size())
+                    BOOST_CHECK(si->checkMotion(states[i], states[i + 1]));
+            }
+        }
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_stock_planner_of_the_registry_runs)
+{
+    auto context = base_test::makeContext(lower, upper, current);
+    auto gsi = makeGeometricSpaceInformation(context);
+    auto fmt = std::make_shared<og::FMT>(gsi);
+    fmt->setNumSamples(150);
+    for (const ob::PlannerPtr &p :
+         {ob::PlannerPtr(std::make_shared<og::PRMstar>(gsi)), ob::PlannerPtr(fmt),
+          ob::PlannerPtr(std::make_shared<og::BITstar>(gsi)), ob::PlannerPtr(std::make_shared<og::KPIECE1>(gsi))})
+        runBriefly(p, makeProblem(gsi, context), false);
+
+    auto csi = makeControlSpaceInformation(context);
+    for (const ob::PlannerPtr &p :
+         {ob::PlannerPtr(std::make_shared<oc::RRT>(csi)), ob::PlannerPtr(std::make_shared<oc::KPIECE1>(csi))})
+        runBriefly(p, makeProblem(csi, context), true);
 }

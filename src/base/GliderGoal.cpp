@@ -76,9 +76,11 @@ namespace ompl
             s->setPosition(p);
         }
 
-        unsigned int GliderGoal::maxSampleCount() const
+        void GliderGoal::setMaxSampleCount(unsigned int count)
         {
-            return std::numeric_limits<unsigned int>::max();
+            if (count < 1)
+                throw InputError("GliderGoal: the goal sample count must be >= 1");
+            maxSampleCount_ = count;
         }
     }  // namespace glider
 }  // namespace ompl

@@ -1,6 +1,8 @@
 #include "ompl_glider/base/Objectives.hpp"
 
+#include <algorithm>
 #include <ompl/base/SpaceInformation.h>
+#include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl
@@ -16,6 +18,19 @@ namespace ompl
                 throw InputError("glider objective: the state space is not a GliderTrimStateSpace");
             if (!cache_)
                 throw InputError("glider objective: no shot cache");
+            // Only a GliderGoal says where its region lies in metres; for other goals 0 is the safe bound.
+            setCostToGoHeuristic(
+                [this](const ompl::base::State *state, const ompl::base::Goal *goal)
+                {
+                    const auto *g = dynamic_cast<const GliderGoal *>(goal);
+                    if (g == nullptr)
+                        return identityCost();
+                    Eigen::Vector3d d = state->as<GliderTrimStateSpace::StateType>()->getPosition() - g->position();
+                    if (g->anyDepth())
+                        d[2] = 0.0;
+                    const double gap = std::max(0.0, d.norm() - g->tolerance());
+                    return ompl::base::Cost(costPerSecondBound() * minDuration(gap));
+                });
         }
 
         ompl::base::Cost ShotObjective::stateCost(const ompl::base::State * /*s*/) const
@@ -32,14 +47,19 @@ namespace ompl
             return shot->feasible() ? ompl::base::Cost(shotCost(*shot)) : infiniteCost();
         }
 
-        double ShotObjective::minDuration(const ompl::base::State *s1, const ompl::base::State *s2) const
+        ompl::base::Cost ShotObjective::motionCostHeuristic(const ompl::base::State *s1,
+                                                            const ompl::base::State *s2) const
         {
             const auto *a = s1->as<GliderTrimStateSpace::StateType>();
             const auto *b = s2->as<GliderTrimStateSpace::StateType>();
+            return ompl::base::Cost(costPerSecondBound() * minDuration((a->getPosition() - b->getPosition()).norm()));
+        }
+
+        double ShotObjective::minDuration(double distance) const
+        {
             const TrimShooter &shooter = cache_->shooter();
             const double flowSpeed = shooter.flow() ? shooter.flow()->maxSpeed() : 0.0;
-            const double speed = shooter.model().maxSpeed() + flowSpeed;
-            return (a->getPosition() - b->getPosition()).norm() / speed;
+            return distance / (shooter.model().maxSpeed() + flowSpeed);
         }
 
         GliderEnergyObjective::GliderEnergyObjective(const ompl::base::SpaceInformationPtr &si, ShotCachePtr cache)
@@ -48,22 +68,15 @@ namespace ompl
             description_ = "glider energy (J)";
         }
 
-        ompl::base::Cost GliderEnergyObjective::motionCostHeuristic(const ompl::base::State *s1,
-                                                                    const ompl::base::State *s2) const
+        double GliderEnergyObjective::costPerSecondBound() const
         {
-            return ompl::base::Cost(cache_->shooter().energyModel().coefficients().hotelW * minDuration(s1, s2));
+            return cache_->shooter().energyModel().coefficients().hotelW;
         }
 
         TravelTimeObjective::TravelTimeObjective(const ompl::base::SpaceInformationPtr &si, ShotCachePtr cache)
             : ShotObjective(si, std::move(cache))
         {
             description_ = "travel time (s)";
-        }
-
-        ompl::base::Cost TravelTimeObjective::motionCostHeuristic(const ompl::base::State *s1,
-                                                                  const ompl::base::State *s2) const
-        {
-            return ompl::base::Cost(minDuration(s1, s2));
         }
     }  // namespace glider
 }  // namespace ompl

@@ -27,8 +27,11 @@ namespace ompl
             double distanceGoal(const ompl::base::State *st) const override;
             /** \brief A goal state (valid or not: planners check). */
             void sampleGoal(ompl::base::State *st) const override;
-            /** \brief Unbounded. */
-            unsigned int maxSampleCount() const override;
+            /** \brief How many distinct goal states planners that enumerate goals (FMT*, RRT-Connect, PRM's goal
+                set) take; sampleGoal() itself can be called any number of times (RRT*'s goal bias). */
+            unsigned int maxSampleCount() const override { return maxSampleCount_; }
+            /** \brief Set maxSampleCount() (>= 1; default 10). */
+            void setMaxSampleCount(unsigned int count);
 
             /** \brief The goal position (m). */
             const Eigen::Vector3d &position() const { return position_; }
@@ -44,6 +47,7 @@ namespace ompl
             Eigen::Vector3d position_;
             bool anyDepth_;
             std::optional<Attitude> attitude_;
+            unsigned int maxSampleCount_{10};
             ompl::base::StateSamplerPtr trimSampler_;
             mutable ompl::RNG rng_;
         };

@@ -11,7 +11,9 @@ namespace ompl
     {
         /** \brief Base of the shot-costed objectives: directional (isSymmetric() false), zero state cost, the motion
             cost read from the shot s1 -> s2 of the shared ShotCache (infinite when the shot is infeasible; identity
-            for identical states). */
+            for identical states). Its heuristics are costPerSecondBound() times the shortest possible duration: to
+            another state (motionCostHeuristic), and to a GliderGoal's tolerance ball (the cost-to-go heuristic, set in
+            the constructor; 0 for other goals). Both are admissible since every energy term is non-negative. */
         class ShotObjective : public ompl::base::OptimizationObjective
         {
         public:
@@ -23,15 +25,20 @@ namespace ompl
             ompl::base::Cost motionCost(const ompl::base::State *s1, const ompl::base::State *s2) const override;
             /** \brief False: the shot against a current differs from the one with it. */
             bool isSymmetric() const override { return false; }
+            /** \brief costPerSecondBound() times the shortest possible duration between the positions. */
+            ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1,
+                                                 const ompl::base::State *s2) const override;
             /** \brief The shared cache. */
             const ShotCachePtr &cache() const { return cache_; }
 
         protected:
+            /** \brief A lower bound on the cost of one second of any shot. */
+            virtual double costPerSecondBound() const = 0;
             /** \brief The cost of a feasible shot. */
             virtual double shotCost(const Shot &shot) const = 0;
-            /** \brief A lower bound (s) on the duration of any shot between the two positions: distance over the
-                largest speed through the water plus the flow's maxSpeed(). */
-            double minDuration(const ompl::base::State *s1, const ompl::base::State *s2) const;
+            /** \brief A lower bound (s) on the duration of any shot covering \a distance (m): over the largest speed
+                through the water plus the flow's maxSpeed(). */
+            double minDuration(double distance) const;
             /** \brief The glider space. */
             const GliderTrimStateSpace *glider_;
             /** \brief The shared cache. */
@@ -45,11 +52,10 @@ namespace ompl
         public:
             /** \brief Build for a SpaceInformation over a GliderTrimStateSpace and a shared cache. */
             GliderEnergyObjective(const ompl::base::SpaceInformationPtr &si, ShotCachePtr cache);
-            /** \brief Hotel (W) times the shortest possible duration. */
-            ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1,
-                                                 const ompl::base::State *s2) const override;
 
         protected:
+            /** \brief The hotel load (W). */
+            double costPerSecondBound() const override;
             double shotCost(const Shot &shot) const override { return shot.energy.total(); }
         };
 
@@ -59,11 +65,10 @@ namespace ompl
         public:
             /** \brief Build for a SpaceInformation over a GliderTrimStateSpace and a shared cache. */
             TravelTimeObjective(const ompl::base::SpaceInformationPtr &si, ShotCachePtr cache);
-            /** \brief The shortest possible duration. */
-            ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1,
-                                                 const ompl::base::State *s2) const override;
 
         protected:
+            /** \brief One second per second. */
+            double costPerSecondBound() const override { return 1.0; }
             double shotCost(const Shot &shot) const override { return shot.duration; }
         };
     }  // namespace glider
