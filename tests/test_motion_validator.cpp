@@ -1,5 +1,6 @@
 // TrimMotionValidator: validates the shot trajectory, shares the ShotCache with the objectives (one integration per
-// ordered edge, also under concurrency), and keeps OMPL's valid/invalid counters.
+// ordered edge, also under concurrency), and keeps OMPL's valid/invalid counters. Control propagations are recorded
+// as shots, so the objective never re-shoots a propagated control.
 #define BOOST_TEST_MODULE motion_validator
 #include <boost/test/unit_test.hpp>
 
@@ -7,6 +8,7 @@
 #include <ompl/base/ScopedState.h>
 #include <thread>
 #include "base_test_support.hpp"
+#include "ompl_glider/base/GliderControlSpace.hpp"
 #include "ompl_glider/base/Objectives.hpp"
 #include "ompl_glider/base/TrimMotionValidator.hpp"
 
@@ -122,4 +124,48 @@ BOOST_AUTO_TEST_CASE(validates_the_curved_trajectory_not_the_chord)
         context->space->fromVehicleState(to, b.get());
         BOOST_CHECK_EQUAL(si->checkMotion(a.get(), b.get()), context == &wide);
     }
+}
+
+BOOST_AUTO_TEST_CASE(propagated_controls_are_recorded_shots)
+{
+    const Eigen::Vector3d current(0.05, -0.02, 0.0);
+    auto context = base_test::makeContext({-100, -100, 0}, {600, 100, 200}, current);
+    ControlSettings settings;
+    settings.propagationStep = 10.0;
+    auto si = makeControlSpaceInformation(context, settings);
+    GliderEnergyObjective energy(si, context.cache);
+    ob::ScopedState<GliderTrimStateSpace> a(context.space), b(context.space);
+    const VehicleState start = node(0, 0, 10, -0.3, 0.1, full);
+    context.space->fromVehicleState(start, a.get());
+    auto *control = si->allocControl();
+    Attitude trim;
+    trim.glideAngle = -0.25;
+    trim.heading = 0.3;
+    trim.ballast = full;
+    GliderControlSpace::fromTrim(trim, control);
+
+    BOOST_REQUIRE_EQUAL(si->propagateWhileValid(a.get(), control, 7, b.get()), 7u);
+    // The end point is the hand-integrated constant velocity over 70 s, the attitude the trim.
+    const GliderModel model;
+    const Eigen::Vector3d water = model.waterVelocity(trim);
+    const Eigen::Vector3d ground(water.x() + current.x(), water.y() + current.y(), -(water.z() + current.z()));
+    const VehicleState end = context.space->toVehicleState(b.get());
+    BOOST_CHECK_SMALL((end.position - (start.position + 70.0 * ground)).norm(), 1e-6);
+    BOOST_CHECK_CLOSE(end.attitude.heading, 0.3, 1e-9);
+
+    // The seven steps form one recorded shot: the cost query integrates nothing.
+    const double cost = energy.motionCost(a.get(), b.get()).value();
+    BOOST_CHECK_EQUAL(context.cache->misses(), 0u);
+    const EnergyModel em(model);
+    BOOST_CHECK_CLOSE(cost, em.edge(start.attitude, trim, end.attitude, 10.0, end.position.z(), 70.0).total(), 1e-9);
+
+    // A trim beyond the change limits from the node (heading 0.1 -> 1.5 rad > 45 deg) is not propagated.
+    trim.heading = 1.5;
+    GliderControlSpace::fromTrim(trim, control);
+    BOOST_CHECK_EQUAL(si->propagateWhileValid(a.get(), control, 3, b.get()), 0u);
+
+    const std::size_t generation = context.cache->generation();
+    context.cache->clear();
+    BOOST_CHECK_EQUAL(context.cache->generation(), generation + 1);
+    si->freeControl(control);
 }

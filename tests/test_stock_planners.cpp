@@ -184,9 +184,11 @@ BOOST_AUTO_TEST_CASE(every_stock_planner_of_the_registry_runs)
     auto gsi = makeGeometricSpaceInformation(context);
     auto fmt = std::make_shared<og::FMT>(gsi);
     fmt->setNumSamples(150);
-    for (const ob::PlannerPtr &p :
-         {ob::PlannerPtr(std::make_shared<og::PRMstar>(gsi)), ob::PlannerPtr(fmt),
-          ob::PlannerPtr(std::make_shared<og::BITstar>(gsi)), ob::PlannerPtr(std::make_shared<og::KPIECE1>(gsi))})
+    // OMPL 1.5.2 defaults BIT* to k-nearest, which it then renames kBITstar; 'BITstar' is the r-disc version.
+    auto bit = std::make_shared<og::BITstar>(gsi);
+    bit->setUseKNearest(false);
+    for (const ob::PlannerPtr &p : {ob::PlannerPtr(std::make_shared<og::PRMstar>(gsi)), ob::PlannerPtr(fmt),
+                                    ob::PlannerPtr(bit), ob::PlannerPtr(std::make_shared<og::KPIECE1>(gsi))})
         runBriefly(p, makeProblem(gsi, context), false);
 
     auto csi = makeControlSpaceInformation(context);

@@ -161,6 +161,11 @@ namespace ompl
             std::shared_ptr<const Shot> prefix;
             {
                 std::lock_guard<std::mutex> lock(mutex_);
+                if (generation_ != cache_->generation())
+                {
+                    chainStart_.clear();
+                    generation_ = cache_->generation();
+                }
                 auto it = chainStart_.find(ShotKey(start, start));
                 if (it != chainStart_.end())
                 {

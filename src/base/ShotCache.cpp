@@ -141,6 +141,7 @@ namespace ompl
             shots_.clear();
             hits_ = 0;
             misses_ = 0;
+            ++generation_;
         }
     }  // namespace glider
 }  // namespace ompl

@@ -89,6 +89,8 @@ namespace ompl
             mutable std::mutex mutex_;
             /** \brief For each propagated end state, the state its control chain started from. */
             mutable std::unordered_map<ShotKey, VehicleState, ShotKeyHash> chainStart_;
+            /** \brief The cache generation the chain records belong to; a cleared cache drops them. */
+            mutable std::size_t generation_{0};
         };
     }  // namespace glider
 }  // namespace ompl

@@ -75,8 +75,12 @@ namespace ompl
             std::size_t misses() const { return misses_.load(); }
             /** \brief Stored shots. */
             std::size_t size() const;
-            /** \brief Drop every shot and zero the statistics. */
+            /** \brief Drop every shot and zero the statistics. Benchmarks should call it before each run, or later runs
+                would be timed on shots integrated by earlier ones. */
             void clear();
+            /** \brief Incremented by every clear(), so that holders of derived records (GliderStatePropagator) drop
+                them too. */
+            std::size_t generation() const { return generation_.load(); }
 
         private:
             using Entry = std::shared_future<std::shared_ptr<const Shot>>;
@@ -86,6 +90,7 @@ namespace ompl
             mutable std::unordered_map<ShotKey, Entry, ShotKeyHash> shots_;
             mutable std::atomic<std::size_t> hits_{0};
             mutable std::atomic<std::size_t> misses_{0};
+            std::atomic<std::size_t> generation_{0};
         };
 
         /** \brief Shared pointer to a shot cache. */
