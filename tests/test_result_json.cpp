@@ -321,3 +321,33 @@ BOOST_AUTO_TEST_CASE(unreadable_files_are_input_errors_naming_the_file)
     }
     std::filesystem::remove_all(dir);
 }
+
+BOOST_AUTO_TEST_CASE(glider_segments_record_pitch_and_energy_from_the_model)
+{
+    Plan plan = gliderPlan();
+    const double gamma = 0.35;
+    plan.waypoints[0].state.attitude = {-gamma, 0.1, 2.0};
+    plan.waypoints[1].state.attitude = {gamma, 0.2, 0.0};
+    plan.waypoints[2].state.attitude = {gamma, 0.2, 0.0};
+    plan.segments[0].trim = {-gamma, 0.12, 2.0};
+    plan.segments[1].trim = {gamma, 0.21, 0.0};
+    Scenario scenario = geographicScenario(1e9);
+    const json j = planToJson(plan, &scenario);
+    // Oracle: appendix A's angle of attack with table A.1, theta = gamma + alpha.
+    auto alpha = [](double g)
+    {
+        const double KL = 306.0, KD = 20.0, KD0 = 5.0, KL0 = 0.0, cot = 1.0 / std::tan(g);
+        return KL / (2 * KD) * std::tan(g) * (-1 + std::sqrt(1 - 4 * KD / (KL * KL) * cot * (KD0 * cot + KL0)));
+    };
+    BOOST_CHECK_CLOSE(j["segments"][0]["pitch_rad"].get<double>(), -gamma + alpha(-gamma), 1e-9);
+    BOOST_CHECK_CLOSE(j["segments"][1]["pitch_rad"].get<double>(), gamma + alpha(gamma), 1e-9);
+    // Hotel alone (1 W by default) is 600 J per segment, so each segment costs at least that; the waypoints carry
+    // the running sum.
+    BOOST_CHECK_GE(j["segments"][0]["energy_J"].get<double>(), 600.0);
+    BOOST_CHECK_EQUAL(j["waypoints"][0]["energy_J"].get<double>(), 0.0);
+    BOOST_CHECK_CLOSE(j["waypoints"][2]["energy_J"].get<double>(),
+                      j["segments"][0]["energy_J"].get<double>() + j["segments"][1]["energy_J"].get<double>(), 1e-12);
+    // Pumping 2 kg out at 150 m happens where segment 0's full-tank trim meets waypoint 1's empty tank.
+    BOOST_CHECK_GE(j["segments"][0]["energy_J"].get<double>() + j["segments"][1]["energy_J"].get<double>(),
+                   1200.0 + 9.81 * 150.0 * 2.0 * 0.999);
+}

@@ -221,6 +221,43 @@ namespace ompl
                     return std::nullopt;
                 }
             }
+            // What the exporters need from the vehicle model: each segment's pitch (what a Slocum servos on) and
+            // energy under the pinned EnergyModel, and the energy spent on arrival at each waypoint.
+            void addModelFields(const Plan &plan, const Scenario &scenario, json &waypoints, json &segments)
+            {
+                if (plan.segments.size() + 1 != plan.waypoints.size())
+                    return;
+                std::vector<double> pitch, energy;
+                try
+                {
+                    const GliderModel model = scenario.gliderModel();
+                    const EnergyModel energyModel = scenario.energyModel();
+                    for (std::size_t i = 0; i < plan.segments.size(); ++i)
+                    {
+                        const PlanSegment &s = plan.segments[i];
+                        const VehicleState &from = plan.waypoints[i].state, &to = plan.waypoints[i + 1].state;
+                        pitch.push_back(s.trim.glideAngle + model.angleOfAttack(s.trim.glideAngle));
+                        energy.push_back(energyModel
+                                             .edge(from.attitude, s.trim, to.attitude, from.position.z(),
+                                                   to.position.z(), s.duration)
+                                             .total());
+                    }
+                }
+                catch (const std::invalid_argument &)
+                {
+                    // A trim outside the model (e.g. a hand-made plan): record the plan without the derived fields.
+                    return;
+                }
+                double cumulative = 0.0;
+                waypoints[0]["energy_J"] = 0.0;
+                for (std::size_t i = 0; i < pitch.size(); ++i)
+                {
+                    segments[i]["pitch_rad"] = finite(pitch[i], "segments[" + std::to_string(i) + "].pitch_rad");
+                    segments[i]["energy_J"] = finite(energy[i], "segments[" + std::to_string(i) + "].energy_J");
+                    cumulative += energy[i];
+                    waypoints[i + 1]["energy_J"] = cumulative;
+                }
+            }
         }  // namespace
 
         nlohmann::json planToJson(const Plan &plan, const Scenario *scenario)
@@ -271,7 +308,6 @@ namespace ompl
                 }
                 waypoints.push_back(item);
             }
-            j["waypoints"] = waypoints;
 
             json segments = json::array();
             for (std::size_t i = 0; i < plan.segments.size(); ++i)
@@ -290,6 +326,9 @@ namespace ompl
                 }
                 segments.push_back(item);
             }
+            if (scenario && !asv)
+                addModelFields(plan, *scenario, waypoints, segments);
+            j["waypoints"] = waypoints;
             j["segments"] = segments;
 
             json trajectory = json::array();
