@@ -606,14 +606,14 @@ def tdsp_figure(tdsp, nodes=None, max_nodes=6):
             for i, (t, nxt) in enumerate(zip(pol["times"], pol["next"])):
                 t_next = pol["times"][i + 1] if i + 1 < len(pol["times"]) else t_end
                 if nxt is not None:
-                    ax.axvspan(t, t_next, ymin=0, ymax=0.07, color=colour[nxt], lw=0)
+                    ax.axvspan(t, t_next, ymin=0, ymax=0.07, color=colour[nxt], lw=0, zorder=3)
         for query in tdsp.get("queries") or []:
             if query.get("from") == node and query.get("travel_time") is not None:
                 ax.plot(query["departure"], query["travel_time"], "o", ms=6, mfc="white", mec=PATH, mew=1.5,
                         zorder=5, label="query")
         for window in tdsp.get("departure_windows") or []:
             if window.get("from") == node and window.get("best_departure") is not None:
-                ax.axvspan(window["earliest"], window["latest"], color="#fee08b", alpha=0.35, lw=0,
+                ax.axvspan(window["earliest"], window["latest"], color="#fee08b", alpha=0.35, lw=0, zorder=0,
                            label="departure window")
                 ax.plot(window["best_departure"], window["travel_time"], "*", ms=13, mfc="#fdae61", mec="black",
                         zorder=6, label="best departure")
@@ -630,7 +630,8 @@ def tdsp_figure(tdsp, nodes=None, max_nodes=6):
         ax.set_visible(False)
     if targets:
         fig.legend(handles=[Patch(color=colour[n], label=str(n)) for n in targets], title="policy: next node",
-                   loc="outside lower center", ncol=min(len(targets), 10), fontsize=8, title_fontsize=8)
+                   loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=min(len(targets), 10), fontsize=8,
+                   title_fontsize=8)
     fig.suptitle("Travel time to the goal and policy against departure time (%s, %d iterations)" % (
         "converged" if tdsp.get("converged") else "NOT converged", tdsp.get("iterations", 0)), fontsize=11)
     return fig
