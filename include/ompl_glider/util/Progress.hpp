@@ -102,6 +102,40 @@ namespace ompl
             bool finished_{false};
             std::size_t lastWidth_{0};
         };
+        /** \brief A per-thread batch of ticks for loops whose items take only nanoseconds: counts in a plain
+            integer and passes the count to the shared Progress every \a every ticks and on destruction, so that
+            threads do not contend for the shared counter's cache line. */
+        class ProgressBatch
+        {
+        public:
+            /** \brief Batch ticks for \a progress. */
+            explicit ProgressBatch(Progress &progress, std::uint32_t every = 256) : progress_(progress), every_(every)
+            {
+            }
+            /** \brief Flushes the remaining ticks. */
+            ~ProgressBatch() { flush(); }
+            ProgressBatch(const ProgressBatch &) = delete;
+            ProgressBatch &operator=(const ProgressBatch &) = delete;
+
+            /** \brief Count one unit of work. */
+            void tick()
+            {
+                if (++pending_ >= every_)
+                    flush();
+            }
+            /** \brief Pass the pending ticks on now. */
+            void flush()
+            {
+                if (pending_ > 0)
+                    progress_.tick(pending_);
+                pending_ = 0;
+            }
+
+        private:
+            Progress &progress_;
+            std::uint32_t every_;
+            std::uint32_t pending_{0};
+        };
     }  // namespace glider
 }  // namespace ompl
 
