@@ -117,20 +117,6 @@ namespace ompl
                 bool stop_{false};
             };
 
-            Eigen::Vector3d parseSpacing(const std::string &text)
-            {
-                std::string s = text;
-                std::replace(s.begin(), s.end(), ',', ' ');
-                std::istringstream in(s);
-                Eigen::Vector3d v;
-                if (!(in >> v[0] >> v[1] >> v[2]))
-                    throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
-                std::string rest;
-                if (in >> rest)
-                    throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
-                return v;
-            }
-
             /** \brief The attitudes for goal nodes at a goal position without a required attitude: those of the
                 first sample position when the sampler repeats one attitude set at every position (structured,
                 grid), else climbs and dives at 15 and 30 degrees (within the limits) towards eight headings. */
@@ -157,7 +143,32 @@ namespace ompl
                 }
                 return attitudes;
             }
+
+            /** \brief In a vertical plane (one horizontal axis fixed) only the two headings along the plane keep a
+                glide in it, so a sampled heading is snapped to the nearer of them; elsewhere it is kept. */
+            double inPlaneHeading(const GliderTrimStateSpace &space, double heading)
+            {
+                const bool fixedX = space.isDegenerate(0), fixedY = space.isDegenerate(1);
+                if (fixedX == fixedY)
+                    return heading;
+                const double along = fixedY ? 0.0 : M_PI / 2.0;
+                return std::abs(wrapAngle(heading - along)) <= M_PI / 2.0 ? along : wrapAngle(along + M_PI);
+            }
         }  // namespace
+
+        Eigen::Vector3d parseGridSpacing(const std::string &text)
+        {
+            std::string s = text;
+            std::replace(s.begin(), s.end(), ',', ' ');
+            std::istringstream in(s);
+            Eigen::Vector3d v;
+            if (!(in >> v[0] >> v[1] >> v[2]))
+                throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
+            std::string rest;
+            if (in >> rest)
+                throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
+            return v;
+        }
 
         struct TrimFMT::Impl
         {
@@ -708,7 +719,7 @@ namespace ompl
 
         void TrimFMT::setGridSpacing(const std::string &text)
         {
-            gridSpacing_ = parseSpacing(text);
+            gridSpacing_ = parseGridSpacing(text);
         }
 
         std::string TrimFMT::getGridSpacing() const
@@ -828,10 +839,11 @@ namespace ompl
             for (const VehicleState &g : goals)
                 im.addNode(g, goal);
             std::size_t validSamples = 0;
-            for (const VehicleState &v : samples)
+            for (VehicleState v : samples)
             {
                 if (ptc())
                     break;
+                v.attitude.heading = inPlaneHeading(*space, v.attitude.heading);
                 validSamples += im.addNode(v, goal) >= 0;
             }
             std::size_t goalNodes = 0;
@@ -924,7 +936,7 @@ namespace ompl
             OMPL_INFORM("%s: %s solution of %zu nodes, %.4f J, after %zu shots (%zu pruned) in %.2f s",
                         getName().c_str(), approximate ? "approximate" : "exact", solution_->nodes.size(),
                         solution_->cost, im.shots_, im.pruned_, seconds);
-            return {!approximate, approximate};
+            return {true, approximate};
         }
 
         void TrimFMT::getPlannerData(ompl::base::PlannerData &data) const
