@@ -25,13 +25,32 @@ namespace ompl
         {
             acc_.clear();
             accArg_.clear();
-            for (std::size_t e : graph_.outEdges(node))
+            // Upper envelope of the running minimum, valid once it is finite on the whole domain of the edges seen.
+            double accMax = PiecewiseConstant::infinity;
+            // Promising edges first, so that the running minimum is low early and more edges can be skipped;
+            // the argmin breaks ties by edge index, so the order does not change the result.
+            edgeOrder_.assign(graph_.outEdges(node).begin(), graph_.outEdges(node).end());
+            std::sort(edgeOrder_.begin(), edgeOrder_.end(),
+                      [&](std::size_t a, std::size_t b)
+                      {
+                          const double la = edgeMin_[a] + travelMin_[graph_.edge(a).to];
+                          const double lb = edgeMin_[b] + travelMin_[graph_.edge(b).to];
+                          return la < lb || (la == lb && a < b);
+                      });
+            for (std::size_t e : edgeOrder_)
             {
                 const auto &edge = graph_.edge(e);
+                // An edge strictly above the running minimum everywhere cannot change the minimum or the argmin.
+                if (edgeMin_[e] + travelMin_[edge.to] > accMax && !acc_.empty() &&
+                    acc_.times().front() <= edge.travelTime.times().front())
+                    continue;
                 PiecewiseConstant::relaxInto(edge.travelTime, travel_[edge.to], true, relaxed_);
                 PiecewiseConstant::minimumInto(acc_, accArg_, relaxed_, static_cast<int>(e), tmp_, tmpArg_);
                 std::swap(acc_, tmp_);
                 std::swap(accArg_, tmpArg_);
+                accMax = 0.0;
+                for (double v : acc_.values())
+                    accMax = std::max(accMax, v);
             }
         }
 
@@ -110,12 +129,19 @@ namespace ompl
                 markPredecessors(g);
             }
             const std::vector<std::size_t> order = sweepOrder();
+            edgeMin_.resize(graph_.numEdges());
+            for (std::size_t e = 0; e < graph_.numEdges(); ++e)
+                edgeMin_[e] = graph_.edge(e).travelTime.minValue();
+            travelMin_.assign(n, PiecewiseConstant::infinity);
+            for (std::size_t g : graph_.goals())
+                travelMin_[g] = 0.0;
             std::vector<std::size_t> changed;
             auto accept = [&](std::size_t s)
             {
                 totalBreakpoints_ += next_[s].size();
                 totalBreakpoints_ -= travel_[s].size();
                 std::swap(travel_[s], next_[s]);
+                travelMin_[s] = travel_[s].minValue();
                 markPredecessors(s);
             };
             bool overBudget = false;

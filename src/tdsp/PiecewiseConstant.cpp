@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -10,6 +12,70 @@ namespace ompl
 {
     namespace glider
     {
+        namespace
+        {
+            // std::nextafter through libm is a call per step; for finite non-zero doubles the neighbour is one
+            // unit away in the bit pattern (sign-magnitude), and zero is handled by nextafter itself.
+            double nextUp(double x)
+            {
+                if (x == 0.0 || !std::isfinite(x))
+                    return std::nextafter(x, PiecewiseConstant::infinity);
+                std::uint64_t bits;
+                std::memcpy(&bits, &x, sizeof bits);
+                bits = x > 0.0 ? bits + 1 : bits - 1;
+                std::memcpy(&x, &bits, sizeof bits);
+                return x;
+            }
+
+            double nextDown(double x)
+            {
+                return -nextUp(-x);
+            }
+
+            /** Index of the last breakpoint <= u (-1 if none), searched outwards from \a hint. */
+            long gallop(const std::vector<double> &times, long hint, double u)
+            {
+                const long n = static_cast<long>(times.size());
+                long lo, hi;  // invariant: times[lo] <= u < times[hi], with times[-1] = -inf, times[n] = +inf
+                if (hint >= 0 && times[static_cast<std::size_t>(hint)] > u)
+                {
+                    hi = hint;
+                    long step = 1;
+                    lo = hint - step;
+                    while (lo >= 0 && times[static_cast<std::size_t>(lo)] > u)
+                    {
+                        hi = lo;
+                        step *= 2;
+                        lo = hint - step;
+                    }
+                    lo = std::max(lo, -1L);
+                }
+                else
+                {
+                    lo = std::max(hint, -1L);
+                    long step = 1;
+                    hi = lo + step;
+                    while (hi < n && times[static_cast<std::size_t>(hi)] <= u)
+                    {
+                        lo = hi;
+                        step *= 2;
+                        hi = lo + step;
+                    }
+                    hi = std::min(hi, n);
+                }
+                // Binary search in (lo, hi).
+                while (hi - lo > 1)
+                {
+                    const long mid = lo + (hi - lo) / 2;
+                    if (times[static_cast<std::size_t>(mid)] <= u)
+                        lo = mid;
+                    else
+                        hi = mid;
+                }
+                return lo;
+            }
+        }  // namespace
+
         PiecewiseConstant::PiecewiseConstant(std::vector<double> times, std::vector<double> values)
         {
             if (times.size() != values.size())
@@ -157,8 +223,8 @@ namespace ompl
             // is an interval because fl(t + c) is non-decreasing in t; departures then land, under the forward
             // arithmetic that path() replays, in the pieces this breakpoint assumes.
             while (t + c < p)
-                t = std::nextafter(t, infinity);
-            for (double below = std::nextafter(t, -infinity); below + c >= p; below = std::nextafter(t, -infinity))
+                t = nextUp(t);
+            for (double below = nextDown(t); below + c >= p; below = nextDown(t))
                 t = below;
             return t;
         }
@@ -179,6 +245,7 @@ namespace ompl
             out.times_.clear();
             out.values_.clear();
             const std::size_t nf = f.size();
+            long j = -1;
             for (std::size_t i = 0; i < c.size(); ++i)
             {
                 const double start = c.times_[i];
@@ -190,9 +257,10 @@ namespace ompl
                 }
                 const double end = i + 1 < c.size() ? c.times_[i + 1] : infinity;
                 // Within this piece arrival t + cost is monotone, so f's pieces are met in order from the one
-                // holding the arrival of the piece's first departure (non-FIFO: that may lie before the last
-                // piece's arrivals, hence a fresh search per piece).
-                long j = f.pieceIndex(start + cost);
+                // holding the arrival of the piece's first departure. Non-FIFO, that may lie before the previous
+                // piece's arrivals; a galloping search from the previous position costs O(log distance).
+                const double u = start + cost;
+                j = gallop(f.times_, j, u);
                 out.append(start, j < 0 ? infinity : (addC ? cost : 0.0) + f.values_[static_cast<std::size_t>(j)]);
                 for (std::size_t k = static_cast<std::size_t>(j + 1); k < nf; ++k)
                 {
@@ -225,41 +293,34 @@ namespace ompl
             out.times_.clear();
             out.values_.clear();
             outArg.clear();
-            auto push = [&](double t, double v, int label)
+            out.times_.reserve(a.size() + b.size());
+            out.values_.reserve(a.size() + b.size());
+            outArg.reserve(a.size() + b.size());
+            // Merge of two strictly ascending breakpoint lists, so output times ascend strictly without checks.
+            const std::size_t na = a.size(), nb = b.size();
+            std::size_t i = 0, j = 0;
+            double va = infinity, vb = infinity;
+            int la = -1;
+            while (i < na || j < nb)
             {
-                if (v == infinity)
-                    label = -1;
-                if (!out.times_.empty() && out.times_.back() == t)
+                const double ta = i < na ? a.times_[i] : infinity, tb = j < nb ? b.times_[j] : infinity;
+                const double t = std::min(ta, tb);
+                if (ta == t)
                 {
-                    out.times_.pop_back();
-                    out.values_.pop_back();
-                    outArg.pop_back();
+                    va = a.values_[i];
+                    la = aArg[i];
+                    ++i;
                 }
+                if (tb == t)
+                    vb = b.values_[j++];
+                const bool takeB = vb < va || (vb == va && bLabel < la);
+                const double v = takeB ? vb : va;
+                const int label = v == infinity ? -1 : (takeB ? bLabel : la);
                 if (out.values_.empty() ? v == infinity : (out.values_.back() == v && outArg.back() == label))
-                    return;
+                    continue;
                 out.times_.push_back(t);
                 out.values_.push_back(v);
                 outArg.push_back(label);
-            };
-            std::size_t i = 0, j = 0;
-            while (i < a.size() || j < b.size())
-            {
-                double t;
-                if (j >= b.size() || (i < a.size() && a.times_[i] < b.times_[j]))
-                    t = a.times_[i++];
-                else if (i >= a.size() || b.times_[j] < a.times_[i])
-                    t = b.times_[j++];
-                else
-                {
-                    t = a.times_[i++];
-                    ++j;
-                }
-                const double va = i == 0 ? infinity : a.values_[i - 1];
-                const double vb = j == 0 ? infinity : b.values_[j - 1];
-                if (vb < va)
-                    push(t, vb, bLabel);
-                else
-                    push(t, va, i == 0 ? -1 : aArg[i - 1]);
             }
         }
 

@@ -148,6 +148,7 @@ namespace ompl
             std::vector<PiecewiseConstant> travel_;
             std::vector<TdspPolicy> policy_;
             std::vector<std::vector<std::size_t>> predecessors_;
+            std::vector<double> edgeMin_, travelMin_;  // smallest finite value of each edge and each T_s
             Status status_{Status::Unsolved};
             std::size_t iterations_{0};
             std::size_t totalBreakpoints_{0};
@@ -156,6 +157,7 @@ namespace ompl
             // their capacities have grown.
             PiecewiseConstant relaxed_, acc_, tmp_;
             std::vector<int> accArg_, tmpArg_;
+            std::vector<std::size_t> edgeOrder_;
             std::vector<PiecewiseConstant> next_;
         };
     }  // namespace glider

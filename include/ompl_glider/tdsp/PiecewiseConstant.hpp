@@ -119,8 +119,8 @@ namespace ompl
                                   PiecewiseConstant &out);
 
             /** \brief Allocation-free kernel of minimum(): \a out, \a outArg = min(\a a labelled \a aArg, \a b
-                labelled \a bLabel); ties keep a's label. Pieces split where the label changes. \a out must alias
-                neither input. */
+                labelled \a bLabel); ties go to the smaller label (labels >= 0). Pieces split where the label changes.
+               \a out must alias neither input. */
             static void minimumInto(const PiecewiseConstant &a, const std::vector<int> &aArg,
                                     const PiecewiseConstant &b, int bLabel, PiecewiseConstant &out,
                                     std::vector<int> &outArg);
