@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <limits>
 #include <string>
@@ -37,23 +38,33 @@ namespace
         double uniform() { return static_cast<double>(next() % (1ULL << 30)) / static_cast<double>(1ULL << 30); }
     };
 
-    /** Best-of-\a repeats wall time of \a f in seconds. */
-    double timeIt(const std::function<void()> &f, int repeats)
+    /** Best-of-\a repeats timing of \a f: wall seconds and process CPU seconds (the machine is shared, so CPU
+        time is the steadier figure for a single-threaded solver). */
+    struct Timing
     {
-        double best = inf;
+        double wall{inf}, cpu{inf};
+    };
+
+    Timing timeIt(const std::function<void()> &f, int repeats)
+    {
+        Timing best;
         for (int r = 0; r < repeats; ++r)
         {
             const auto start = std::chrono::steady_clock::now();
+            const std::clock_t cpuStart = std::clock();
             f();
-            best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            best.cpu = std::min(best.cpu, static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
+            best.wall =
+                std::min(best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         }
         return best;
     }
 
     /** A side x side grid, 4-neighbour edges both ways plus a self-loop per node (the only way to wait); goal in
-        the far corner. Every edge has \a partitions pieces of width \a width steps with random integer travel
-        times 1..16 (one in twenty null), so the graph is non-FIFO and all data lie on the unit lattice. */
-    TimeDependentGraph latticeGrid(int side, int partitions, int width, Rng &rng)
+        the far corner. Every edge has \a partitions pieces of width 8 time units with random travel times in
+        [1, 16] that are multiples of \a resolution (one piece in twenty null), so the graph is non-FIFO and all
+        data lie on the lattice of that step. */
+    TimeDependentGraph latticeGrid(int side, int partitions, double resolution, Rng &rng)
     {
         TimeDependentGraph g;
         for (int i = 0; i < side * side; ++i)
@@ -64,8 +75,9 @@ namespace
             std::vector<double> t, v;
             for (int q = 0; q < partitions; ++q)
             {
-                t.push_back(q * width);
-                v.push_back(rng.below(20) == 0 && q + 1 < partitions ? inf : 1.0 + rng.below(16));
+                t.push_back(q * 8.0);
+                const int levels = static_cast<int>(15.0 / resolution) + 1;
+                v.push_back(rng.below(20) == 0 && q + 1 < partitions ? inf : 1.0 + resolution * rng.below(levels));
             }
             g.addEdge(static_cast<std::size_t>(a), static_cast<std::size_t>(b), PiecewiseConstant(t, v));
         };
@@ -91,32 +103,56 @@ namespace
     void dotComparison(bool quick)
     {
         std::printf(
-            "== PF-TDSP vs DOT (Chabini) at the same answers: grid + self-loops, lattice step 1, partition "
-            "width 8 ==\n");
-        std::printf("%7s %6s %7s %10s %6s %12s %10s %10s %8s %s\n", "nodes", "parts", "edges", "lattice", "iters",
-                    "breakpoints", "pf_s", "dot_s", "dot/pf", "agree");
+            "== PF-TDSP vs DOT (Chabini) at the resolution giving the same answers ==\n"
+            "grid graphs with a self-loop per node, partitions of 8 time units, values multiples of the step; "
+            "CPU seconds, best of 3 (1 for big cases)\n");
+        std::printf("%7s %6s %7s %7s %9s %6s %12s %10s %10s %8s %s\n", "nodes", "parts", "edges", "step", "lattice",
+                    "iters", "breakpoints", "pf_cpu_s", "dot_cpu_s", "dot/pf", "same answers");
+        struct Case
+        {
+            int side, parts;
+            double step;
+        };
+        std::vector<Case> cases;
         const std::vector<int> sides = quick ? std::vector<int>{3, 10} : std::vector<int>{3, 10, 32, 100};
         const std::vector<int> parts = quick ? std::vector<int>{1, 10} : std::vector<int>{1, 10, 100};
-        for (int side : sides)
-            for (int q : parts)
+        for (double step : {1.0, 0.0625})
+            for (int side : sides)
+                for (int q : parts)
+                    cases.push_back({side, q, step});
+        for (const Case &c : cases)
+        {
+            Rng rng{static_cast<std::uint64_t>(c.side * 1000 + c.parts + (c.step < 1.0 ? 7 : 0))};
+            const TimeDependentGraph g = latticeGrid(c.side, c.parts, c.step, rng);
+            const double lattice = (g.lastBreakpoint() - g.firstBreakpoint()) / c.step;
+            // Past about 5e7 table entries (200 MB) or 2e10 edge-steps DOT is not run; the PF side alone then.
+            const bool runDot = lattice * static_cast<double>(g.numNodes()) <= 5e7 &&
+                                lattice * static_cast<double>(g.numEdges()) <= 2e10;
+            const int repeats = g.numNodes() * static_cast<std::size_t>(c.parts) >= 100000 ? 1 : 3;
+            PfTdspSolver pf(g);
+            PfTdspSolver::Options options;
+            options.maxBreakpoints = 10000000;
+            const Timing pfTime = timeIt([&] { pf.solve(options); }, repeats);
+            if (!runDot)
             {
-                Rng rng{static_cast<std::uint64_t>(side * 1000 + q)};
-                const TimeDependentGraph g = latticeGrid(side, q, 8, rng);
-                const int repeats = side * side * q >= 100000 ? 1 : 3;
-                PfTdspSolver pf(g);
-                const double pfSeconds = timeIt([&] { pf.solve(); }, repeats);
-                DotSolver dot(g, 1.0);
-                const double dotSeconds = timeIt([&] { dot.solve(); }, repeats);
-                // Same answers: every lattice departure of every node.
-                bool agree = pf.converged();
-                for (std::size_t s = 0; s < g.numNodes() && agree; ++s)
-                    for (long k = 0; k <= static_cast<long>(dot.steps()) + 2 && agree; ++k)
-                        agree = dot.travelTime(s, k) == pf.travelTime(s)(static_cast<double>(k));
-                std::printf("%7zu %6d %7zu %10zu %6zu %12zu %10.4f %10.4f %8.2f %s\n", g.numNodes(), q, g.numEdges(),
-                            dot.steps(), pf.iterations(), pf.totalBreakpoints(), pfSeconds, dotSeconds,
-                            dotSeconds / pfSeconds, agree ? "yes" : "NO");
+                std::printf("%7zu %6d %7zu %7g %9.0f %6zu %12zu %10.4f %10s %8s %s\n", g.numNodes(), c.parts,
+                            g.numEdges(), c.step, lattice, pf.iterations(), pf.totalBreakpoints(), pfTime.cpu,
+                            "(memory)", "-", pf.converged() ? "-" : "PF did not converge");
                 std::fflush(stdout);
+                continue;
             }
+            DotSolver dot(g, c.step);
+            const Timing dotTime = timeIt([&] { dot.solve(); }, repeats);
+            // Same answers: every lattice departure of every node, and two past the end.
+            bool agree = pf.converged();
+            for (std::size_t s = 0; s < g.numNodes() && agree; ++s)
+                for (long k = 0; k <= static_cast<long>(dot.steps()) + 2 && agree; ++k)
+                    agree = dot.travelTime(s, k) == pf.travelTime(s)(static_cast<double>(k) * c.step);
+            std::printf("%7zu %6d %7zu %7g %9.0f %6zu %12zu %10.4f %10.4f %8.3f %s\n", g.numNodes(), c.parts,
+                        g.numEdges(), c.step, lattice, pf.iterations(), pf.totalBreakpoints(), pfTime.cpu, dotTime.cpu,
+                        dotTime.cpu / pfTime.cpu, agree ? "yes" : "NO");
+            std::fflush(stdout);
+        }
     }
 
     /** The 3x3 grid of Fig. 5.4 (as in tests/data/tdsp/grid_3x3.json). */
@@ -254,23 +290,37 @@ namespace
 
     void thesisComparison()
     {
-        std::printf("\n== Against the thesis's MATLAB timings (synthetic graphs of the same size) ==\n");
-        std::printf("%-34s %6s %7s %6s %6s %12s %11s %11s %10s %s\n", "graph", "nodes", "edges", "parts", "iters",
+        std::printf(
+            "\n== Against the thesis's MATLAB timings (synthetic graphs of the same size; CPU seconds, best of "
+            "3) ==\n");
+        std::printf("%-40s %6s %7s %6s %6s %12s %10s %10s %9s %s\n", "graph", "nodes", "edges", "parts", "iters",
                     "breakpoints", "ours_s", "thesis_s", "speed-up", "goal");
-        auto row = [](const char *name, const TimeDependentGraph &g, int parts, double thesis, double goal,
-                      const char *thesisIters)
+        auto row = [](const std::string &name, const TimeDependentGraph &g, int parts, double thesis, double goal,
+                      const char *note, std::size_t budget = 20000000)
         {
             PfTdspSolver solver(g);
-            const double seconds = timeIt([&] { solver.solve(); }, 5);
-            std::printf("%-34s %6zu %7zu %6d %6zu %12zu %11.6f %11.3f %10.0f %s (thesis %s iterations)\n", name,
-                        g.numNodes(), g.numEdges(), parts, solver.iterations(), solver.totalBreakpoints(), seconds,
-                        thesis, thesis / seconds, seconds <= goal ? "met" : "MISSED", thesisIters);
+            PfTdspSolver::Options options;
+            options.maxBreakpoints = budget;
+            const Timing t = timeIt([&] { solver.solve(options); }, 3);
+            const char *status = solver.converged()                                       ? ""
+                                 : solver.status() == PfTdspSolver::Status::BreakpointCap ? " STOPPED: budget"
+                                                                                          : " STOPPED: cap";
+            std::printf("%-40s %6zu %7zu %6d %6zu %12zu %10.4f %10.2f %9.0f %s (%s, %s)%s\n", name.c_str(),
+                        g.numNodes(), g.numEdges(), parts, solver.iterations(), solver.totalBreakpoints(), t.cpu,
+                        thesis, thesis / t.cpu, solver.converged() && t.cpu <= goal ? "met" : "MISSED",
+                        (std::string("goal <= ") + std::to_string(goal).substr(0, 5) + " s").c_str(), note, status);
             std::fflush(stdout);
         };
-        row("3x3 grid (5.5.1)", grid3x3(), 2, 0.418, 1e-3, "14");
+        const TimeDependentGraph grid = grid3x3();
+        row("3x3 grid (5.5.1), exact", grid, 2, 0.418, 1e-3, "thesis: 14 iterations");
         Rng rng{583};
-        row("200-node roadmap (5.5.2)", roadmap200(rng), 50, 583.0, 0.5, "44");
-        row("370-state line grid (7.2)", stateLineGrid370(), 30, 440.77, 1.0, "n/a");
+        const TimeDependentGraph roadmap = roadmap200(rng);
+        row("200-node roadmap (5.5.2), exact", roadmap, 50, 583.0, 0.5, "thesis: 44 iterations");
+        row("200-node roadmap, step 2^-6", roadmap.quantized(1.0 / 64), 50, 583.0, 0.5, "thesis: 44 iterations");
+        const TimeDependentGraph lines = stateLineGrid370();
+        row("370-state line grid (7.2), exact", lines, 30, 440.77, 1.0, "budget 2e6 breakpoints", 2000000);
+        row("370-state line grid, step 2^-6 day", lines.quantized(1.0 / 64), 30, 440.77, 1.0, "22.5 min lattice");
+        row("370-state line grid, step 2^-4 day", lines.quantized(1.0 / 16), 30, 440.77, 1.0, "1.5 h lattice");
     }
 }  // namespace
 
