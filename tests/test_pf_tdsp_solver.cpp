@@ -205,6 +205,7 @@ BOOST_AUTO_TEST_CASE(parallel_edges_ties_and_determinism)
     g.addGoal(goal);
     const auto slow = g.addEdge(s, goal, PiecewiseConstant({0.0, 5.0}, {3.0, 1.0}));
     const auto fast = g.addEdge(s, goal, PiecewiseConstant({0.0, 5.0}, {2.0, 1.0}));
+    g.addEdge(s, goal, PiecewiseConstant({0.0}, {inf}));  // never traversable: an empty function
     PfTdspSolver solver(g);
     BOOST_REQUIRE(solver.solve());
     BOOST_TEST(solver.policy(s).edgeAt(1.0) == long(fast));

@@ -41,8 +41,8 @@ namespace ompl
             {
                 const auto &edge = graph_.edge(e);
                 // An edge strictly above the running minimum everywhere cannot change the minimum or the argmin.
-                if (edgeMin_[e] + travelMin_[edge.to] > accMax && !acc_.empty() &&
-                    acc_.times().front() <= edge.travelTime.times().front())
+                if (edge.travelTime.empty() || (edgeMin_[e] + travelMin_[edge.to] > accMax && !acc_.empty() &&
+                                                acc_.times().front() <= edge.travelTime.times().front()))
                     continue;
                 PiecewiseConstant::relaxInto(edge.travelTime, travel_[edge.to], true, relaxed_);
                 PiecewiseConstant::minimumInto(acc_, accArg_, relaxed_, static_cast<int>(e), tmp_, tmpArg_);
