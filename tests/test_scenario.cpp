@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -246,6 +247,10 @@ objective: time
     BOOST_TEST(s.start.position == Vector3d(0.5, 1.5, 0));
     BOOST_TEST(s.start.attitude.heading == 90 * deg, tt::tolerance(1e-12));
     BOOST_TEST(s.name == "bad");  // the file's stem when no name is given
+    // no vehicle block: the glider defaults still hold
+    const Scenario noVehicle = load(withLines({{2, ""}, {3, ""}, {4, ""}}));
+    BOOST_TEST(noVehicle.glideAngleMin / deg == 3.7395, tt::tolerance(1e-4));
+    BOOST_TEST(noVehicle.glideAngleMax / deg == 60.0, tt::tolerance(1e-12));
     BOOST_TEST(summarizeScenario(s).find("surface vessel at 0.50 m/s") != std::string::npos);
 }
 
@@ -454,4 +459,122 @@ BOOST_AUTO_TEST_CASE(bad_inputs_name_file_line_and_key)
             BOOST_TEST(message.find('\n') == std::string::npos);
         }
     }
+}
+
+BOOST_AUTO_TEST_CASE(bundled_scenarios_load_and_are_feasible)
+{
+    std::size_t loaded = 0;
+    for (const auto &entry : std::filesystem::recursive_directory_iterator(OMPL_GLIDER_SOURCE_DIR "/scenarios"))
+    {
+        const auto ext = entry.path().extension();
+        if (!entry.is_regular_file() || (ext != ".yaml" && ext != ".json"))
+            continue;
+        BOOST_TEST_CONTEXT(entry.path().string())
+        {
+            Scenario s;
+            try
+            {
+                s = loadScenario(entry.path().string());
+            }
+            catch (const std::exception &e)
+            {
+                BOOST_ERROR(e.what());
+                continue;
+            }
+            ++loaded;
+            BOOST_TEST(s.environment->isValid(s.start.position));
+            BOOST_TEST(summarizeScenario(s).find("INVALID") == std::string::npos);
+        }
+    }
+    BOOST_TEST(loaded >= 6u);
+}
+
+BOOST_AUTO_TEST_CASE(missing_or_garbage_netcdf_files_name_the_key)
+{
+    const auto dir = tempDir();
+    const std::string garbage = (dir / "garbage.nc").string(), missing = (dir / "missing.nc").string();
+    std::ofstream(garbage) << "CDF\x01 this is not a NetCDF file";
+    for (const std::string &file : {garbage, missing})
+    {
+        BOOST_TEST_CONTEXT(file)
+        {
+            const std::string flow = errorOf(withLine(6, "  type: netcdf\n  path: " + file));
+            BOOST_TEST(flow.rfind("bad.yaml:7: key 'flow.path': " + file, 0) == 0, flow);
+            const std::string seabed = errorOf(withLine(13, "  seabed: {type: netcdf, path: " + file + "}") +
+                                               "origin: {lon: 152, lat: -33}\n");
+            BOOST_TEST(seabed.rfind("bad.yaml:13: key 'environment.seabed.path': " + file, 0) == 0, seabed);
+        }
+    }
+    std::filesystem::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(mutated_scenarios_fail_cleanly)
+{
+    // Byte-level mutations of a good scenario: each either loads or gives one located line, never another exception.
+    std::mt19937 rng(2024);
+    const std::string alphabet = "{}[],:-#'\"\n .0123456789abcxyz\t&*!|>%@`";
+    std::size_t loaded = 0, rejected = 0;
+    for (int k = 0; k < 3000; ++k)
+    {
+        std::string text = base;
+        const int edits = 1 + static_cast<int>(rng() % 4);
+        for (int e = 0; e < edits; ++e)
+        {
+            const std::size_t at = rng() % text.size();
+            switch (rng() % 3)
+            {
+                case 0:
+                    text.erase(at, 1 + rng() % 3);
+                    break;
+                case 1:
+                    text.insert(at, 1, alphabet[rng() % alphabet.size()]);
+                    break;
+                default:
+                    text[at] = alphabet[rng() % alphabet.size()];
+            }
+        }
+        try
+        {
+            load(text);
+            ++loaded;
+        }
+        catch (const InputError &e)
+        {
+            ++rejected;
+            const std::string message = e.what();
+            BOOST_TEST((message.rfind("bad.yaml:", 0) == 0 && message.find('\n') == std::string::npos),
+                       "mutation " << k << ": " << message);
+        }
+        catch (const std::exception &e)
+        {
+            BOOST_ERROR("mutation " << k << " threw a non-input error: " << e.what() << "\n" << text);
+        }
+    }
+    BOOST_TEST(loaded > 50u);
+    BOOST_TEST(rejected > 1000u);
+}
+
+BOOST_AUTO_TEST_CASE(netcdf_land_is_an_obstacle)
+{
+    const std::string data = OMPL_GLIDER_SOURCE_DIR "/data/";
+    const auto text = [&](const std::string &start)
+    {
+        return "flow: {type: netcdf, path: " + data + "eac_hycom.nc}\n" +
+               "environment:\n  seabed: {type: netcdf, path: " + data + "eac_bathymetry.nc}\n" +
+               "bounds: {lon: [151.05, 152.6], lat: [-34.2, -33.0], z: [0, 600]}\n" + "start: " + start +
+               "\ngoal: {lon: 152.4, lat: -34.0, z: 20}\n";
+    };
+    const Scenario s = load(text("{lon: 152.5, lat: -33.23, z: 20}"));
+    BOOST_TEST(s.geo->lon0() == 152.5);  // no origin: the frame sits at the start
+    BOOST_TEST(s.environment->hasLandMask());
+    BOOST_TEST(s.environment->seabedClearance() == 10.0);
+    const Eigen::Vector2d inland = s.geo->toLocal(151.1, -33.5);
+    const std::string why = s.environment->whyInvalid(Vector3d(inland.x(), inland.y(), 0));
+    BOOST_TEST(why.rfind("on land", 0) == 0, why);
+    // a straight leg from off Newcastle to inland Sydney crosses the coast
+    BOOST_TEST(!s.environment->isPathValid({s.start.position, Vector3d(inland.x(), inland.y(), 20)}));
+    BOOST_TEST(s.environment->isPathValid({s.start.position, s.goal.position}));
+    const std::string onLand = errorOf(text("{lon: 151.1, lat: -33.5, z: 0}"));
+    BOOST_TEST(onLand.rfind("bad.yaml:5: key 'start': start (", 0) == 0, onLand);
+    BOOST_TEST(onLand.find("is not valid: on land") != std::string::npos, onLand);
 }
