@@ -1,0 +1,28 @@
+# The pybind11 module ompl_glider._core for Debian's /usr/bin/python3. The build tree gets a complete package in
+# ${PROJECT_BINARY_DIR}/python/ompl_glider (the .py files copied next to _core), so that
+# PYTHONPATH=build/python is enough to import it; `make install` puts the same package on Debian's site path.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+
+include(GNUInstallDirs)
+set(OMPL_GLIDER_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/ompl_glider)
+pybind11_add_module(ompl_glider_python MODULE bindings.cpp)
+set_target_properties(ompl_glider_python PROPERTIES
+    OUTPUT_NAME _core
+    LIBRARY_OUTPUT_DIRECTORY ${OMPL_GLIDER_PYTHON_PACKAGE}
+    INSTALL_RPATH "$ORIGIN/../../..")
+target_link_libraries(ompl_glider_python PRIVATE ompl_glider nlohmann_json::nlohmann_json)
+
+file(GLOB OMPL_GLIDER_PYTHON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ompl_glider/*.py)
+foreach(source ${OMPL_GLIDER_PYTHON_SOURCES})
+    get_filename_component(name ${source} NAME)
+    add_custom_command(TARGET ompl_glider_python POST_BUILD
+        COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${OMPL_GLIDER_PYTHON_PACKAGE}/${name})
+endforeach()
+
+set(OMPL_GLIDER_PYTHON_INSTALL_DIR
+    ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages/ompl_glider)
+install(TARGETS ompl_glider_python LIBRARY DESTINATION ${OMPL_GLIDER_PYTHON_INSTALL_DIR})
+install(FILES ${OMPL_GLIDER_PYTHON_SOURCES} DESTINATION ${OMPL_GLIDER_PYTHON_INSTALL_DIR})
