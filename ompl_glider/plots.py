@@ -165,7 +165,8 @@ def _summary(result):
     if distance is not None:
         parts.append("distance %s" % (("%.2f km" % (distance / 1000)) if distance >= 5000 else ("%.0f m" % distance)))
     if result.get("vehicle") != "asv":
-        parts.append("%d inversions" % result.get("inversions", 0))
+        n = result.get("inversions", 0)
+        parts.append("%d inversion%s" % (n, "" if n == 1 else "s"))
     discrete = result.get("discrete")
     if discrete:
         parts.append("T_Λ %.2f s (discrete) vs T_σ %.2f s" % (discrete["travel_time_s"], duration))
@@ -341,7 +342,8 @@ def top_view_figure(result, flow=None):
         fig, axes = plt.subplots(nrows, ncols, figsize=(width, min(4.4 * aspect, 6.5) * nrows + 1.4), squeeze=False,
                                  sharex=True, sharey=True, constrained_layout=True)
     else:
-        fig, ax = plt.subplots(figsize=(9, min(max(9 * aspect, 4), 11) + 0.8), constrained_layout=True)
+        fig, ax = plt.subplots(figsize=(9, min(max(9 * aspect, 1.0), 11) + (1.9 if aspect < 0.35 else 0.8)),
+                               constrained_layout=True)
         axes = np.array([[ax]])
     norm = None
     if has_flow:
@@ -377,11 +379,18 @@ def top_view_figure(result, flow=None):
         depths = flow.get("depths_averaged_m") or [0]
         what = ("current speed, mean over %.0f-%.0f m depth (m/s)" % (min(depths), max(depths))
                 if max(depths) - min(depths) > 1e-6 else "current speed at %.0f m (m/s)" % depths[0])
-        fig.colorbar(mesh, ax=axes.ravel().tolist(), label=what, shrink=0.85 if not multiple else 0.6, pad=0.02)
+        # A wide, shallow domain (a channel) gets its colourbar underneath, where it has room.
+        wide = not multiple and aspect < 0.35
+        fig.colorbar(mesh, ax=axes.ravel().tolist(), label=what, shrink=0.85 if not multiple else 0.6, pad=0.02,
+                     location="bottom" if wide else "right", aspect=40 if wide else 20)
         ref = _nice_speed(norm.vmax * 0.6)
         axes.flat[0].quiverkey(first_quiver, 0.80, 1.025, ref, "%g m/s" % ref, labelpos="E", coordinates="axes",
                                fontproperties={"size": 8})
-    axes.flat[0].legend(handles=_legend_handles(result, flow), loc="best", fontsize=8, framealpha=0.85)
+    if not multiple and aspect < 0.35:
+        axes.flat[0].legend(handles=_legend_handles(result, flow), loc="lower center", bbox_to_anchor=(0.5, 1.02),
+                            ncol=4, fontsize=8, frameon=False)
+    else:
+        axes.flat[0].legend(handles=_legend_handles(result, flow), loc="best", fontsize=8, framealpha=0.85)
     fig.suptitle(_title(result) + "\n" + _summary(result), fontsize=11)
     return fig
 
@@ -465,7 +474,7 @@ def view_3d_figure(result, flow=None):
     handles, labels = ax.get_legend_handles_labels()
     if seabed_drawn:
         handles.append(Patch(facecolor="#d08c3c", alpha=0.7, label="seabed"))
-    elif flow and flow.get("seabed_depth_m") is not None:
+    elif flow and np.isfinite(_grid(flow.get("seabed_depth_m") or [[None]])).any():
         handles.append(Patch(facecolor="none", edgecolor="none", label="seabed deeper than %.0f m" % shown))
     ax.legend(handles=handles, loc="upper left", fontsize=8)
     fig.suptitle(_title(result) + "\n" + _summary(result), fontsize=11)
