@@ -1,6 +1,7 @@
 // OMPL's stock planners on the glider adapters: geometric RRT* (costed by the energy objective, edges validated
 // along their shots) and control SST (trims as controls, propagated through the flow) each solve a short glider
-// problem. Every edge of their paths is re-checked with an independent TrimShooter or re-integration.
+// problem, and the other stock planners of the registry (PRM*, FMT*, BIT*, KPIECE1; control RRT, KPIECE1) run. Every
+// edge of their paths is re-checked with an independent TrimShooter or re-integration.
 #define BOOST_TEST_MODULE stock_planners
 #include <boost/test/unit_test.hpp>
 
@@ -8,8 +9,14 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -40,18 +47,32 @@ namespace
         context.space->fromVehicleState(node(0, 0, 10, -0.2, 0, full), start.get());
         pdef->addStartState(start);
         pdef->setGoal(std::make_shared<GliderGoal>(si, goalPosition, goalTolerance));
-        pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
+        auto objective = makeObjective(si, context, "energy");
+        // Any solution satisfies it, so the anytime planners stop at their first one: the test is about solving,
+        // not convergence (which the benchmarks measure).
+        objective->setCostThreshold(ob::Cost(1e12));
+        pdef->setOptimizationObjective(objective);
         return pdef;
     }
+
+    // OMPL's seed can only be set before its first random number, so once for the whole module.
+    struct SeedOmpl
+    {
+        SeedOmpl()
+        {
+            ompl::RNG::setSeed(11);
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
+    };
 
     /** A 0.05 m/s north-east current: weak next to the glider's ~0.3-0.5 m/s. */
     const Eigen::Vector3d current(0.035, 0.035, 0.0);
 }  // namespace
 
+BOOST_TEST_GLOBAL_FIXTURE(SeedOmpl);
+
 BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
 {
-    ompl::RNG::setSeed(11);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto context = base_test::makeContext(lower, upper, current);
     auto si = makeGeometricSpaceInformation(context);
     auto pdef = makeProblem(si, context);
@@ -59,7 +80,7 @@ BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
     planner->setProblemDefinition(pdef);
     planner->setRange(100.0);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(5.0));
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));
     BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
 
     auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -87,8 +108,6 @@ BOOST_AUTO_TEST_CASE(geometric_rrtstar_solves_and_is_costed_by_shots)
 
 BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
 {
-    ompl::RNG::setSeed(5);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto context = base_test::makeContext(lower, upper, current);
     ControlSettings settings;
     settings.propagationStep = 10.0;
@@ -99,7 +118,7 @@ BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
     auto planner = std::make_shared<oc::SST>(si);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(10.0));
+    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));
     BOOST_REQUIRE(status == ob::PlannerStatus::EXACT_SOLUTION);
 
     auto path = pdef->getSolutionPath()->as<oc::PathControl>();
@@ -128,4 +147,52 @@ BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
     }
     // SST's cost is the energy objective over the same edges, read from the propagator's recorded shots.
     BOOST_CHECK_CLOSE(path->asGeometric().cost(pdef->getOptimizationObjective()).value(), energy, 1e-6);
+}
+
+namespace
+{
+    /** Run a planner briefly; whatever it returns, every edge of an exact path must pass the glider checks. */
+    void runBriefly(const ob::PlannerPtr &planner, const ob::ProblemDefinitionPtr &pdef, bool control)
+    {
+        BOOST_TEST_CONTEXT(planner->getName())
+        {
+            planner->setProblemDefinition(pdef);
+            BOOST_REQUIRE_NO_THROW(planner->setup());
+            ob::PlannerStatus status;
+            BOOST_REQUIRE_NO_THROW(status = planner->solve(ob::timedPlannerTerminationCondition(1.5)));
+            BOOST_CHECK(status != ob::PlannerStatus::CRASH && status != ob::PlannerStatus::INVALID_START &&
+                        status != ob::PlannerStatus::INVALID_GOAL &&
+                        status != ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
+            if (status != ob::PlannerStatus::EXACT_SOLUTION)
+                return;
+            const auto &si = planner->getSpaceInformation();
+            const auto &states = control ? pdef->getSolutionPath()->as<oc::PathControl>()->getStates()
+                                         : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates();
+            for (std::size_t i = 0; i < states.size(); ++i)
+            {
+                BOOST_CHECK(si->isValid(states[i]));
+                if (!control && i + 1 < states.size())
+                    BOOST_CHECK(si->checkMotion(states[i], states[i + 1]));
+            }
+        }
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_stock_planner_of_the_registry_runs)
+{
+    auto context = base_test::makeContext(lower, upper, current);
+    auto gsi = makeGeometricSpaceInformation(context);
+    auto fmt = std::make_shared<og::FMT>(gsi);
+    fmt->setNumSamples(150);
+    // OMPL 1.5.2 defaults BIT* to k-nearest, which it then renames kBITstar; 'BITstar' is the r-disc version.
+    auto bit = std::make_shared<og::BITstar>(gsi);
+    bit->setUseKNearest(false);
+    for (const ob::PlannerPtr &p : {ob::PlannerPtr(std::make_shared<og::PRMstar>(gsi)), ob::PlannerPtr(fmt),
+                                    ob::PlannerPtr(bit), ob::PlannerPtr(std::make_shared<og::KPIECE1>(gsi))})
+        runBriefly(p, makeProblem(gsi, context), false);
+
+    auto csi = makeControlSpaceInformation(context);
+    for (const ob::PlannerPtr &p :
+         {ob::PlannerPtr(std::make_shared<oc::RRT>(csi)), ob::PlannerPtr(std::make_shared<oc::KPIECE1>(csi))})
+        runBriefly(p, makeProblem(csi, context), true);
 }

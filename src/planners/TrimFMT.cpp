@@ -18,7 +18,7 @@
 #include <thread>
 #include "ompl_glider/base/GliderSamplers.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
-#include "ompl_glider/planners/PositionGoal.hpp"
+#include "ompl_glider/base/GliderGoal.hpp"
 
 namespace ompl
 {
@@ -117,20 +117,58 @@ namespace ompl
                 bool stop_{false};
             };
 
-            Eigen::Vector3d parseSpacing(const std::string &text)
+            /** \brief The attitudes for goal nodes at a goal position without a required attitude: those of the
+                first sample position when the sampler repeats one attitude set at every position (structured,
+                grid), else climbs and dives at 15 and 30 degrees (within the limits) towards eight headings. */
+            std::vector<Attitude> goalAttitudes(const std::vector<VehicleState> &samples, const GliderModel &model)
             {
-                std::string s = text;
-                std::replace(s.begin(), s.end(), ',', ' ');
-                std::istringstream in(s);
-                Eigen::Vector3d v;
-                if (!(in >> v[0] >> v[1] >> v[2]))
-                    throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
-                std::string rest;
-                if (in >> rest)
-                    throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
-                return v;
+                std::vector<Attitude> attitudes;
+                for (const VehicleState &v : samples)
+                {
+                    if (v.position != samples.front().position)
+                        break;
+                    attitudes.push_back(v.attitude);
+                }
+                if (attitudes.size() > 1)
+                    return attitudes;
+                attitudes.clear();
+                for (double degrees : {15.0, 30.0})
+                {
+                    const double magnitude =
+                        std::clamp(degrees * M_PI / 180.0, model.glideAngleMin(), model.glideAngleMax());
+                    for (int h = 0; h < 8; ++h)
+                        for (double sign : {1.0, -1.0})
+                            attitudes.push_back(
+                                {sign * magnitude, -M_PI + h * M_PI / 4.0, model.ballastFor(sign * magnitude)});
+                }
+                return attitudes;
+            }
+
+            /** \brief In a vertical plane (one horizontal axis fixed) only the two headings along the plane keep a
+                glide in it, so a sampled heading is snapped to the nearer of them; elsewhere it is kept. */
+            double inPlaneHeading(const GliderTrimStateSpace &space, double heading)
+            {
+                const bool fixedX = space.isDegenerate(0), fixedY = space.isDegenerate(1);
+                if (fixedX == fixedY)
+                    return heading;
+                const double along = fixedY ? 0.0 : M_PI / 2.0;
+                return std::abs(wrapAngle(heading - along)) <= M_PI / 2.0 ? along : wrapAngle(along + M_PI);
             }
         }  // namespace
+
+        Eigen::Vector3d parseGridSpacing(const std::string &text)
+        {
+            std::string s = text;
+            std::replace(s.begin(), s.end(), ',', ' ');
+            std::istringstream in(s);
+            Eigen::Vector3d v;
+            if (!(in >> v[0] >> v[1] >> v[2]))
+                throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
+            std::string rest;
+            if (in >> rest)
+                throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
+            return v;
+        }
 
         struct TrimFMT::Impl
         {
@@ -190,7 +228,7 @@ namespace ompl
             };
 
             Impl(const ompl::base::SpaceInformationPtr &si, const TrimShooter &original, ShotMethod method,
-                 double maxDuration, double departure, unsigned int threads)
+                 double maxDuration, unsigned int seeds, double departure, unsigned int threads)
                 : si_(si),
                   space_(si->getStateSpace()->as<GliderTrimStateSpace>()),
                   model_(original.model()),
@@ -201,7 +239,7 @@ namespace ompl
                   maxHeadingChange_(original.settings().maxHeadingChange),
                   integrator_(original.settings().integrator),
                   shooter_(original.model(), original.energyModel(), original.flow(), nullptr,
-                           relaxed(original.settings(), method, maxDuration)),
+                           relaxed(original.settings(), method, maxDuration, seeds)),
                   departure_(departure),
                   pool_(threads)
             {
@@ -215,9 +253,11 @@ namespace ompl
 
             /** \brief The shooter settings for position-level shots: no environment and no change limits (both are
                 applied per node pair afterwards), the requested method and longest duration. */
-            static ShooterSettings relaxed(ShooterSettings settings, ShotMethod method, double maxDuration)
+            static ShooterSettings relaxed(ShooterSettings settings, ShotMethod method, double maxDuration,
+                                           unsigned int seeds)
             {
                 settings.method = method;
+                settings.seedGlideAngles = static_cast<int>(seeds);
                 settings.maxDuration = maxDuration;
                 settings.maxGlideChange = 4.0 * M_PI;
                 settings.maxHeadingChange = 4.0 * M_PI;
@@ -638,7 +678,9 @@ namespace ompl
             : ompl::base::Planner(si, "TrimFMT"),
               cache_(std::move(cache)),
               maxEdgeDuration_(cache_ ? cache_->shooter().settings().maxDuration : 3600.0),
-              shotMethod_(cache_ ? cache_->shooter().settings().method : ShotMethod::Newton)
+              shotMethod_(cache_ ? cache_->shooter().settings().method : ShotMethod::Newton),
+              shotSeeds_(cache_ ? static_cast<unsigned int>(std::max(0, cache_->shooter().settings().seedGlideAngles))
+                                : 0)
         {
             if (!cache_)
                 throw std::invalid_argument("TrimFMT: no shot cache");
@@ -665,6 +707,7 @@ namespace ompl
             declareParam<unsigned int>("threads", this, &TrimFMT::setThreads, &TrimFMT::getThreads, "0:1:64");
             declareParam<std::string>("shot_method", this, &TrimFMT::setShotMethod, &TrimFMT::getShotMethod,
                                       "newton,lookup");
+            declareParam<unsigned int>("shot_seeds", this, &TrimFMT::setShotSeeds, &TrimFMT::getShotSeeds, "0:1:10");
             declareParam<unsigned long>("seed", this, &TrimFMT::setSeed, &TrimFMT::getSeed);
             declareParam<unsigned int>("goal_samples", this, &TrimFMT::setGoalSamples, &TrimFMT::getGoalSamples,
                                        "1:1:1000");
@@ -681,7 +724,7 @@ namespace ompl
 
         void TrimFMT::setGridSpacing(const std::string &text)
         {
-            gridSpacing_ = parseSpacing(text);
+            gridSpacing_ = parseGridSpacing(text);
         }
 
         std::string TrimFMT::getGridSpacing() const
@@ -743,7 +786,7 @@ namespace ompl
             const auto *space = si_->getStateSpace()->as<GliderTrimStateSpace>();
             const GliderModel &model = space->model();
             const unsigned int threads = threads_ > 0 ? threads_ : std::max(1u, std::thread::hardware_concurrency());
-            impl_ = std::make_unique<Impl>(si_, cache_->shooter(), shotMethod_, maxEdgeDuration_,
+            impl_ = std::make_unique<Impl>(si_, cache_->shooter(), shotMethod_, maxEdgeDuration_, shotSeeds_,
                                            cache_->departureTime(), threads);
             solution_.reset();
             stats_.clear();
@@ -762,24 +805,6 @@ namespace ompl
                 return ompl::base::PlannerStatus::INVALID_START;
             }
 
-            std::vector<VehicleState> goals;
-            if (const auto *pg = dynamic_cast<const PositionGoal *>(goal))
-                goals = pg->goalStates();
-            else if (const auto *gs = dynamic_cast<const ompl::base::GoalSampleableRegion *>(goal))
-            {
-                ompl::base::State *s = si_->allocState();
-                const unsigned int count = std::min(gs->maxSampleCount(), goalSamples_);
-                for (unsigned int i = 0; i < count; ++i)
-                {
-                    gs->sampleGoal(s);
-                    goals.push_back(space->toVehicleState(s));
-                }
-                si_->freeState(s);
-            }
-            std::size_t goalNodes = 0;
-            for (const VehicleState &g : goals)
-                goalNodes += im.addNode(g, goal) >= 0;
-
             SampleBounds bounds{space->lowerBounds(), space->upperBounds()};
             std::vector<VehicleState> samples;
             if (sampler_ == "random")
@@ -792,13 +817,41 @@ namespace ompl
                     gridConnectingAttitudes(model, bounds, gridSpacing_, static_cast<int>(gridAngleSteps_)));
             else
                 samples = sampleGridStates(model, bounds, gridSpacing_, numAnglePairs_, seed_);
+
+            const auto *gliderGoal = dynamic_cast<const GliderGoal *>(goal);
+            std::vector<VehicleState> goals;
+            if (gliderGoal)
+            {
+                // Deterministic goal nodes: the goal position with the required attitude, or with the attitudes the
+                // sampler puts at every position.
+                if (gliderGoal->attitude())
+                    goals.push_back({gliderGoal->position(), *gliderGoal->attitude()});
+                else
+                    for (const Attitude &a : goalAttitudes(samples, model))
+                        goals.push_back({gliderGoal->position(), a});
+            }
+            else if (const auto *gs = dynamic_cast<const ompl::base::GoalSampleableRegion *>(goal))
+            {
+                ompl::base::State *s = si_->allocState();
+                const unsigned int count = std::min(gs->maxSampleCount(), goalSamples_);
+                for (unsigned int i = 0; i < count; ++i)
+                {
+                    gs->sampleGoal(s);
+                    goals.push_back(space->toVehicleState(s));
+                }
+                si_->freeState(s);
+            }
+            for (const VehicleState &g : goals)
+                im.addNode(g, goal);
             std::size_t validSamples = 0;
-            for (const VehicleState &v : samples)
+            for (VehicleState v : samples)
             {
                 if (ptc())
                     break;
+                v.attitude.heading = inPlaneHeading(*space, v.attitude.heading);
                 validSamples += im.addNode(v, goal) >= 0;
             }
+            std::size_t goalNodes = 0;
             for (const auto &n : im.nodes_)
                 goalNodes += n.goal;
             if (!ptc())
@@ -827,7 +880,15 @@ namespace ompl
                     if (im.nodes_[i].state == Impl::Unvisited)
                         continue;
                     double d = kInf;
-                    goal->isSatisfied(im.states_[i], &d);
+                    if (gliderGoal)
+                    {
+                        Eigen::Vector3d offset = im.positions_[im.nodes_[i].position] - gliderGoal->position();
+                        if (gliderGoal->anyDepth())
+                            offset.z() = 0.0;
+                        d = offset.norm();
+                    }
+                    else
+                        goal->isSatisfied(im.states_[i], &d);
                     if (d < nearest)
                     {
                         nearest = d;
@@ -880,7 +941,7 @@ namespace ompl
             OMPL_INFORM("%s: %s solution of %zu nodes, %.4f J, after %zu shots (%zu pruned) in %.2f s",
                         getName().c_str(), approximate ? "approximate" : "exact", solution_->nodes.size(),
                         solution_->cost, im.shots_, im.pruned_, seconds);
-            return {!approximate, approximate};
+            return {true, approximate};
         }
 
         void TrimFMT::getPlannerData(ompl::base::PlannerData &data) const

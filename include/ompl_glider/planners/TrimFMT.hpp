@@ -28,6 +28,10 @@ namespace ompl
             bool exact{false};
         };
 
+        /** \brief Parse a grid spacing "dx,dy,dz" (m; commas or spaces). Throws std::invalid_argument for anything but
+            three numbers. */
+        Eigen::Vector3d parseGridSpacing(const std::string &text);
+
         /** \brief Trim-based FMT* (thesis 4.2) for energy-optimal glider paths in a static flow.
 
             Samples (random, the thesis's structured N_p x N_a x 2, or a grid) become nodes; a node may connect to
@@ -107,6 +111,11 @@ namespace ompl
             void setShotMethod(const std::string &name);
             /** \brief The shot method. */
             std::string getShotMethod() const;
+            /** \brief Glide angles of the shooter's last-resort seed table (0 disables it: an unreachable target
+                then fails fast, at the risk of missing a reachable one that Newton from the closed forms misses). */
+            void setShotSeeds(unsigned int n) { shotSeeds_ = n; }
+            /** \brief Glide angles of the shooter's seed table. */
+            unsigned int getShotSeeds() const { return shotSeeds_; }
             /** \brief Seed of the sample generators. */
             void setSeed(unsigned long seed) { seed_ = seed; }
             /** \brief Seed of the sample generators. */
@@ -136,6 +145,7 @@ namespace ompl
             double maxEdgeDuration_;
             unsigned int threads_{0};
             ShotMethod shotMethod_{ShotMethod::Newton};
+            unsigned int shotSeeds_;
             unsigned long seed_{1};
             unsigned int goalSamples_{64};
             std::optional<TrimFMTSolution> solution_;

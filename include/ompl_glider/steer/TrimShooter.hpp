@@ -36,6 +36,11 @@ namespace ompl
             int maxIterations{30};
             /** \brief Fraction of tolerance that Newton aims for before it stops iterating. */
             double newtonTarget{0.01};
+            /** \brief Newton's last resort in a non-uniform flow, when the closed forms lead nowhere: a coarse table
+                of this many glide angles x seedHeadings over the allowed trims seeds it (0 disables). */
+            int seedGlideAngles{3};
+            /** \brief Headings of the seed table. */
+            int seedHeadings{6};
             /** \brief Lookup table: number of glide angles per sign. */
             int lookupGlideAngles{30};
             /** \brief Lookup table: number of headings. */
@@ -55,7 +60,8 @@ namespace ompl
 
             /** \brief Shoot from a node state at a departure time to a target position. The energy covers
                 from-node -> trim only (plus hotel); the to-node attitude is taken equal to the trim. Ballast follows
-                eq. 4.4: full (dive) unless the target is shallower. Throws std::invalid_argument if the from-state's
+                eq. 4.4: full (dive) unless the target is shallower. The start position itself is Unreachable (a glide
+                always moves). Throws std::invalid_argument if the from-state's
                 attitude admits no steady glide or an input is not finite. */
             Shot shoot(const VehicleState &from, const Eigen::Vector3d &target, double departureTime) const;
 
