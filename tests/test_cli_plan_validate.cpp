@@ -1,4 +1,5 @@
-// `ompl_glider plan` as a user runs it: exit codes, the summary, one-line errors on stderr, and no output on error.
+// `ompl_glider plan --validate-only` as a user runs it: exit codes, the summary, one-line errors on stderr, and no
+// output on error. Bad scenarios are also run without --validate-only: loading fails before any planning.
 #define BOOST_TEST_MODULE CliPlanValidate
 #include <boost/test/unit_test.hpp>
 
@@ -73,13 +74,27 @@ BOOST_AUTO_TEST_CASE(help_lists_plan)
     BOOST_TEST(r.code == 0);
     BOOST_TEST(r.out.find("--out") != std::string::npos);
     BOOST_TEST(r.out.find("--quiet") != std::string::npos);
+    BOOST_TEST(r.out.find("--validate-only") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(bundled_examples_validate)
+{
+    for (const auto &entry : fs::directory_iterator(OMPL_GLIDER_SOURCE_DIR "/scenarios/examples"))
+    {
+        const Run r = run("plan --validate-only '" + entry.path().string() + "'");
+        BOOST_TEST_CONTEXT(entry.path().string())
+        {
+            BOOST_TEST(r.code == 0, "stderr: " << r.err);
+            BOOST_TEST(r.out.find("INVALID") == std::string::npos);
+        }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(good_scenario_prints_its_summary_and_writes_it)
 {
     const fs::path scenario = write("good.yaml", good);
     const fs::path out = scratch() / "good_out";
-    const Run r = run("plan '" + scenario.string() + "' --out '" + out.string() + "'");
+    const Run r = run("plan --validate-only '" + scenario.string() + "' --out '" + out.string() + "'");
     BOOST_TEST(r.code == 0);
     BOOST_TEST(r.err.empty(), "stderr: " << r.err);
     BOOST_TEST(r.out.find("scenario   cli-good") == 0);
@@ -89,12 +104,12 @@ BOOST_AUTO_TEST_CASE(good_scenario_prints_its_summary_and_writes_it)
     BOOST_TEST(r.out.find("INVALID") == std::string::npos);
     BOOST_TEST(slurp(out / "summary.txt") == r.out);
     // the same input gives the same output
-    BOOST_TEST(run("plan '" + scenario.string() + "'").out == r.out);
+    BOOST_TEST(run("plan --validate-only '" + scenario.string() + "'").out == r.out);
 }
 
 BOOST_AUTO_TEST_CASE(quiet_prints_nothing)
 {
-    const Run r = run("plan '" + write("quiet.yaml", good).string() + "' --quiet");
+    const Run r = run("plan --validate-only '" + write("quiet.yaml", good).string() + "' --quiet");
     BOOST_TEST(r.code == 0);
     BOOST_TEST(r.out.empty());
     BOOST_TEST(r.err.empty());
@@ -121,15 +136,18 @@ BOOST_AUTO_TEST_CASE(bad_scenarios_fail_with_one_line_and_write_nothing)
     {
         const fs::path scenario = write(c.file, c.text);
         const fs::path out = scratch() / ("out_" + c.file);
-        const Run r = run("plan '" + scenario.string() + "' --out '" + out.string() + "'");
-        BOOST_TEST_CONTEXT(c.file)
+        for (const std::string mode : {"--validate-only ", ""})
         {
-            BOOST_TEST(r.code == 1);
-            BOOST_TEST(r.out.empty());
-            const std::string expected = "ompl_glider: error: " + scenario.string() + c.expected;
-            BOOST_TEST(r.err.rfind(expected, 0) == 0, "stderr: " << r.err << "expected: " << expected);
-            BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-            BOOST_TEST(!fs::exists(out));
+            const Run r = run("plan " + mode + "'" + scenario.string() + "' --out '" + out.string() + "'");
+            BOOST_TEST_CONTEXT(c.file << " " << mode)
+            {
+                BOOST_TEST(r.code == 1);
+                BOOST_TEST(r.out.empty());
+                const std::string expected = "ompl_glider: error: " + scenario.string() + c.expected;
+                BOOST_TEST(r.err.rfind(expected, 0) == 0, "stderr: " << r.err << "expected: " << expected);
+                BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+                BOOST_TEST(!fs::exists(out));
+            }
         }
     }
     const Run missing = run("plan '" + (scratch() / "missing.yaml").string() + "'");
@@ -140,7 +158,7 @@ BOOST_AUTO_TEST_CASE(bad_scenarios_fail_with_one_line_and_write_nothing)
 
 BOOST_AUTO_TEST_CASE(no_arguments_summarises_the_default_mission)
 {
-    const Run r = run("plan");
+    const Run r = run("plan --validate-only");
     BOOST_TEST(r.code == 0, "stderr: " << r.err);
     BOOST_TEST(r.err.empty(), "stderr: " << r.err);
     BOOST_TEST(r.out.find("scenario   default") == 0);
