@@ -78,6 +78,8 @@ install(TARGETS ompl_glider EXPORT ompl_gliderTargets
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ompl_glider_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ompl_glider DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The default mission and its data, so an installed `ompl_glider plan` finds them under <prefix>/share/ompl_glider.
+install(DIRECTORY scenarios data DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_glider)
 install(EXPORT ompl_gliderTargets NAMESPACE ompl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_glider)
 configure_package_config_file(cmake/ompl_gliderConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/ompl_gliderConfig.cmake
