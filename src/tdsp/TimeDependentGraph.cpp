@@ -90,16 +90,6 @@ namespace ompl
             return m;
         }
 
-        double TimeDependentGraph::maxTravelTime() const
-        {
-            double m = 0.0;
-            for (const auto &e : edges_)
-                for (double v : e.travelTime.values())
-                    if (v != PiecewiseConstant::infinity)
-                        m = std::max(m, v);
-            return m;
-        }
-
         double TimeDependentGraph::lastBreakpoint() const
         {
             bool any = false;

@@ -66,9 +66,6 @@ namespace ompl
             /** \brief Smallest finite edge travel time (+infinity if none). */
             double minTravelTime() const;
 
-            /** \brief Largest finite edge travel time (0 if none). */
-            double maxTravelTime() const;
-
             /** \brief Latest breakpoint over all edges: from it on every edge is constant (0 without edges). */
             double lastBreakpoint() const;
 
