@@ -6,7 +6,14 @@ writes (result.json, flow_samples.json, TDSP results, Planner Arena databases). 
 that plotting works without it.
 """
 
+import os as _os
+
 __version__ = "0.1.0"
+
+# A source checkout can use a build tree's compiled module: OMPL_GLIDER_CORE_DIR names the build's python directory
+# (the ctest registration sets it), whose ompl_glider/ holds _core.
+if _os.environ.get("OMPL_GLIDER_CORE_DIR"):
+    __path__.append(_os.path.join(_os.environ["OMPL_GLIDER_CORE_DIR"], "ompl_glider"))
 
 _CORE_NAMES = ("load_scenario", "plan", "solve_tdsp", "planners", "Scenario")
 

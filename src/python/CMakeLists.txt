@@ -15,12 +15,13 @@ set_target_properties(ompl_glider_python PROPERTIES
     INSTALL_RPATH "$ORIGIN/../../..")
 target_link_libraries(ompl_glider_python PRIVATE ompl_glider nlohmann_json::nlohmann_json)
 
+# Refreshed on every build, not only when _core relinks, so that the build tree's package never lags the sources.
 file(GLOB OMPL_GLIDER_PYTHON_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ompl_glider/*.py)
-foreach(source ${OMPL_GLIDER_PYTHON_SOURCES})
-    get_filename_component(name ${source} NAME)
-    add_custom_command(TARGET ompl_glider_python POST_BUILD
-        COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${OMPL_GLIDER_PYTHON_PACKAGE}/${name})
-endforeach()
+add_custom_target(ompl_glider_python_package ALL
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${OMPL_GLIDER_PYTHON_PACKAGE}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${OMPL_GLIDER_PYTHON_SOURCES} ${OMPL_GLIDER_PYTHON_PACKAGE}
+    COMMENT "Copying the ompl_glider Python sources next to _core")
+add_dependencies(ompl_glider_python ompl_glider_python_package)
 
 set(OMPL_GLIDER_PYTHON_INSTALL_DIR
     ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages/ompl_glider)
