@@ -634,7 +634,9 @@ def tdsp_figure(tdsp, nodes=None, max_nodes=6):
         ax.set_xlabel("departure time t (s)")
         ax.set_ylabel("time to goal (s)")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7, loc="upper right")
+        handles, labels = ax.get_legend_handles_labels()
+        unique = dict(zip(labels, handles))  # several queries from one node share one legend entry
+        ax.legend(unique.values(), unique.keys(), fontsize=7, loc="upper right")
     for ax in list(axes.flat)[len(nodes):]:
         ax.set_visible(False)
     if targets:
