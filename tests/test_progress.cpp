@@ -154,13 +154,15 @@ BOOST_AUTO_TEST_CASE(batched_ticks_all_arrive_when_the_batches_end)
     Progress progress("batched", 0, to(os, ProgressStyle::Lines));
     std::vector<std::thread> threads;
     for (int k = 0; k < 2; ++k)
-        threads.emplace_back([&] {
-            ProgressBatch batch(progress, 100);
-            for (int i = 0; i < 12345; ++i)
-                batch.tick();
-            // 123 full batches have been passed on; the last 45 ticks wait for the destructor.
-            BOOST_CHECK_GE(progress.count(), 12300u);
-        });
+        threads.emplace_back(
+            [&]
+            {
+                ProgressBatch batch(progress, 100);
+                for (int i = 0; i < 12345; ++i)
+                    batch.tick();
+                // 123 full batches have been passed on; the last 45 ticks wait for the destructor.
+                BOOST_CHECK_GE(progress.count(), 12300u);
+            });
     for (auto &t : threads)
         t.join();
     BOOST_CHECK_EQUAL(progress.count(), 2u * 12345u);
