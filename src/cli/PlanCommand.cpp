@@ -8,6 +8,7 @@
 #include <memory>
 #include "ompl_glider/cli/Commands.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/io/PftdspSolve.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/ScenarioSummary.hpp"
 #include "ompl_glider/io/Solve.hpp"
@@ -79,12 +80,32 @@ namespace ompl
                     const auto it = plan.stats.find(key);
                     return it == plan.stats.end() ? 0.0 : it->second;
                 };
-                out += "  search      " + fixed("%.0f samples", stat("samples")) +
-                       fixed(" at %.0f positions, ", stat("positions")) + fixed("%.0f shots", stat("shots")) +
-                       fixed(" (%.0f feasible), ", stat("shots_feasible")) +
-                       fixed("%.0f pairs pruned by reach, ", stat("pruned")) +
-                       fixed("%.0f collision checks, ", stat("collision_checks")) +
-                       fixed("%.2f s", stat("solve_time_s")) + fixed(" on %.0f threads\n", stat("threads"));
+                if (!plan.discrete)
+                    out += "  search      " + fixed("%.0f samples", stat("samples")) +
+                           fixed(" at %.0f positions, ", stat("positions")) + fixed("%.0f shots", stat("shots")) +
+                           fixed(" (%.0f feasible), ", stat("shots_feasible")) +
+                           fixed("%.0f pairs pruned by reach, ", stat("pruned")) +
+                           fixed("%.0f collision checks, ", stat("collision_checks")) +
+                           fixed("%.2f s", stat("solve_time_s")) + fixed(" on %.0f threads\n", stat("threads"));
+                if (plan.discrete)
+                {
+                    out += "  discrete    T_Lambda " + fixed("%.3f s", plan.discrete->travelTimeS) + ", T_sigma " +
+                           fixed("%.3f s", plan.duration()) + fixed(" from t0 = %.3f s", plan.departureTime) + ", " +
+                           std::to_string(plan.discrete->nodes.size()) + " nodes\n";
+                    out += "  graph       " + fixed("%.0f nodes, ", stat("graph_nodes")) +
+                           fixed("%.0f edges, ", stat("graph_edges")) +
+                           fixed("%.0f partitions; ", stat("graph_partitions")) +
+                           fixed("build %.2f s, ", stat("build_time_s")) +
+                           fixed("solve %.3f s, ", stat("tdsp_solve_time_s")) +
+                           fixed("synthesis %.2f s\n", stat("synthesis_time_s"));
+                    if (plan.stats.count("replay_goal_distance_m"))
+                        out += "  replay      in the true time-varying flow: ends " +
+                               fixed("%.1f m from the goal", stat("replay_goal_distance_m")) +
+                               (stat("replay_grounded") > 0.0
+                                    ? fixed(", aground at t = %.1f s", stat("replay_grounded_at_s"))
+                                    : std::string(", never aground")) +
+                               "\n";
+                }
                 if (!plan.waypoints.empty())
                     out += "  consistency " + check.summary() +
                            fixed(" (worst landing error %.3g m)\n", check.worstLandingError);
@@ -95,7 +116,8 @@ namespace ompl
             {
                 const std::string path = options.scenario.empty() ? defaultScenarioPath() : options.scenario;
                 ScenarioLoadOptions load;
-                load.checkPlannerName = checkSolvablePlanner;
+                load.checkPlannerName = [](const std::string &name)
+                { return name == "PFTDSP" ? std::string() : checkSolvablePlanner(name); };
                 const Scenario scenario = loadScenario(path, load);
                 const std::string summary = summarizeScenario(scenario);
                 if (!options.quiet)
@@ -118,9 +140,35 @@ namespace ompl
                         throw InputError("--set '" + kv + "': expected KEY=VALUE");
                     solve.params[kv.substr(0, eq)] = kv.substr(eq + 1);
                 }
-                const Plan plan = solveScenario(scenario, solve);
+                const bool timeOptimal = scenario.planner.name == "PFTDSP";
+                const Plan plan = timeOptimal ? solvePftdspScenario(scenario, solve) : solveScenario(scenario, solve);
                 PlanCheckReport check;
-                if (!plan.waypoints.empty())
+                if (timeOptimal && !plan.waypoints.empty())
+                {
+                    // PFTDSP plans in the true time-varying flow (or the frozen one of a comparison), and an ASV has
+                    // no trims for checkPlan: its check is the open-loop replay with independent integration.
+                    FlowFieldPtr planned = scenario.flow;
+                    if (const auto it = plan.stats.find("frozen_flow_time_s"); it != plan.stats.end())
+                    {
+                        Scenario frozen = scenario;
+                        frozen.departureTime = it->second;
+                        planned = planningFlow(frozen);
+                    }
+                    const PlanReplay replay = replayPlan(plan, *planned, scenario);
+                    check.worstLandingError = replay.worstLandingError;
+                    check.goalDistance = replay.goalDistance;
+                    const double allowance = std::max(1e-3, 1e-3 * plan.length());
+                    if (!(replay.worstLandingError <= allowance))
+                        check.problems.push_back(
+                            fixed("a segment re-integrates %.3g m from its end", replay.worstLandingError));
+                    if (plan.solved && replay.goalDistance > scenario.goal.tolerance + allowance)
+                        check.problems.push_back(
+                            fixed("the replayed chain ends %.3g m from the goal", replay.goalDistance));
+                    if (replay.grounded)
+                        check.problems.push_back(
+                            fixed("the replayed chain leaves the water at t = %.1f s", replay.groundedAt));
+                }
+                else if (!plan.waypoints.empty())
                 {
                     const PlanCheckTarget target{scenario.start.position, scenario.goal.position,
                                                  scenario.goal.tolerance, scenario.goal.anyDepth};

@@ -9,10 +9,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <queue>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
-#include "ompl_glider/base/GliderValidityChecker.hpp"
-#include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/tdsp/PfTdspSolver.hpp"
 #include "ompl_glider/tdsp/TimeDependentGraph.hpp"
 #include "ompl_glider/util/Error.hpp"
@@ -95,6 +97,15 @@ namespace ompl
             solution.converged = solver.converged();
             solution.iterations = solver.iterations();
             solution.breakpoints = solver.totalBreakpoints();
+            for (std::size_t node = 0; node < tdg.numNodes(); ++node)
+            {
+                const auto &travel = solver.travelTime(node);
+                EdgeProfile profile;
+                profile.times = travel.times();
+                for (double value : travel.values())
+                    profile.values.push_back(std::isfinite(value) ? std::optional<double>(value) : std::nullopt);
+                solution.travelTimes.push_back(std::move(profile));
+            }
             const auto start = static_cast<std::size_t>(graph.startNode());
             if (window)
                 solution.departure = solver.bestDeparture(start, window->first, window->second).departure;
@@ -112,6 +123,257 @@ namespace ompl
             return solution;
         }
 
+        namespace
+        {
+            /** A branch with the node whose state line it last crossed and its ranking score. */
+            struct Candidate
+            {
+                SynthesisBranch branch;
+                int node{-1};
+                double score{0.0};
+            };
+
+            /** Keep the \a count best-scored candidates; with \a bins > 0 first the best of every stretch (one of
+                \a bins per state line) so that branches crossing at different places survive, then the best of the
+                rest. Stable: ties keep generation order, so the result does not depend on the thread count. */
+            std::vector<Candidate> selectCandidates(std::vector<Candidate> candidates, const FlowGraph &graph,
+                                                    std::size_t count, int bins)
+            {
+                std::stable_sort(candidates.begin(), candidates.end(),
+                                 [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
+                if (candidates.size() <= count)
+                    return candidates;
+                std::vector<Candidate> kept;
+                if (bins > 0)
+                {
+                    std::vector<bool> taken(candidates.size(), false);
+                    std::set<std::pair<int, long>> used;
+                    for (std::size_t i = 0; i < candidates.size() && used.size() < count; ++i)
+                    {
+                        const auto &node = graph.nodes()[static_cast<std::size_t>(candidates[i].node)];
+                        long bin = 0;
+                        if (node.hasLine)
+                        {
+                            const Eigen::Vector2d along = node.lineB - node.lineA;
+                            const double u =
+                                (candidates[i].branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+                            bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
+                        }
+                        if (used.insert({candidates[i].node, bin}).second)
+                            taken[i] = true;
+                    }
+                    for (std::size_t i = 0; i < candidates.size(); ++i)
+                        if (taken[i])
+                            kept.push_back(candidates[i]);
+                    for (std::size_t i = 0; i < candidates.size() && kept.size() < count; ++i)
+                        if (!taken[i])
+                            kept.push_back(candidates[i]);
+                    std::stable_sort(kept.begin(), kept.end(),
+                                     [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
+                }
+                else
+                    kept.assign(candidates.begin(), candidates.begin() + static_cast<long>(count));
+                return kept;
+            }
+
+            /** Expand every branch by every control (or by one shot to \a shotTarget when it is >= 0) in parallel;
+                each crossing is offered to \a accept, which returns its score or nothing to drop it. */
+            template <typename Accept>
+            std::vector<Candidate> expand(const FlowGraph &graph, const std::vector<Candidate> &beam,
+                                          const std::vector<FlowControl> &controls, int shotTarget,
+                                          const SynthesisSettings &settings, const StopRequest &stop,
+                                          std::atomic<std::size_t> &integrations, const Accept &accept)
+            {
+                const bool glider = graph.problem().vehicle.isGlider();
+                const std::size_t width = shotTarget >= 0 ? 1 : controls.size();
+                std::vector<std::optional<Candidate>> slots(beam.size() * width);
+                parallelFor(
+                    slots.size(), settings.threads,
+                    [&](std::size_t task)
+                    {
+                        const auto &from = beam[task / width];
+                        Candidate next{from.branch, -1, 0.0};
+                        ++integrations;
+                        if (shotTarget >= 0)
+                        {
+                            const auto leg = graph.shoot(from.branch.state, shotTarget);
+                            if (!leg)
+                                return;
+                            next.branch.state = endOf(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
+                            next.branch.legs.push_back(*leg);
+                            next.node = shotTarget;
+                        }
+                        else
+                        {
+                            const auto crossing = graph.propagate(from.node, from.branch.state, controls[task % width],
+                                                                  settings.maxStageDuration);
+                            if (!crossing.crossed)
+                                return;
+                            next.branch.state = crossing.arrival;
+                            next.branch.legs.insert(next.branch.legs.end(), crossing.legs.begin(), crossing.legs.end());
+                            next.node = crossing.node;
+                        }
+                        const std::optional<double> score = accept(next);
+                        if (!score)
+                            return;
+                        next.score = *score;
+                        slots[task] = std::move(next);
+                    },
+                    stop);
+                std::vector<Candidate> candidates;
+                for (auto &slot : slots)
+                    if (slot)
+                        candidates.push_back(std::move(*slot));
+                return candidates;
+            }
+
+            /** Finish a branch at the goal: already within tolerance, or one more shot. */
+            std::optional<SynthesisBranch> finish(const FlowGraph &graph, SynthesisBranch branch,
+                                                  std::atomic<std::size_t> &integrations)
+            {
+                if (graph.atGoal(branch.state.p))
+                    return branch;
+                const auto leg = graph.shoot(branch.state, graph.goalNode());
+                ++integrations;
+                if (!leg || !graph.atGoal(leg->trajectory.back().p))
+                    return std::nullopt;
+                const bool diving = graph.problem().vehicle.isGlider() ? leg->trim.glideAngle < 0.0 : true;
+                branch.state = endOf(*leg, diving);
+                branch.legs.push_back(*leg);
+                return branch;
+            }
+
+            bool hasEdge(const FlowGraph &graph, int from, int to)
+            {
+                return std::any_of(graph.edges().begin(), graph.edges().end(),
+                                   [&](const FlowGraphEdge &e) { return e.from == from && e.to == to; });
+            }
+
+            /** Policy-guided best-first synthesis. A branch that crosses state line s' at t' is ranked by its
+                predicted arrival t' + T_s'(t'), with T_s' the exact travel-time function of the solved policy;
+                branches are expanded best first, a fixed batch at a time (so the result does not depend on the
+                thread count), and a branch is dropped when one that crossed the same stretch of the same line in the
+                same time partition did so earlier (arriving earlier there is never worse within a partition, and a
+                static flow has one partition). Completed branches (at the goal) compete in the same queue by their
+                true arrival, so the first one popped is the fastest found. Returns the expansions done. */
+            std::size_t searchPolicy(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                     const std::vector<FlowControl> &controls, const SynthesisSettings &settings,
+                                     const StopRequest &stop, std::atomic<std::size_t> &integrations,
+                                     const std::vector<Candidate> &starts, std::optional<SynthesisBranch> &fastest,
+                                     std::string &failure)
+            {
+                struct Entry
+                {
+                    Candidate candidate;
+                    bool complete;
+                };
+                std::vector<Entry> entries;
+                using Key = std::pair<double, std::size_t>;
+                std::priority_queue<Key, std::vector<Key>, std::greater<Key>> open;
+                auto push = [&](Candidate c, bool complete)
+                {
+                    open.push({c.score, entries.size()});
+                    entries.push_back({std::move(c), complete});
+                };
+                for (const auto &start : starts)
+                    push(start, false);
+                const int bins = std::max(1, settings.branches);
+                const auto &times = graph.partitionTimes();
+                std::map<std::tuple<int, long, long>, double> earliest;
+                auto cell = [&](const Candidate &c)
+                {
+                    const auto &node = graph.nodes()[static_cast<std::size_t>(c.node)];
+                    long bin = 0;
+                    if (node.hasLine)
+                    {
+                        const Eigen::Vector2d along = node.lineB - node.lineA;
+                        const double u = (c.branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+                        bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
+                    }
+                    const long partition = static_cast<long>(
+                        std::upper_bound(times.begin(), times.end(), c.branch.state.t) - times.begin());
+                    return std::make_tuple(c.node, bin, partition);
+                };
+                constexpr std::size_t kBatch = 8;
+                std::size_t expansions = 0;
+                while (!open.empty() && expansions < settings.maxExpansions)
+                {
+                    if (stop && stop())
+                    {
+                        failure = "stopped by the termination condition during synthesis";
+                        return expansions;
+                    }
+                    std::vector<Candidate> batch;
+                    while (!open.empty() && batch.size() < kBatch)
+                    {
+                        const std::size_t index = open.top().second;
+                        open.pop();
+                        Entry &entry = entries[index];
+                        if (entry.complete)
+                        {
+                            if (batch.empty())
+                            {
+                                fastest = entry.candidate.branch;
+                                return expansions;
+                            }
+                            // Expand the batch first: one of its branches may still finish earlier.
+                            open.push({entry.candidate.score, index});
+                            break;
+                        }
+                        const auto key = cell(entry.candidate);
+                        const auto seen = earliest.find(key);
+                        if (seen != earliest.end() && seen->second <= entry.candidate.branch.state.t)
+                            continue;
+                        earliest[key] = entry.candidate.branch.state.t;
+                        batch.push_back(entry.candidate);
+                    }
+                    expansions += batch.size();
+                    for (const auto &candidate : batch)
+                    {
+                        const bool feeds =
+                            candidate.node == graph.goalNode() || hasEdge(graph, candidate.node, graph.goalNode());
+                        if (!feeds)
+                            continue;
+                        if (auto done = finish(graph, candidate.branch, integrations))
+                        {
+                            Candidate complete{std::move(*done), graph.goalNode(), 0.0};
+                            complete.score = complete.branch.state.t;
+                            push(std::move(complete), true);
+                        }
+                    }
+                    std::vector<Candidate> onward;
+                    for (const auto &candidate : batch)
+                        if (candidate.node != graph.goalNode())
+                            onward.push_back(candidate);
+                    auto children = expand(graph, onward, controls, -1, settings, stop, integrations,
+                                           [&](const Candidate &c) -> std::optional<double>
+                                           {
+                                               const auto remaining =
+                                                   profileAt(discrete.travelTimes[static_cast<std::size_t>(c.node)],
+                                                             c.branch.state.t);
+                                               if (!remaining)
+                                                   return std::nullopt;
+                                               return c.branch.state.t + settings.heuristicWeight * *remaining;
+                                           });
+                    for (auto &child : children)
+                        push(std::move(child), false);
+                }
+                failure = expansions >= settings.maxExpansions
+                              ? "synthesis expanded its limit of " + std::to_string(settings.maxExpansions) +
+                                    " branches without reaching the goal"
+                              : "no branch reaches the goal within its tolerance";
+                return expansions;
+            }
+        }  // namespace
+
+        std::optional<double> profileAt(const EdgeProfile &profile, double t)
+        {
+            const auto it = std::upper_bound(profile.times.begin(), profile.times.end(), t);
+            if (it == profile.times.begin())
+                return std::nullopt;
+            return profile.values[static_cast<std::size_t>(it - profile.times.begin()) - 1];
+        }
+
         SynthesisResult synthesiseBranching(const FlowGraph &graph, const DiscreteSolution &discrete,
                                             const SynthesisSettings &settings, const StopRequest &stop)
         {
@@ -123,104 +385,76 @@ namespace ompl
                 return result;
             }
             const bool glider = graph.problem().vehicle.isGlider();
-            const auto controls = graph.controls();
             const bool roadmap = graph.kind() == "prm";
-            std::vector<SynthesisBranch> branches;
-            const Eigen::Vector3d startPosition = graph.problem().start;
-            branches.push_back({{startPosition, discrete.departure, true}, {}});
-            if (glider)
-                branches.push_back({{startPosition, discrete.departure, false}, {}});
+            const auto controls = graph.controls();
+            const auto count = static_cast<std::size_t>(std::max(1, settings.branches));
             std::atomic<std::size_t> integrations{0};
-            const int branchCap = std::max(1, settings.branches);
-
-            for (std::size_t k = 0; k + 1 < discrete.nodes.size(); ++k)
+            std::vector<Candidate> beam;
+            const Eigen::Vector3d startPosition = graph.problem().start;
+            beam.push_back({{{startPosition, discrete.departure, true}, {}}, graph.startNode(), 0.0});
+            if (glider)
+                beam.push_back({{{startPosition, discrete.departure, false}, {}}, graph.startNode(), 0.0});
+            std::optional<SynthesisBranch> fastest;
+            auto offerComplete = [&](const std::vector<Candidate> &arrived)
             {
-                if (stop && stop())
+                for (const auto &candidate : arrived)
                 {
-                    result.failure = "stopped by the termination condition during synthesis";
-                    break;
-                }
-                const int node = discrete.nodes[k], target = discrete.nodes[k + 1];
-                const double scheduled = discrete.times[k + 1];
-                // An added goal node (or any roadmap edge) is reached by a shot; a state line by propagation.
-                const bool shotStage = roadmap || !graph.nodes()[static_cast<std::size_t>(target)].hasLine;
-                const std::size_t width = shotStage ? 1 : controls.size();
-                std::vector<std::optional<SynthesisBranch>> slots(branches.size() * width);
-                parallelFor(
-                    slots.size(), settings.threads,
-                    [&](std::size_t task)
-                    {
-                        const auto &branch = branches[task / width];
-                        SynthesisBranch next{branch.state, branch.legs};
-                        if (shotStage)
-                        {
-                            const auto leg = graph.shoot(branch.state, target);
-                            ++integrations;
-                            if (!leg)
-                                return;
-                            next.state = endOf(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
-                            next.legs.push_back(*leg);
-                        }
-                        else
-                        {
-                            const auto crossing =
-                                graph.propagate(node, branch.state, controls[task % width], settings.maxStageDuration);
-                            ++integrations;
-                            if (!crossing.crossed || crossing.node != target)
-                                return;
-                            next.state = crossing.arrival;
-                            next.legs.insert(next.legs.end(), crossing.legs.begin(), crossing.legs.end());
-                        }
-                        slots[task] = std::move(next);
-                    },
-                    stop);
-                std::vector<SynthesisBranch> candidates;
-                for (auto &slot : slots)
-                    if (slot)
-                        candidates.push_back(std::move(*slot));
-                if (candidates.empty())
-                {
-                    result.failure = "no control carries the vehicle from " + graph.nodes()[node].name + " across " +
-                                     graph.nodes()[target].name + " (stage " + std::to_string(k + 1) + " of " +
-                                     std::to_string(discrete.nodes.size() - 1) + ")";
-                    break;
-                }
-                // Keep the N branches whose arrival is closest to the schedule (ties keep generation order).
-                std::stable_sort(candidates.begin(), candidates.end(),
-                                 [scheduled](const SynthesisBranch &a, const SynthesisBranch &b)
-                                 { return std::abs(a.state.t - scheduled) < std::abs(b.state.t - scheduled); });
-                if (candidates.size() > static_cast<std::size_t>(branchCap))
-                    candidates.resize(static_cast<std::size_t>(branchCap));
-                branches = std::move(candidates);
-                result.stages = k + 1;
-            }
-            result.best = branches.front();
-            if (result.stages + 1 == discrete.nodes.size())
-            {
-                // The last crossing may already be within the goal's tolerance; otherwise one shot finishes.
-                std::optional<SynthesisBranch> fastest;
-                for (const auto &branch : branches)
-                {
-                    SynthesisBranch done = branch;
-                    if (!graph.atGoal(done.state.p))
-                    {
-                        const auto leg = graph.shoot(done.state, graph.goalNode());
-                        ++integrations;
-                        if (!leg || !graph.atGoal(leg->trajectory.back().p))
-                            continue;
-                        done.state = endOf(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
-                        done.legs.push_back(*leg);
-                    }
-                    if (!fastest || done.state.t < fastest->state.t)
+                    auto done = finish(graph, candidate.branch, integrations);
+                    if (done && (!fastest || done->state.t < fastest->state.t))
                         fastest = std::move(done);
                 }
-                if (fastest)
+            };
+
+            if (settings.mode == "schedule" || roadmap)
+            {
+                // Thesis 6.1.2: follow Lambda line by line, keeping the N arrivals closest to the schedule. On a
+                // roadmap every stage is a shot to the next node at the actual time.
+                for (std::size_t k = 0; k + 1 < discrete.nodes.size(); ++k)
                 {
-                    result.reached = true;
-                    result.best = std::move(*fastest);
+                    if (stop && stop())
+                    {
+                        result.failure = "stopped by the termination condition during synthesis";
+                        break;
+                    }
+                    const int target = discrete.nodes[k + 1];
+                    const double scheduled = discrete.times[k + 1];
+                    const bool shot = roadmap || !graph.nodes()[static_cast<std::size_t>(target)].hasLine;
+                    auto candidates = expand(graph, beam, controls, shot ? target : -1, settings, stop, integrations,
+                                             [&](const Candidate &c) -> std::optional<double>
+                                             {
+                                                 if (c.node != target)
+                                                     return std::nullopt;
+                                                 return std::abs(c.branch.state.t - scheduled);
+                                             });
+                    if (candidates.empty())
+                    {
+                        result.failure = "no control carries the vehicle from " +
+                                         graph.nodes()[static_cast<std::size_t>(discrete.nodes[k])].name + " across " +
+                                         graph.nodes()[static_cast<std::size_t>(target)].name + " (stage " +
+                                         std::to_string(k + 1) + " of " + std::to_string(discrete.nodes.size() - 1) +
+                                         ")";
+                        break;
+                    }
+                    beam = selectCandidates(std::move(candidates), graph, count, 0);
+                    result.stages = k + 1;
                 }
-                else
-                    result.failure = "no branch reaches the goal within its tolerance after the last state line";
+                if (result.stages + 1 == discrete.nodes.size())
+                    offerComplete(beam);
+            }
+            else
+                result.stages = searchPolicy(graph, discrete, controls, settings, stop, integrations, beam, fastest,
+                                             result.failure);
+            if (fastest)
+            {
+                result.reached = true;
+                result.best = std::move(*fastest);
+            }
+            else
+            {
+                if (!beam.empty())
+                    result.best = beam.front().branch;
+                if (result.failure.empty())
+                    result.failure = "no branch reaches the goal within its tolerance";
             }
             result.integrations = integrations;
             result.seconds = secondsSince(begin);
@@ -310,13 +544,23 @@ namespace ompl
                 "cells",
                 [this](const std::string &v)
                 {
+                    if (v == "auto")
+                    {
+                        graphSettings_.cellsX = graphSettings_.cellsY = 0;
+                        return;
+                    }
                     const auto n = parseNumbers(v, "cells");
                     if (n.size() != 2 || n[0] < 1 || n[1] < 1 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]))
                         throw InputError("PFTDSP: parameter 'cells': '" + v + "' is not two positive integers nx,ny");
                     graphSettings_.cellsX = static_cast<int>(n[0]);
                     graphSettings_.cellsY = static_cast<int>(n[1]);
                 },
-                [this] { return std::to_string(graphSettings_.cellsX) + "," + std::to_string(graphSettings_.cellsY); });
+                [this]
+                {
+                    return graphSettings_.cellsX == 0
+                               ? std::string("auto")
+                               : std::to_string(graphSettings_.cellsX) + "," + std::to_string(graphSettings_.cellsY);
+                });
             p.declareParam<int>(
                 "samples", [this](int v) { graphSettings_.samples = v; }, [this] { return graphSettings_.samples; });
             p.declareParam<int>(
@@ -356,6 +600,24 @@ namespace ompl
             p.declareParam<int>(
                 "branches", [this](int v) { synthesisSettings_.branches = v; },
                 [this] { return synthesisSettings_.branches; });
+            p.declareParam<std::string>(
+                "synthesis",
+                [this](const std::string &v)
+                {
+                    if (v != "schedule" && v != "policy")
+                        throw InputError("PFTDSP: parameter 'synthesis': '" + v + "' is not policy or schedule");
+                    synthesisSettings_.mode = v;
+                },
+                [this] { return synthesisSettings_.mode; });
+            p.declareParam<double>(
+                "heuristic_weight",
+                [this](double v)
+                {
+                    if (!(v >= 1.0) || !std::isfinite(v))
+                        throw InputError("PFTDSP: parameter 'heuristic_weight': must be a number >= 1");
+                    synthesisSettings_.heuristicWeight = v;
+                },
+                [this] { return synthesisSettings_.heuristicWeight; });
             p.declareParam<double>(
                 "merge_tolerance_s", [this](double v) { graphSettings_.mergeTolerance = v; },
                 [this] { return graphSettings_.mergeTolerance; });
@@ -609,95 +871,5 @@ namespace ompl
                 si_->freeState(state);
         }
 
-        Plan planPftdspScenario(const Scenario &scenario)
-        {
-            const bool glider = scenario.vehicleType == "glider";
-            const auto &env = scenario.environment;
-            if (!env)
-                throw InputError(scenario.path + ": PFTDSP needs the scenario's bounds");
-            FlowGraphVehicle vehicle;
-            vehicle.type = scenario.vehicleType;
-            vehicle.asvSpeed = scenario.asvSpeed;
-            vehicle.glider = scenario.gliderModel();
-            vehicle.energy = scenario.energy;
-            ompl::base::SpaceInformationPtr si;
-            if (glider)
-            {
-                auto space = std::make_shared<GliderTrimStateSpace>(vehicle.glider, env->lower(), env->upper());
-                si = std::make_shared<ompl::base::SpaceInformation>(space);
-                si->setStateValidityChecker(std::make_shared<GliderValidityChecker>(si, env));
-            }
-            else
-            {
-                auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-                ompl::base::RealVectorBounds bounds(2);
-                for (int i = 0; i < 2; ++i)
-                {
-                    bounds.setLow(i, env->lower()[i]);
-                    bounds.setHigh(i, env->upper()[i]);
-                }
-                space->setBounds(bounds);
-                si = std::make_shared<ompl::base::SpaceInformation>(space);
-                const double z = scenario.start.position.z();
-                si->setStateValidityChecker(
-                    [env, z](const ompl::base::State *state)
-                    {
-                        const auto *v = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                        return env->isValid(Eigen::Vector3d(v[0], v[1], z));
-                    });
-            }
-            si->setup();
-            auto planner = std::make_shared<PFTDSP>(si, scenario.flow, env, vehicle);
-            for (const auto &[key, value] : scenario.planner.params)
-            {
-                if (!planner->params().hasParam(key))
-                    throw InputError(scenario.path + ": key 'planner.params." + key +
-                                     "': PFTDSP has no such parameter");
-                if (!planner->params().setParam(key, value))
-                    throw InputError(scenario.path + ": key 'planner.params." + key + "': cannot use '" + value + "'");
-            }
-            planner->setDeparture(scenario.departureTime);
-            if (scenario.departureWindow)
-                planner->setDepartureWindow(scenario.departureWindow);
-            planner->setGoalAnyDepth(scenario.goal.anyDepth);
-
-            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            auto toState = [&](const VehicleState &v, ompl::base::State *state)
-            {
-                if (glider)
-                    si->getStateSpace()->as<GliderTrimStateSpace>()->fromVehicleState(v, state);
-                else
-                {
-                    auto *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                    values[0] = v.position.x();
-                    values[1] = v.position.y();
-                }
-            };
-            ompl::base::ScopedState<> start(si), goalState(si);
-            VehicleState startState = scenario.start;
-            if (glider &&
-                !vehicle.glider.admitsSteadyGlide(startState.attitude.glideAngle, startState.attitude.ballast))
-            {
-                // The planner chooses the first trim itself; a node state only needs to be a valid trim.
-                startState.attitude.glideAngle = -vehicle.glider.glideAngleMax();
-                startState.attitude.ballast = vehicle.glider.params().mbMax;
-            }
-            toState(startState, start.get());
-            VehicleState goal;
-            goal.position = scenario.goal.position;
-            goal.attitude = startState.attitude;
-            toState(goal, goalState.get());
-            pdef->addStartState(start);
-            auto goalRegion = std::make_shared<ompl::base::GoalState>(si);
-            goalRegion->setState(goalState);
-            goalRegion->setThreshold(scenario.goal.tolerance);
-            pdef->setGoal(goalRegion);
-            planner->setProblemDefinition(pdef);
-            planner->setup();
-            planner->solve(ompl::base::timedPlannerTerminationCondition(scenario.planner.timeLimit));
-            Plan plan = planner->plan();
-            plan.planner = "PFTDSP";
-            return plan;
-        }
     }  // namespace glider
 }  // namespace ompl

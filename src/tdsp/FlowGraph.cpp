@@ -18,6 +18,8 @@ namespace ompl
         namespace
         {
             constexpr double kPi = 3.14159265358979323846;
+            /** Fraction of a state line's length at each end within which a crossing counts as through a vertex. */
+            constexpr double kVertexMargin = 1e-3;
 
             std::vector<Eigen::Vector3d> polyline(const Trajectory &trajectory)
             {
@@ -256,6 +258,13 @@ namespace ompl
                         target = horizontalLines_[static_cast<std::size_t>((j - 1) * settings_.cellsX + i)];
                 }
                 if (target < 0)
+                    return crossing;
+                // An exit through a grid vertex belongs to no line (and a path running along a line exits only
+                // through vertices), so it is not a crossing; neither is one that takes no time.
+                const auto &line = nodes_[static_cast<std::size_t>(target)];
+                const Eigen::Vector2d along = line.lineB - line.lineA;
+                const double u = (state.p.head<2>() - line.lineA).dot(along) / along.squaredNorm();
+                if (u < kVertexMargin || u > 1.0 - kVertexMargin || !(state.t > from.t))
                     return crossing;
                 crossing.crossed = true;
                 crossing.node = target;
@@ -647,16 +656,41 @@ namespace ompl
 
             void run()
             {
+                auto &s0 = graph.settings_;
+                if (s0.cellsX == 0 && s0.cellsY == 0)
+                {
+                    const double wx = problem().upper.x() - problem().lower.x();
+                    const double wy = problem().upper.y() - problem().lower.y();
+                    const double longer = std::max(wx, wy);
+                    const int across =
+                        longer > 0.0 ? std::max(1, static_cast<int>(std::lround(16.0 * std::min(wx, wy) / longer))) : 1;
+                    s0.cellsX = wx >= wy ? 16 : across;
+                    s0.cellsY = wx >= wy ? across : 16;
+                }
                 validate();
                 const auto begin = std::chrono::steady_clock::now();
                 const auto &s = settings();
+                // integrateUntil looks for a sign change only between steps, so a step must be short against the
+                // smallest feature a crossing can hide in: a region, the depth band, or a roadmap edge.
+                const auto &v = problem().vehicle;
+                const double speed = (v.isGlider() ? v.glider.maxSpeed() : v.asvSpeed) + problem().flow->maxSpeed();
+                double feature = s.kind == "grid" ? std::min((problem().upper.x() - problem().lower.x()) / s.cellsX,
+                                                             (problem().upper.y() - problem().lower.y()) / s.cellsY)
+                                                  : std::numeric_limits<double>::infinity();
+                if (v.isGlider())
+                    feature = std::min(feature, v.depthMax - v.depthMin);
+                if (std::isfinite(feature) && speed > 0.0)
+                {
+                    graph.settings_.integrator.maxStep = std::min(s.integrator.maxStep, 0.05 * feature / speed);
+                    graph.settings_.integrator.initialStep =
+                        std::min(s.integrator.initialStep, graph.settings_.integrator.maxStep);
+                }
                 auto shooterSettings = s.shooter;
                 // Graph nodes carry no attitude, so the node-to-trim change limits do not apply to graph shots.
                 shooterSettings.maxGlideChange = 2.0 * kPi;
                 shooterSettings.maxHeadingChange = 2.0 * kPi;
                 shooterSettings.maxDuration = s.maxEdgeDuration;
-                shooterSettings.integrator = s.integrator;
-                const auto &v = problem().vehicle;
+                shooterSettings.integrator = graph.settings_.integrator;
                 graph.headingShooter_ = std::make_shared<HeadingShooter>(AsvModel(v.asvSpeed), problem().flow,
                                                                          problem().environment, shooterSettings);
                 graph.trimShooter_ = std::make_shared<TrimShooter>(

@@ -13,8 +13,6 @@ namespace ompl
 {
     namespace glider
     {
-        struct Scenario;
-
         /** \brief The discrete answer of the PF-TDSP solver for one departure: the node sequence Lambda and its
             schedule. */
         struct DiscreteSolution
@@ -37,6 +35,8 @@ namespace ompl
             std::size_t breakpoints{0};
             /** \brief Solve wall time (s). */
             double solveSeconds{0.0};
+            /** \brief T_s for every node (pinned PF convention; empty = goal unreachable in that piece). */
+            std::vector<EdgeProfile> travelTimes;
         };
 
         /** \brief Solve the flow graph's policy with PfTdspSolver and follow it from the start node: at
@@ -48,8 +48,21 @@ namespace ompl
         /** \brief Settings of branching synthesis (thesis 6.1.2). */
         struct SynthesisSettings
         {
-            /** \brief N: trajectories kept after each stage, those whose arrival is closest to the schedule. */
-            int branches{20};
+            /** \brief N: trajectories kept after each stage ("schedule"), or stretches per state line ("policy"). */
+            int branches{8};
+            /** \brief "policy" (default): best-first over branches, each crossing of any state line s' at t' ranked
+                by its predicted arrival t' + T_s'(t') from the solved travel-time functions, so every branch follows
+                the optimal policy from where it actually is (loops included); a crossing is dropped when another
+                crossed the same one of N stretches of that line earlier in the same time partition. "schedule":
+                the thesis's 6.1.2 exactly: follow Lambda line by line, keeping the N arrivals closest to the
+                schedule T_Lambda_k. */
+            std::string mode{"policy"};
+            /** \brief w >= 1 in the policy search's ranking t' + w T_s'(t'): the discrete travel times measure from
+                line midpoints and are optimistic, so w slightly above 1 trades a little optimality for far fewer
+                expansions. */
+            double heuristicWeight{1.0};
+            /** \brief Branches the policy search may expand before it gives up. */
+            std::size_t maxExpansions{20000};
             /** \brief Longest time (s) one control is held in a stage. */
             double maxStageDuration{120.0};
             /** \brief Worker threads (0 = all cores); the result does not depend on it. */
@@ -81,6 +94,9 @@ namespace ompl
             /** \brief Wall time (s). */
             double seconds{0.0};
         };
+
+        /** \brief A profile's value at t: nothing before its first breakpoint or in an unreachable piece. */
+        std::optional<double> profileAt(const EdgeProfile &profile, double t);
 
         /** \brief Branching synthesis: from the start at the departure, hold every control until the next state
             line of Lambda is crossed, keep the N branches closest to the schedule, repeat, then reach the goal by
@@ -150,11 +166,6 @@ namespace ompl
             Plan plan_;
         };
 
-        /** \brief Plan a scenario with PFTDSP: the vehicle, flow, environment, start, goal, departure (or window)
-            and planner.params of the scenario (graph, cells "nx,ny", samples, partitions, horizon_s, headings,
-            glide_angles_deg, branches, merge_tolerance_s, max_edge_duration_s, radius, threads), within its time
-            limit. */
-        Plan planPftdspScenario(const Scenario &scenario);
     }  // namespace glider
 }  // namespace ompl
 

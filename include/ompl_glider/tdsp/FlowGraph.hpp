@@ -151,10 +151,10 @@ namespace ompl
             double horizon{60.0};
             /** \brief Number Q of uniform time partitions (eq. 5.23). */
             int partitions{120};
-            /** \brief Grid columns (x). */
-            int cellsX{9};
-            /** \brief Grid rows (y). */
-            int cellsY{3};
+            /** \brief Grid columns (x); 0 (with cellsY 0) = auto: near-square regions, 16 along the longer side. */
+            int cellsX{0};
+            /** \brief Grid rows (y); 0 = auto. */
+            int cellsY{0};
             /** \brief Roadmap samples N in free space (start and goal come on top). */
             int samples{200};
             /** \brief PRM* connection radius (m); 0 = eq. 3.4, r = beta (log N / N)^(1/d). */

@@ -1,0 +1,47 @@
+#ifndef OMPL_GLIDER_IO_PFTDSP_SOLVE_
+#define OMPL_GLIDER_IO_PFTDSP_SOLVE_
+
+#include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/io/Solve.hpp"
+#include "ompl_glider/steer/Integrate.hpp"
+#include "ompl_glider/steer/Plan.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        /** \brief A plan's segments executed open loop in a flow from its first waypoint, as a vehicle would. */
+        struct PlanReplay
+        {
+            /** \brief Where the vehicle ends (m). */
+            Eigen::Vector3d end{Eigen::Vector3d::Zero()};
+            /** \brief Largest distance (m) between a segment re-integrated from its recorded start and its 'to'. */
+            double worstLandingError{0.0};
+            /** \brief Distance (m) from the end to the goal (horizontal for an ASV or any depth). */
+            double goalDistance{0.0};
+            /** \brief True if the replay left the water (land, seabed, island, zone or bounds). */
+            bool grounded{false};
+            /** \brief Time (s) at which it first did. */
+            double groundedAt{0.0};
+            /** \brief Where it first did (m). */
+            Eigen::Vector3d groundedAt3d{Eigen::Vector3d::Zero()};
+        };
+
+        /** \brief Replay \a plan in \a flow with \a settings (independent of the planner's): every segment from its
+            recorded start (landing errors) and the whole chain open loop (end, goal distance, first grounding
+            against the scenario's environment). Works for ASV and glider plans. */
+        PlanReplay replayPlan(const Plan &plan, const FlowField &flow, const Scenario &scenario,
+                              const IntegratorSettings &settings = IntegratorSettings{1e-9, 1e-9, 0.5, 10.0});
+
+        /** \brief Plan a scenario with PFTDSP (planner.name PFTDSP): its vehicle, flow, environment, start, goal,
+            departure (or departure_window_s) and planner.params then \a options.params (graph, cells, samples,
+            partitions, horizon_s, headings, glide_angles_deg, depth_band_m, branches, synthesis, merge_tolerance_s,
+            max_edge_duration_s, radius, beta, shot_tolerance_m, threads, ...; see docs/thesis-reproduction-tdsp.md),
+            within the time limit. The extra parameter frozen_flow_time_s = T plans in the flow frozen at time T
+            (thesis 7.2's static comparisons) and then replays the plan in the true flow: stats replay_* hold the
+            outcome (goal distance, grounding). Unknown parameters throw InputError naming the key. */
+        Plan solvePftdspScenario(const Scenario &scenario, const SolveOptions &options = SolveOptions());
+    }  // namespace glider
+}  // namespace ompl
+
+#endif

@@ -1,0 +1,192 @@
+#include "ompl_glider/io/PftdspSolve.hpp"
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <cmath>
+#include <map>
+#include <optional>
+#include "ompl_glider/base/GliderTrimStateSpace.hpp"
+#include "ompl_glider/base/GliderValidityChecker.hpp"
+#include "ompl_glider/planners/PFTDSP.hpp"
+#include "ompl_glider/util/Error.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        PlanReplay replayPlan(const Plan &plan, const FlowField &flow, const Scenario &scenario,
+                              const IntegratorSettings &settings)
+        {
+            PlanReplay replay;
+            if (plan.waypoints.empty())
+                return replay;
+            const bool asv = plan.vehicle == "asv";
+            const AsvModel vessel(scenario.asvSpeed);
+            const GliderModel glider = scenario.gliderModel();
+            auto water = [&](const PlanSegment &segment)
+            { return asv ? vessel.waterVelocity(segment.trim.heading) : glider.waterVelocity(segment.trim); };
+            auto valid = [&](const Eigen::Vector3d &p)
+            { return !scenario.environment || scenario.environment->isValid(p); };
+            Eigen::Vector3d p = plan.waypoints.front().state.position;
+            for (const auto &segment : plan.segments)
+            {
+                try
+                {
+                    const Trajectory own = integrateConstantVelocity(flow, water(segment), segment.from,
+                                                                     segment.startTime, segment.duration, settings);
+                    replay.worstLandingError = std::max(replay.worstLandingError, (own.back().p - segment.to).norm());
+                    const Trajectory chained = integrateConstantVelocity(flow, water(segment), p, segment.startTime,
+                                                                         segment.duration, settings);
+                    for (const auto &sample : chained)
+                        if (!replay.grounded && !valid(sample.p))
+                        {
+                            replay.grounded = true;
+                            replay.groundedAt = sample.t;
+                            replay.groundedAt3d = sample.p;
+                        }
+                    p = chained.back().p;
+                }
+                catch (const OutOfDomainError &)
+                {
+                    replay.worstLandingError = std::numeric_limits<double>::infinity();
+                    break;
+                }
+            }
+            replay.end = p;
+            Eigen::Vector3d miss = p - scenario.goal.position;
+            if (asv || scenario.goal.anyDepth)
+                miss.z() = 0.0;
+            replay.goalDistance = miss.norm();
+            return replay;
+        }
+
+        Plan solvePftdspScenario(const Scenario &scenario, const SolveOptions &options)
+        {
+            std::map<std::string, std::string> params = scenario.planner.params;
+            for (const auto &[key, value] : options.params)
+                params[key] = value;
+            // Planning in a frozen flow is a property of the experiment, not of the planner.
+            std::optional<double> frozenAt;
+            if (const auto it = params.find("frozen_flow_time_s"); it != params.end())
+            {
+                try
+                {
+                    std::size_t used = 0;
+                    frozenAt = std::stod(it->second, &used);
+                    if (used != it->second.size() || !std::isfinite(*frozenAt))
+                        throw std::invalid_argument(it->second);
+                }
+                catch (const std::exception &)
+                {
+                    throw InputError(scenario.path + ": key 'planner.params.frozen_flow_time_s': '" + it->second +
+                                     "' is not a number");
+                }
+                params.erase(it);
+            }
+            FlowFieldPtr planningField = scenario.flow;
+            if (frozenAt)
+            {
+                Scenario frozen = scenario;
+                frozen.departureTime = *frozenAt;
+                planningField = planningFlow(frozen);
+            }
+            const bool glider = scenario.vehicleType == "glider";
+            const auto &env = scenario.environment;
+            if (!env)
+                throw InputError(scenario.path + ": PFTDSP needs the scenario's bounds");
+            FlowGraphVehicle vehicle;
+            vehicle.type = scenario.vehicleType;
+            vehicle.asvSpeed = scenario.asvSpeed;
+            vehicle.glider = scenario.gliderModel();
+            vehicle.energy = scenario.energy;
+            ompl::base::SpaceInformationPtr si;
+            if (glider)
+            {
+                auto space = std::make_shared<GliderTrimStateSpace>(vehicle.glider, env->lower(), env->upper());
+                si = std::make_shared<ompl::base::SpaceInformation>(space);
+                si->setStateValidityChecker(std::make_shared<GliderValidityChecker>(si, env));
+            }
+            else
+            {
+                auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
+                ompl::base::RealVectorBounds bounds(2);
+                for (int i = 0; i < 2; ++i)
+                {
+                    bounds.setLow(i, env->lower()[i]);
+                    bounds.setHigh(i, env->upper()[i]);
+                }
+                space->setBounds(bounds);
+                si = std::make_shared<ompl::base::SpaceInformation>(space);
+                const double z = scenario.start.position.z();
+                si->setStateValidityChecker(
+                    [env, z](const ompl::base::State *state)
+                    {
+                        const auto *v = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                        return env->isValid(Eigen::Vector3d(v[0], v[1], z));
+                    });
+            }
+            si->setup();
+            auto planner = std::make_shared<PFTDSP>(si, planningField, env, vehicle);
+            for (const auto &[key, value] : params)
+            {
+                if (!planner->params().hasParam(key))
+                    throw InputError(scenario.path + ": key 'planner.params." + key +
+                                     "': PFTDSP has no such parameter");
+                if (!planner->params().setParam(key, value))
+                    throw InputError(scenario.path + ": key 'planner.params." + key + "': cannot use '" + value + "'");
+            }
+            planner->setDeparture(scenario.departureTime);
+            if (scenario.departureWindow)
+                planner->setDepartureWindow(scenario.departureWindow);
+            planner->setGoalAnyDepth(scenario.goal.anyDepth);
+
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            auto toState = [&](const VehicleState &v, ompl::base::State *state)
+            {
+                if (glider)
+                    si->getStateSpace()->as<GliderTrimStateSpace>()->fromVehicleState(v, state);
+                else
+                {
+                    auto *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                    values[0] = v.position.x();
+                    values[1] = v.position.y();
+                }
+            };
+            ompl::base::ScopedState<> start(si), goalState(si);
+            VehicleState startState = scenario.start;
+            if (glider &&
+                !vehicle.glider.admitsSteadyGlide(startState.attitude.glideAngle, startState.attitude.ballast))
+            {
+                // The planner chooses the first trim itself; a node state only needs to be a valid trim.
+                startState.attitude.glideAngle = -vehicle.glider.glideAngleMax();
+                startState.attitude.ballast = vehicle.glider.params().mbMax;
+            }
+            toState(startState, start.get());
+            VehicleState goal;
+            goal.position = scenario.goal.position;
+            goal.attitude = startState.attitude;
+            toState(goal, goalState.get());
+            pdef->addStartState(start);
+            auto goalRegion = std::make_shared<ompl::base::GoalState>(si);
+            goalRegion->setState(goalState);
+            goalRegion->setThreshold(scenario.goal.tolerance);
+            pdef->setGoal(goalRegion);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            planner->solve(
+                ompl::base::timedPlannerTerminationCondition(options.timeLimit.value_or(scenario.planner.timeLimit)));
+            Plan plan = planner->plan();
+            plan.planner = "PFTDSP";
+            if (frozenAt && plan.waypoints.size() > 1)
+            {
+                const PlanReplay replay = replayPlan(plan, *scenario.flow, scenario);
+                plan.stats["frozen_flow_time_s"] = *frozenAt;
+                plan.stats["replay_goal_distance_m"] = replay.goalDistance;
+                plan.stats["replay_grounded"] = replay.grounded ? 1.0 : 0.0;
+                if (replay.grounded)
+                    plan.stats["replay_grounded_at_s"] = replay.groundedAt;
+            }
+            return plan;
+        }
+    }  // namespace glider
+}  // namespace ompl
