@@ -261,17 +261,18 @@ BOOST_AUTO_TEST_CASE(glider_propagation_saws_between_the_depth_limits)
     const FlowGraph graph = buildFlowGraph(problem, settings);
     BOOST_CHECK_EQUAL(graph.nodes()[graph.startNode()].position.z(), 0.0);
     const double gamma = 20.0 * 3.14159265358979 / 180.0;
-    // Heading east from the start state line (0.5, 1) at depth 0: the box is x in [0, 1], so the glider crosses the
-    // line x = 1 after 0.5 m of horizontal travel, inverting at 0.1 m depth on the way.
+    // Heading 0.3 rad north of east from the start state line (0.5, 1) at depth 0: the box is x in [0, 1], so the
+    // glider crosses the line x = 1 (at y = 1.15) after 0.5 / cos(0.3) m of horizontal travel, inverting at 0.1 m
+    // depth on the way. (Due east it would run along y = 1 and leave through a vertex, which is no crossing.)
     FlowVehicleState from{{0.5, 1.0, 0.0}, 0.0, true};
-    const auto crossing = graph.propagate(graph.startNode(), from, {0.0, gamma}, 100.0);
+    const auto crossing = graph.propagate(graph.startNode(), from, {0.3, gamma}, 100.0);
     BOOST_REQUIRE(crossing.crossed);
     const double speed = *problem.vehicle.glider.glideSpeed(-gamma, problem.vehicle.glider.params().mbMax);
     const double horizontal = speed * std::cos(gamma);
-    BOOST_CHECK_CLOSE(crossing.arrival.t, 0.5 / horizontal, 0.01);
+    BOOST_CHECK_CLOSE(crossing.arrival.t, 0.5 / std::cos(0.3) / horizontal, 0.01);
     BOOST_CHECK_CLOSE(crossing.arrival.p.x(), 1.0, 1e-3);
     const double diveLength = 0.1 / std::tan(gamma);  // horizontal metres to reach the 0.1 m limit
-    BOOST_REQUIRE_LT(diveLength, 0.5);
+    BOOST_REQUIRE_LT(diveLength, 0.5 / std::cos(0.3));
     {
         BOOST_REQUIRE_GE(crossing.legs.size(), 2u);
         BOOST_CHECK_LT(crossing.legs[0].trim.glideAngle, 0.0);

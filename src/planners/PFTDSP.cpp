@@ -250,12 +250,14 @@ namespace ompl
             }
 
             /** Policy-guided best-first synthesis. A branch that crosses state line s' at t' is ranked by its
-                predicted arrival t' + T_s'(t'), with T_s' the exact travel-time function of the solved policy;
+                predicted arrival t' + w T_s'(t'), with T_s' the exact travel-time function of the solved policy;
                 branches are expanded best first, a fixed batch at a time (so the result does not depend on the
                 thread count), and a branch is dropped when one that crossed the same stretch of the same line in the
                 same time partition did so earlier (arriving earlier there is never worse within a partition, and a
-                static flow has one partition). Completed branches (at the goal) compete in the same queue by their
-                true arrival, so the first one popped is the fastest found. Returns the expansions done. */
+                static flow has one partition). Completed branches compete in the same queue by their true arrival,
+                so the first one popped is the fastest found. The search tree keeps only each branch's parent and
+                control; the winner's legs are integrated again (deterministically) at the end. Returns the
+                expansions done. */
             std::size_t searchPolicy(const FlowGraph &graph, const DiscreteSolution &discrete,
                                      const std::vector<FlowControl> &controls, const SynthesisSettings &settings,
                                      const StopRequest &stop, std::atomic<std::size_t> &integrations,
@@ -264,35 +266,62 @@ namespace ompl
             {
                 struct Entry
                 {
-                    Candidate candidate;
+                    long parent;  // -1 for a start
+                    int control;  // index into controls; -1 for the final shot or a start
+                    int node;     // the node reached (the goal for a completed branch)
+                    FlowVehicleState state;
                     bool complete;
                 };
-                std::vector<Entry> entries;
+                std::vector<Entry> tree;
                 using Key = std::pair<double, std::size_t>;
                 std::priority_queue<Key, std::vector<Key>, std::greater<Key>> open;
-                auto push = [&](Candidate c, bool complete)
+                auto push = [&](const Entry &entry, double score)
                 {
-                    open.push({c.score, entries.size()});
-                    entries.push_back({std::move(c), complete});
+                    open.push({score, tree.size()});
+                    tree.push_back(entry);
                 };
                 for (const auto &start : starts)
-                    push(start, false);
+                    push({-1, -1, start.node, start.branch.state, false}, 0.0);
                 const int bins = std::max(1, settings.branches);
                 const auto &times = graph.partitionTimes();
                 std::map<std::tuple<int, long, long>, double> earliest;
-                auto cell = [&](const Candidate &c)
+                auto cell = [&](const Entry &e)
                 {
-                    const auto &node = graph.nodes()[static_cast<std::size_t>(c.node)];
+                    const auto &node = graph.nodes()[static_cast<std::size_t>(e.node)];
                     long bin = 0;
                     if (node.hasLine)
                     {
                         const Eigen::Vector2d along = node.lineB - node.lineA;
-                        const double u = (c.branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+                        const double u = (e.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
                         bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
                     }
-                    const long partition = static_cast<long>(
-                        std::upper_bound(times.begin(), times.end(), c.branch.state.t) - times.begin());
-                    return std::make_tuple(c.node, bin, partition);
+                    const long partition =
+                        static_cast<long>(std::upper_bound(times.begin(), times.end(), e.state.t) - times.begin());
+                    return std::make_tuple(e.node, bin, partition);
+                };
+                // Rebuild the legs of a tree entry by integrating its controls again from the root.
+                auto rebuild = [&](std::size_t index)
+                {
+                    std::vector<std::size_t> chain;
+                    for (long i = static_cast<long>(index); i >= 0; i = tree[static_cast<std::size_t>(i)].parent)
+                        chain.push_back(static_cast<std::size_t>(i));
+                    SynthesisBranch branch{tree[chain.back()].state, {}};
+                    for (auto it = chain.rbegin() + 1; it != chain.rend(); ++it)
+                    {
+                        const Entry &step = tree[*it];
+                        const Entry &from = tree[static_cast<std::size_t>(step.parent)];
+                        if (step.control >= 0)
+                        {
+                            const auto crossing = graph.propagate(from.node, branch.state,
+                                                                  controls[static_cast<std::size_t>(step.control)],
+                                                                  settings.maxStageDuration);
+                            branch.legs.insert(branch.legs.end(), crossing.legs.begin(), crossing.legs.end());
+                        }
+                        else if (const auto done = finish(graph, branch, integrations))
+                            branch = *done;
+                        branch.state = step.state;
+                    }
+                    return branch;
                 };
                 constexpr std::size_t kBatch = 8;
                 std::size_t expansions = 0;
@@ -303,60 +332,67 @@ namespace ompl
                         failure = "stopped by the termination condition during synthesis";
                         return expansions;
                     }
-                    std::vector<Candidate> batch;
+                    std::vector<std::size_t> batch;
                     while (!open.empty() && batch.size() < kBatch)
                     {
-                        const std::size_t index = open.top().second;
-                        open.pop();
-                        Entry &entry = entries[index];
-                        if (entry.complete)
+                        const auto [score, index] = open.top();
+                        if (tree[index].complete)
                         {
                             if (batch.empty())
                             {
-                                fastest = entry.candidate.branch;
+                                fastest = rebuild(index);
                                 return expansions;
                             }
                             // Expand the batch first: one of its branches may still finish earlier.
-                            open.push({entry.candidate.score, index});
                             break;
                         }
-                        const auto key = cell(entry.candidate);
+                        open.pop();
+                        const auto key = cell(tree[index]);
                         const auto seen = earliest.find(key);
-                        if (seen != earliest.end() && seen->second <= entry.candidate.branch.state.t)
+                        if (seen != earliest.end() && seen->second <= tree[index].state.t)
                             continue;
-                        earliest[key] = entry.candidate.branch.state.t;
-                        batch.push_back(entry.candidate);
+                        earliest[key] = tree[index].state.t;
+                        batch.push_back(index);
                     }
                     expansions += batch.size();
-                    for (const auto &candidate : batch)
+                    for (std::size_t index : batch)
                     {
-                        const bool feeds =
-                            candidate.node == graph.goalNode() || hasEdge(graph, candidate.node, graph.goalNode());
-                        if (!feeds)
+                        const Entry &entry = tree[index];
+                        if (entry.node != graph.goalNode() && !hasEdge(graph, entry.node, graph.goalNode()))
                             continue;
-                        if (auto done = finish(graph, candidate.branch, integrations))
-                        {
-                            Candidate complete{std::move(*done), graph.goalNode(), 0.0};
-                            complete.score = complete.branch.state.t;
-                            push(std::move(complete), true);
-                        }
+                        if (const auto done = finish(graph, SynthesisBranch{entry.state, {}}, integrations))
+                            push({static_cast<long>(index), -1, graph.goalNode(), done->state, true}, done->state.t);
                     }
-                    std::vector<Candidate> onward;
-                    for (const auto &candidate : batch)
-                        if (candidate.node != graph.goalNode())
-                            onward.push_back(candidate);
-                    auto children = expand(graph, onward, controls, -1, settings, stop, integrations,
-                                           [&](const Candidate &c) -> std::optional<double>
-                                           {
-                                               const auto remaining =
-                                                   profileAt(discrete.travelTimes[static_cast<std::size_t>(c.node)],
-                                                             c.branch.state.t);
-                                               if (!remaining)
-                                                   return std::nullopt;
-                                               return c.branch.state.t + settings.heuristicWeight * *remaining;
-                                           });
-                    for (auto &child : children)
-                        push(std::move(child), false);
+                    std::vector<std::size_t> onward;
+                    for (std::size_t index : batch)
+                        if (tree[index].node != graph.goalNode())
+                            onward.push_back(index);
+                    const std::size_t width = controls.size();
+                    std::vector<std::optional<std::pair<Entry, double>>> slots(onward.size() * width);
+                    parallelFor(
+                        slots.size(), settings.threads,
+                        [&](std::size_t task)
+                        {
+                            const std::size_t parent = onward[task / width];
+                            const Entry &from = tree[parent];
+                            const auto crossing = graph.propagate(from.node, from.state, controls[task % width],
+                                                                  settings.maxStageDuration);
+                            ++integrations;
+                            if (!crossing.crossed)
+                                return;
+                            const auto remaining = profileAt(
+                                discrete.travelTimes[static_cast<std::size_t>(crossing.node)], crossing.arrival.t);
+                            if (!remaining)
+                                return;
+                            slots[task] =
+                                std::make_pair(Entry{static_cast<long>(parent), static_cast<int>(task % width),
+                                                     crossing.node, crossing.arrival, false},
+                                               crossing.arrival.t + settings.heuristicWeight * *remaining);
+                        },
+                        stop);
+                    for (const auto &slot : slots)
+                        if (slot)
+                            push(slot->first, slot->second);
                 }
                 failure = expansions >= settings.maxExpansions
                               ? "synthesis expanded its limit of " + std::to_string(settings.maxExpansions) +
