@@ -278,6 +278,11 @@ namespace ompl
                 std::vector<Solver::Vector> seeds() const
                 {
                     std::vector<std::pair<double, Solver::Vector>> candidates;
+                    // Seeds only need to land near the target, so they integrate coarsely.
+                    IntegratorSettings coarse = settings.integrator;
+                    coarse.absTol = std::max(coarse.absTol, 1e-2);
+                    coarse.relTol = std::max(coarse.relTol, 1e-4);
+                    coarse.maxStep = std::max(coarse.maxStep, 240.0);
                     const int nGamma = settings.seedGlideAngles;
                     const int nPhi = settings.seedHeadings;
                     for (int i = 0; i < nGamma; ++i)
@@ -293,7 +298,7 @@ namespace ompl
                             {
                                 closestApproach(
                                     integrateConstantVelocity(flow, model.waterVelocity({gamma, phi, ballast}), start,
-                                                              t0, timeLimit, settings.integrator),
+                                                              t0, timeLimit, coarse),
                                     target, gamma, phi, distance, best);
                             }
                             catch (const OutOfDomainError &)
@@ -358,7 +363,7 @@ namespace ompl
                     };
 
                     bool triedLine = false;
-                    constexpr int restarts = 3;
+                    constexpr int restarts = 2;
                     for (int i = 0; i < restarts; ++i)
                     {
                         const UniformSolution guess = closedForm(current);
@@ -377,7 +382,9 @@ namespace ompl
                         const Solver::Vector x0 = project({guess.glideAngle, guess.heading, guess.duration});
                         if (attempt(x0, uniformJacobian(model, ballast, x0)))
                             return ShotStatus::Ok;
-                        if (still || result.trajectory.empty())
+                        // A solve that ends pressed against the change or glide-angle limits wants a trim beyond
+                        // them; other guesses of the same target want it too.
+                        if (still || result.trajectory.empty() || failure == ShotStatus::AngleLimits)
                             return failure;
                         const Eigen::Vector3d travelled = toEnu((result.trajectory.back().p - start) / result.x[2]);
                         const Eigen::Vector3d seen =
@@ -389,9 +396,9 @@ namespace ompl
                     if (still)
                         return failure;
                     const std::vector<Solver::Vector> candidates = seeds();
-                    for (std::size_t i = 0; i < candidates.size() && i < 2; ++i)
-                        if (attempt(candidates[i], uniformJacobian(model, ballast, candidates[i])))
-                            return ShotStatus::Ok;
+                    if (!candidates.empty() &&
+                        attempt(candidates.front(), uniformJacobian(model, ballast, candidates.front())))
+                        return ShotStatus::Ok;
                     return failure;
                 }
 
@@ -442,7 +449,7 @@ namespace ompl
                 throw std::invalid_argument("TrimShooter: the flow must not be null");
             if (!(settings_.tolerance > 0.0) || !(settings_.maxDuration > 0.0) || settings_.maxIterations < 1 ||
                 !(settings_.newtonTarget > 0.0 && settings_.newtonTarget <= 1.0) || settings_.lookupGlideAngles < 1 ||
-                settings_.lookupHeadings < 1)
+                settings_.seedGlideAngles < 0 || settings_.seedHeadings < 0 || settings_.lookupHeadings < 1)
                 throw std::invalid_argument("TrimShooter: invalid settings");
         }
 
@@ -473,8 +480,9 @@ namespace ompl
 
             Shot shot;
             shot.residual = (target - from.position).norm();
-            if (shot.residual > reachBound())
-                return shot;  // Unreachable
+            // A glide always moves, so the start itself is unreachable; so is anything beyond the reach bound.
+            if (!(shot.residual > 0.0) || shot.residual > reachBound())
+                return shot;
             const double timeLimit = detail::forecastLimit(*flow_, departureTime, settings_.maxDuration);
             if (!(timeLimit > 0.0))
             {
