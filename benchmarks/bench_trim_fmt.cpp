@@ -6,6 +6,7 @@
 //  5. the thesis-7.1 mission (100 km across the EAC) against the thesis's 11.2 hours.
 // Usage: bench_trim_fmt [section ...] (default: all); sections: samples pruning threads convergence eac.
 #include <chrono>
+#include <ompl/util/Console.h>
 #include <cstdio>
 #include <iostream>
 #include <set>
