@@ -12,4 +12,4 @@ objective: time
 planner:
   name: PFTDSP
   time_limit_s: 300
-  params: {graph: grid, cells: "9,3", partitions: 240, horizon_s: 60, headings: 72, branches: 8}
+  params: {graph: grid, cells: "9,3", partitions: 120, horizon_s: 60, headings: 72, branches: 8}

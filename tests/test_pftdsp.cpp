@@ -109,7 +109,9 @@ BOOST_AUTO_TEST_CASE(time_varying_flow_plan_is_consistent_and_keeps_to_its_sched
 {
     auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 2.0 * kPi / 30.0);
     AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
-    c.planner->params().setParam("partitions", "40");
+    c.planner->params().setParam("cells", "9,3");
+    c.planner->params().setParam("headings", "36");
+    c.planner->params().setParam("partitions", "20");
     c.planner->params().setParam("horizon_s", "40");
     BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan &plan = c.planner->plan();
@@ -129,7 +131,9 @@ BOOST_AUTO_TEST_CASE(best_departure_is_the_policy_minimum)
 {
     auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 2.0 * kPi / 30.0);
     AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
-    c.planner->params().setParam("partitions", "40");
+    c.planner->params().setParam("cells", "9,3");
+    c.planner->params().setParam("headings", "36");
+    c.planner->params().setParam("partitions", "20");
     c.planner->params().setParam("horizon_s", "40");
     c.planner->params().setParam("departure_window_s", "0,20");
     BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
@@ -155,6 +159,7 @@ BOOST_AUTO_TEST_CASE(vortex_sequence_loiters_and_stays_consistent)
     // The thesis's 6.3.1 case at reduced resolution (fewer headings and partitions keep the test fast).
     std::shared_ptr<const FlowField> flow = makeAnalyticFlow("vortex_sequence", {});
     AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+    c.planner->params().setParam("cells", "9,3");
     c.planner->params().setParam("headings", "36");
     c.planner->params().setParam("partitions", "60");
     c.planner->params().setParam("horizon_s", "60");
@@ -178,9 +183,10 @@ BOOST_AUTO_TEST_CASE(glider_saws_in_three_d_and_pays_for_inversions)
     FlowGraphVehicle vehicle;
     vehicle.type = "glider";
     vehicle.glider = model;
-    vehicle.headings = 36;
+    vehicle.headings = 24;
     auto planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
     planner->setGoalAnyDepth(true);
+    planner->params().setParam("cells", "9,3");
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     VehicleState start, goal;
     start.position = {0.5, 1.0, 0.0};
@@ -216,7 +222,8 @@ BOOST_AUTO_TEST_CASE(termination_and_determinism)
 {
     auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 0.2);
     AsvCase c(flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
-    c.planner->params().setParam("partitions", "20");
+    c.planner->params().setParam("cells", "9,3");
+    c.planner->params().setParam("partitions", "10");
     c.planner->params().setParam("horizon_s", "40");
     c.planner->params().setParam("headings", "24");
     c.planner->setup();

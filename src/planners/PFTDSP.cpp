@@ -554,6 +554,7 @@ namespace ompl
             plan.stats["graph_partitions"] = static_cast<double>(graph.partitionTimes().size());
             plan.stats["graph_pieces"] = static_cast<double>(graph.stats().piecesAfterMerge);
             plan.stats["graph_merge_tolerance_s"] = graph.stats().mergeTolerance;
+            plan.stats["graph_time_resolution_s"] = graph.stats().timeResolution;
             plan.stats["graph_integrations"] = static_cast<double>(graph.stats().integrations);
             if (graph.kind() == "prm")
                 plan.stats["prm_radius_m"] = graph.stats().radius;
@@ -654,6 +655,9 @@ namespace ompl
                     synthesisSettings_.heuristicWeight = v;
                 },
                 [this] { return synthesisSettings_.heuristicWeight; });
+            p.declareParam<double>(
+                "time_resolution_s", [this](double v) { graphSettings_.timeResolution = v; },
+                [this] { return graphSettings_.timeResolution; });
             p.declareParam<double>(
                 "merge_tolerance_s", [this](double v) { graphSettings_.mergeTolerance = v; },
                 [this] { return graphSettings_.mergeTolerance; });

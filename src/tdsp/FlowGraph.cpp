@@ -352,6 +352,8 @@ namespace ompl
                     throw InputError(invalidSetting("cells", "need at least two regions"));
                 if (s.kind == "prm" && s.samples < 1)
                     throw InputError(invalidSetting("samples", "must be at least 1"));
+                if (s.timeResolution < 0.0 || !std::isfinite(s.timeResolution))
+                    throw InputError(invalidSetting("time_resolution_s", "must be a finite number >= 0"));
                 if (!(s.maxEdgeDuration > 0.0))
                     throw InputError(invalidSetting("max_edge_duration_s", "must be positive"));
                 if (s.mergeTolerance < 0.0)
@@ -709,6 +711,15 @@ namespace ompl
                     evaluateRoadmap(profiles);
                 }
                 auto &stats = graph.stats_;
+                if (s.partitions > 1)
+                {
+                    const double lattice = s.timeResolution > 0.0 ? s.timeResolution : s.horizon / s.partitions / 16.0;
+                    stats.timeResolution = lattice;
+                    for (auto &[key, values] : profiles)
+                        for (auto &value : values)
+                            if (value)
+                                value = std::max(1.0, std::ceil(*value / lattice - 1e-9)) * lattice;
+                }
                 stats.mergeTolerance = s.mergeTolerance;
                 stats.threads = s.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : s.threads;
                 for (auto &[key, values] : profiles)

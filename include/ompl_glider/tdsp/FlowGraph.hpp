@@ -165,6 +165,12 @@ namespace ompl
             unsigned long seed{1};
             /** \brief Longest time (s) a control is held for one edge. */
             double maxEdgeDuration{120.0};
+            /** \brief With more than one partition, edge times are rounded up to a multiple of this (s); 0 = a
+                sixteenth of a partition. Exact PF arithmetic shifts breakpoints by sums of edge times, so
+                incommensurate real-valued times multiply breakpoints without bound along loops (the solver's
+                functions reached 10^5 pieces on a 42-state graph with only two partitions); on a common lattice every
+                breakpoint stays on it. Rounding up keeps the discrete times conservative. */
+            double timeResolution{0.0};
             /** \brief Neighbouring pieces whose values differ by at most this (s) are merged (0 = only equal ones). */
             double mergeTolerance{0.0};
             /** \brief Worker threads (0 = all cores). The graph does not depend on it. */
@@ -211,6 +217,8 @@ namespace ompl
             std::size_t piecesAfterMerge{0};
             /** \brief Unreachable pieces after merging. */
             std::size_t nullPieces{0};
+            /** \brief The time lattice edge times were rounded up to (s); 0 for one partition (no rounding). */
+            double timeResolution{0.0};
             /** \brief The merge tolerance used (s). */
             double mergeTolerance{0.0};
             /** \brief The PRM* connection radius used (m); 0 for a grid. */
