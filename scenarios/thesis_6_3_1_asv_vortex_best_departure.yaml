@@ -12,5 +12,5 @@ departure_window_s: [0, 20]
 objective: time
 planner:
   name: PFTDSP
-  time_limit_s: 300
-  params: {graph: grid, cells: "9,3", partitions: 120, horizon_s: 60, headings: 72, branches: 8}
+  time_limit_s: 1500
+  params: {graph: grid, cells: "9,3", partitions: 60, horizon_s: 60, headings: 36, branches: 4}

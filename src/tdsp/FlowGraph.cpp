@@ -297,7 +297,10 @@ namespace ompl
             }
             VehicleState start;
             start.position = from.p;
-            start.attitude.ballast = from.diving ? vehicle.glider.params().mbMax : 0.0;
+            // The shooter wants a steady-glide node attitude; with the change limits lifted its value does not matter.
+            const double glide = 0.5 * (vehicle.glider.glideAngleMin() + vehicle.glider.glideAngleMax());
+            start.attitude.glideAngle = from.diving ? -glide : glide;
+            start.attitude.ballast = vehicle.glider.ballastFor(start.attitude.glideAngle);
             // Aim at the target's depth; when the goal takes any depth, aim where each glide of the control set
             // meets the goal's vertical, in the current phase, and keep the fastest shot that stays in the band.
             std::vector<double> depths{goalPosition.z()};
