@@ -297,7 +297,10 @@ namespace ompl
             }
             VehicleState start;
             start.position = from.p;
-            start.attitude.ballast = from.diving ? vehicle.glider.params().mbMax : 0.0;
+            // The shooter wants a steady-glide node attitude; with the change limits lifted its value does not matter.
+            const double glide = 0.5 * (vehicle.glider.glideAngleMin() + vehicle.glider.glideAngleMax());
+            start.attitude.glideAngle = from.diving ? -glide : glide;
+            start.attitude.ballast = vehicle.glider.ballastFor(start.attitude.glideAngle);
             // Aim at the target's depth; when the goal takes any depth, aim where each glide of the control set
             // meets the goal's vertical, in the current phase, and keep the fastest shot that stays in the band.
             std::vector<double> depths{goalPosition.z()};
@@ -352,6 +355,8 @@ namespace ompl
                     throw InputError(invalidSetting("cells", "need at least two regions"));
                 if (s.kind == "prm" && s.samples < 1)
                     throw InputError(invalidSetting("samples", "must be at least 1"));
+                if (s.timeResolution < 0.0 || !std::isfinite(s.timeResolution))
+                    throw InputError(invalidSetting("time_resolution_s", "must be a finite number >= 0"));
                 if (!(s.maxEdgeDuration > 0.0))
                     throw InputError(invalidSetting("max_edge_duration_s", "must be positive"));
                 if (s.mergeTolerance < 0.0)
@@ -709,6 +714,15 @@ namespace ompl
                     evaluateRoadmap(profiles);
                 }
                 auto &stats = graph.stats_;
+                if (s.partitions > 1)
+                {
+                    const double lattice = s.timeResolution > 0.0 ? s.timeResolution : s.horizon / s.partitions / 16.0;
+                    stats.timeResolution = lattice;
+                    for (auto &[key, values] : profiles)
+                        for (auto &value : values)
+                            if (value)
+                                value = std::max(1.0, std::ceil(*value / lattice - 1e-9)) * lattice;
+                }
                 stats.mergeTolerance = s.mergeTolerance;
                 stats.threads = s.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : s.threads;
                 for (auto &[key, values] : profiles)
