@@ -1,5 +1,6 @@
 #include "ompl_glider/planners/PlannerRegistry.hpp"
 
+#include <algorithm>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/config.h>
 #include <ompl/control/PathControl.h>
@@ -170,9 +171,14 @@ namespace ompl
             ShooterSettings settings;
             settings.maxGlideChange = scenario.maxGlideChange;
             settings.maxHeadingChange = scenario.maxHeadingChange;
-            inputs.context = makeGliderContext(scenario.gliderModel(), scenario.energyModel(), inputs.planningFlow,
-                                               scenario.environment, settings, scenario.departureTime,
-                                               scenario.environment->lower(), scenario.environment->upper());
+            // An hour's glide is a tenth of a 1 km thesis domain but 2% of a 100 km EAC one; let one shot cross a
+            // fifth of the bounds' diagonal at top speed, so that long-edge planners are not capped on large domains.
+            const GliderModel model = scenario.gliderModel();
+            const double diagonal = (scenario.environment->upper() - scenario.environment->lower()).norm();
+            settings.maxDuration = std::max(settings.maxDuration, 0.2 * diagonal / model.maxHorizontalSpeed());
+            inputs.context =
+                makeGliderContext(model, scenario.energyModel(), inputs.planningFlow, scenario.environment, settings,
+                                  scenario.departureTime, scenario.environment->lower(), scenario.environment->upper());
             return inputs;
         }
 

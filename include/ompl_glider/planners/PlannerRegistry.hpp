@@ -56,7 +56,8 @@ namespace ompl
             std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr &)>;
 
         /** \brief Build the shared context of a glider scenario: GliderTrimStateSpace over its bounds, a TrimShooter
-            over planningFlow(scenario) with its change limits, one ShotCache at its departure time. Throws InputError
+            over planningFlow(scenario) with its change limits and a longest shot of max(1 h, a fifth of the bounds'
+            diagonal at the glider's top horizontal speed), one ShotCache at its departure time. Throws InputError
             for an ASV scenario or one without bounds. */
         PlannerInputs makePlannerInputs(const Scenario &scenario);
 
