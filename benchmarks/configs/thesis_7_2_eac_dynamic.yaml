@@ -1,8 +1,6 @@
 # Thesis 7.2: time-optimal path through the time-varying EAC (the bundled synthetic forecast, 15 daily fields). The
 # thesis sends a 0.3 m/s ASV 750 km from Brisbane to Sydney; here the registry's glider crosses the eddy field off
 # Coffs Harbour (about 110 km, 3-4 days), where day-0 currents differ from later ones, reaching the goal at any depth.
-# ompl::geometric::BITstar is left out: OMPL 1.5.2 BIT* segfaults here in its progress-property callback
-# (BITstar::ImplicitGraph::numSamples from ompl::tools::Benchmark's collector thread).
 name: bench_7_2_eac_dynamic
 vehicle: {type: glider}
 flow: {type: netcdf, path: ../../data/eac_hycom.nc, beyond_forecast: hold}
@@ -18,7 +16,7 @@ planner:
   seed: 1
   params: {graph: grid, cells: "10,10", partitions: 24, horizon_s: 864000, max_edge_duration_s: 86400}
 benchmark:
-  planners: [PFTDSP, ompl::geometric::RRTstar, ompl::geometric::PRMstar, ompl::geometric::FMT, ompl::control::SST, ompl::control::RRT, ompl::control::KPIECE1]
+  planners: [PFTDSP, ompl::geometric::RRTstar, ompl::geometric::PRMstar, ompl::geometric::FMT, ompl::geometric::BITstar, ompl::control::SST, ompl::control::RRT, ompl::control::KPIECE1]
   runs: 10
   time_limit_s: 60
   memory_limit_mb: 4096

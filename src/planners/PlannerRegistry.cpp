@@ -127,6 +127,19 @@ namespace ompl
                 return {name, kind, std::move(factory), PlanExtractor(), description};
             }
 
+            /** BIT* whose progress properties are only its best cost: in OMPL 1.5.2 the others read its implicit
+                graph without a lock, and ompl::tools::Benchmark's collector thread then segfaults
+                (BITstar::ImplicitGraph::numSamples) while solve() rebuilds the graph. */
+            class BenchmarkSafeBITstar : public ompl::geometric::BITstar
+            {
+            public:
+                explicit BenchmarkSafeBITstar(const ompl::base::SpaceInformationPtr &si) : BITstar(si)
+                {
+                    for (auto it = plannerProgressProperties_.begin(); it != plannerProgressProperties_.end();)
+                        it = it->first == "best cost REAL" ? std::next(it) : plannerProgressProperties_.erase(it);
+                }
+            };
+
             template <typename P>
             PlannerFactory plain()
             {
@@ -267,12 +280,12 @@ namespace ompl
                 "ompl::geometric::BITstar", SetupKind::Geometric,
                 [](const ompl::base::SpaceInformationPtr &si, const PlannerInputs &)
                 {
-                    auto planner = std::make_shared<og::BITstar>(si);
+                    auto planner = std::make_shared<BenchmarkSafeBITstar>(si);
                     // OMPL 1.5.2 defaults to k-nearest (and then calls itself kBITstar); BIT* proper is r-disc.
                     planner->setUseKNearest(false);
                     return planner;
                 },
-                "OMPL BIT* (r-disc)"));
+                "OMPL BIT* (r-disc; progress: best cost only)"));
             registry.add(stock("ompl::control::SST", SetupKind::Control, plainControl<oc::SST>(), "OMPL control SST"));
             registry.add(stock("ompl::control::RRT", SetupKind::Control, plainControl<oc::RRT>(), "OMPL control RRT"));
             registry.add(stock("ompl::control::KPIECE1", SetupKind::Control, plainControl<oc::KPIECE1>(),
