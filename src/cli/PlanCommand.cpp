@@ -14,6 +14,7 @@
 #include "ompl_glider/planners/PlanCheck.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Interrupt.hpp"
 
 namespace ompl
 {
@@ -149,6 +150,13 @@ namespace ompl
                 {
                     writeResultJson(plan, scenario, (out / "result.json").string());
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
+                }
+                if (interruptRequested())
+                {
+                    std::cerr << "ompl_glider plan: interrupted; kept the best solution so far ("
+                              << (plan.solved ? "it reaches the goal" : "it does not reach the goal")
+                              << (options.out.empty() ? ")" : ") in " + (out / "result.json").string()) << "\n";
+                    throw CLI::RuntimeError(130);
                 }
                 if (!plan.solved)
                     throw CLI::RuntimeError("ompl_glider plan: " + (plan.failureReason.empty() ? std::string("no plan")

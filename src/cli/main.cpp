@@ -3,11 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include "ompl_glider/cli/Commands.hpp"
+#include "ompl_glider/util/Interrupt.hpp"
 
 int main(int argc, char **argv)
 {
-    CLI::App app{"ompl_glider: energy- and time-optimal path planning for underwater gliders and surface vessels in "
-                 "ocean currents, on OMPL"};
+    CLI::App app{
+        "ompl_glider: energy- and time-optimal path planning for underwater gliders and surface vessels in "
+        "ocean currents, on OMPL"};
     app.set_version_flag("--version", std::string("ompl_glider ") + OMPL_GLIDER_VERSION);
     app.require_subcommand(0, 1);
     ompl::glider::addPlanCommand(app);
@@ -15,6 +17,8 @@ int main(int argc, char **argv)
     ompl::glider::addBenchmarkCommand(app);
     ompl::glider::addExportCommand(app);
     ompl::glider::addMakeDemoDataCommand(app);
+    // Ctrl-C ends a long search cleanly: the planner keeps its best solution and the command writes it.
+    ompl::glider::installInterruptHandler();
     try
     {
         app.parse(argc, argv);

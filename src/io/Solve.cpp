@@ -8,6 +8,7 @@
 #include "ompl_glider/planners/PlanBuilder.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Interrupt.hpp"
 
 namespace ompl
 {
@@ -130,8 +131,9 @@ namespace ompl
             planner->setup();
 
             const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
-            const ompl::base::PlannerStatus status =
-                planner->solve(ompl::base::timedPlannerTerminationCondition(limit));
+            const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
+                ompl::base::timedPlannerTerminationCondition(limit),
+                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); })));
 
             Plan plan;
             if (planner->solution())
@@ -154,12 +156,18 @@ namespace ompl
                 const bool interrupted = plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0;
                 if (!plan.approximate)
                     plan.failureReason = std::string("no plan: ") + status.asString();
+                else if (interruptRequested())
+                    plan.failureReason =
+                        "interrupted (SIGINT) before the search reached the goal; the plan ends at "
+                        "the connected node nearest the goal";
                 else if (interrupted)
-                    plan.failureReason = "the time limit ended the search before it reached the goal; the plan ends "
-                                         "at the connected node nearest the goal";
+                    plan.failureReason =
+                        "the time limit ended the search before it reached the goal; the plan ends "
+                        "at the connected node nearest the goal";
                 else
-                    plan.failureReason = "no chain of feasible shots between these samples reaches the goal (more "
-                                         "samples may); the plan ends at the connected node nearest the goal";
+                    plan.failureReason =
+                        "no chain of feasible shots between these samples reaches the goal (more "
+                        "samples may); the plan ends at the connected node nearest the goal";
             }
             return plan;
         }
