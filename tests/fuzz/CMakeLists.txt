@@ -1,22 +1,18 @@
-# libFuzzer targets (issue 10). Built only with -DOMPL_GLIDER_FUZZ=ON and clang, either as part of the main build
-# (tests/fuzz.cmake adds this directory) or on its own, which is what the ctest entry and scripts/fuzz.sh do:
+# libFuzzer targets (issue 10): a project of its own, built only with -DOMPL_GLIDER_FUZZ=ON and clang (the ctest
+# entry of tests/fuzz.cmake and scripts/fuzz.sh do this):
 #   CC=clang CXX=clang++ cmake -S tests/fuzz -B build-fuzz -DOMPL_GLIDER_FUZZ=ON
 # Each target compiles only the library sources it exercises (no OMPL, no planners), with ASan and UBSan, so the
 # whole fuzz build is a handful of files rather than a second copy of the project.
 cmake_minimum_required(VERSION 3.16)
-if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
-    project(ompl_glider_fuzz LANGUAGES CXX)
-    set(CMAKE_CXX_STANDARD 17)
-    set(CMAKE_CXX_STANDARD_REQUIRED ON)
-    if(NOT CMAKE_BUILD_TYPE)
-        set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
-    endif()
-    option(OMPL_GLIDER_FUZZ "Build the libFuzzer targets" OFF)
-    get_filename_component(OMPL_GLIDER_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-    include(${OMPL_GLIDER_ROOT}/cmake/Dependencies.cmake)
-else()
-    set(OMPL_GLIDER_ROOT ${PROJECT_SOURCE_DIR})
+project(ompl_glider_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+option(OMPL_GLIDER_FUZZ "Build the libFuzzer targets" OFF)
+get_filename_component(OMPL_GLIDER_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+include(${OMPL_GLIDER_ROOT}/cmake/Dependencies.cmake)
 
 if(NOT OMPL_GLIDER_FUZZ)
     return()
@@ -42,7 +38,6 @@ endforeach()
 target_link_libraries(ompl_glider_fuzz_loaders PUBLIC ${OMPL_GLIDER_FCL_TARGET} yaml-cpp
     ${OMPL_GLIDER_NETCDF_TARGET} ${OMPL_GLIDER_GEOGRAPHICLIB_TARGET})
 
-set(OMPL_GLIDER_FUZZ_TARGETS)
 function(ompl_glider_fuzz_target name lib)
     add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
     target_compile_options(${name} PRIVATE ${fuzz_flags})
@@ -50,7 +45,6 @@ function(ompl_glider_fuzz_target name lib)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${name} PRIVATE ${lib})
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bin)
-    set(OMPL_GLIDER_FUZZ_TARGETS ${OMPL_GLIDER_FUZZ_TARGETS} ${name} PARENT_SCOPE)
 endfunction()
 ompl_glider_fuzz_target(fuzz_scenario_yaml ompl_glider_fuzz_loaders)
 ompl_glider_fuzz_target(fuzz_netcdf_flow ompl_glider_fuzz_loaders)
