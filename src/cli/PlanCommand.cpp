@@ -152,12 +152,11 @@ namespace ompl
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
                 }
                 if (interruptRequested())
-                {
-                    std::cerr << "ompl_glider plan: interrupted; kept the best solution so far ("
-                              << (plan.solved ? "it reaches the goal" : "it does not reach the goal")
-                              << (options.out.empty() ? ")" : ") in " + (out / "result.json").string()) << "\n";
-                    throw CLI::RuntimeError(130);
-                }
+                    throw CLI::RuntimeError(
+                        std::string("ompl_glider plan: interrupted; kept the best solution so far (") +
+                            (plan.solved ? "it reaches the goal" : "it does not reach the goal") +
+                            (options.out.empty() ? ")" : ") in " + (out / "result.json").string()),
+                        130);
                 if (!plan.solved)
                     throw CLI::RuntimeError("ompl_glider plan: " + (plan.failureReason.empty() ? std::string("no plan")
                                                                                                : plan.failureReason),

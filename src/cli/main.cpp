@@ -28,6 +28,13 @@ int main(int argc, char **argv)
             return 0;
         }
     }
+    catch (const CLI::RuntimeError &e)
+    {
+        // CLI11's exit() is silent for a RuntimeError; a command's failure message must still reach the user.
+        if (const std::string what = e.what(); !what.empty() && what != "Runtime error")
+            std::cerr << what << "\n";
+        return e.get_exit_code();
+    }
     catch (const CLI::ParseError &e)
     {
         return app.exit(e);

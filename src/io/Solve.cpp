@@ -6,6 +6,7 @@
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/GliderSetup.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/io/Reachability.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Interrupt.hpp"
@@ -94,6 +95,20 @@ namespace ompl
             if (!scenario.environment)
                 throw InputError(scenario.where("bounds") + "no environment");
 
+            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+            // Planning in the frozen flow would otherwise "reach" a goal the forecast does not cover.
+            if (const std::string proof = provenUnreachable(scenario); !proof.empty())
+            {
+                Plan plan;
+                plan.departureTime = scenario.departureTime;
+                plan.planner = "TrimFMT";
+                plan.objective = "energy";
+                plan.vehicle = "glider";
+                plan.stats["time_limit_s"] = limit;
+                plan.failureReason = "goal unreachable: " + proof;
+                return plan;
+            }
+
             const GliderModel model = scenario.gliderModel();
             const EnergyModel energy = scenario.energyModel();
             const FlowFieldPtr flow = planningFlow(scenario);
@@ -130,7 +145,6 @@ namespace ompl
                 apply(key, value, "planner parameter override: ");
             planner->setup();
 
-            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
             const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
                 ompl::base::timedPlannerTerminationCondition(limit),
                 ompl::base::PlannerTerminationCondition([] { return interruptRequested(); })));
@@ -168,6 +182,9 @@ namespace ompl
                     plan.failureReason =
                         "no chain of feasible shots between these samples reaches the goal (more "
                         "samples may); the plan ends at the connected node nearest the goal";
+                // Only a search that ran to completion says anything about reachability.
+                if (const std::string why = interrupted ? "" : unreachableReason(scenario); !why.empty())
+                    plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
             }
             return plan;
         }
