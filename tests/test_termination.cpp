@@ -1,0 +1,50 @@
+// Issue 10: every planner solveScenario() runs returns within its time limit + 5% + 0.1 s, whichever phase the
+// limit falls in: sampling, graph (edge) building, the search, or the synthesis of the plan. The limits are tight
+// against problems sized so that each phase alone takes longer than the limit.
+#define BOOST_TEST_MODULE termination
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+#include "ReliabilityTestSupport.hpp"
+#include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/io/Solve.hpp"
+
+namespace
+{
+    using namespace reliability;
+
+    double timedSolve(const ompl::glider::Scenario &scenario, double limit, ompl::glider::Plan &plan)
+    {
+        ompl::glider::SolveOptions options;
+        options.timeLimit = limit;
+        options.params["threads"] = "2";
+        const auto start = std::chrono::steady_clock::now();
+        plan = ompl::glider::solveScenario(scenario, options);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
+{
+    // Sample counts: the first makes sampling and edge building the long phase, the second (a strong shear that
+    // makes shots expensive) the search.
+    const std::vector<std::string> sizes{"num_positions: 20000", "num_positions: 3000, num_angle_pairs: 16"};
+    for (const std::string &planner : ompl::glider::solvablePlanners())
+        for (const std::string &size : sizes)
+            for (const double limit : {0.05, 0.2, 0.6})
+            {
+                BOOST_TEST_CONTEXT(planner << " with " << size << ", limit " << limit << " s")
+                {
+                    const std::string text = smallScenario(
+                        "planner: {name: " + planner + ", time_limit_s: 10, seed: 1, params: {" + size + "}}\n",
+                        "flow: {type: linear_shear, rate: 0.002, y_range: [-50, 50]}\n");
+                    const auto scenario = ompl::glider::loadScenarioFromString(text, "termination.yaml", ".");
+                    ompl::glider::Plan plan;
+                    const double seconds = timedSolve(scenario, limit, plan);
+                    BOOST_TEST(seconds <= limit * 1.05 + 0.1, "took " << seconds << " s");
+                    // Cut short, the plan is never passed off as a solution that reaches the goal.
+                    if (!plan.solved)
+                        BOOST_TEST(!plan.failureReason.empty());
+                    BOOST_TEST(plan.stats.at("time_limit_s") == limit);
+                }
+            }
+}
