@@ -19,6 +19,7 @@
 #include "ompl_glider/base/GliderSamplers.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/base/GliderGoal.hpp"
+#include "ompl_glider/util/Memory.hpp"
 
 namespace ompl
 {
@@ -313,16 +314,36 @@ namespace ompl
                 return id;
             }
 
-            /** \brief The candidate pairs: every ordered pair of distinct positions within the reach bound. */
-            void buildEdges()
+            /** \brief The candidate pairs: every ordered pair of distinct positions within the reach bound. Refuses
+                (InputError) a graph whose estimated size exceeds the memory budget before allocating it; returns
+                early, with no pairs, when \a ptc fires (the loop is quadratic in the positions). */
+            void buildEdges(const ompl::base::PlannerTerminationCondition &ptc)
             {
                 const double reach = shooter_.reachBound();
                 const std::size_t n = positions_.size();
+                // Estimate the pair count from the neighbours of up to 256 evenly spread positions.
+                const std::size_t stride = std::max<std::size_t>(1, n / 256);
+                std::size_t probed = 0, neighbours = 0;
+                for (std::size_t p = 0; p < n && !ptc(); p += stride, ++probed)
+                    for (std::size_t q = 0; q < n; ++q)
+                        neighbours += q != p && (positions_[q] - positions_[p]).norm() <= reach;
+                const double pairs = probed == 0 ? 0.0 : static_cast<double>(neighbours) / probed * n;
+                checkMemoryEstimate("TrimFMT's graph of " + std::to_string(nodes_.size()) + " nodes at " +
+                                        std::to_string(n) + " positions (about " +
+                                        std::to_string(static_cast<long long>(pairs)) + " candidate pairs)",
+                                    pairs * (sizeof(Edge) + sizeof(bwd_[0]) + sizeof(int)),
+                                    "use fewer samples (num_positions, num_samples, a coarser grid_spacing_m)");
                 fwdBegin_.assign(n + 1, 0);
                 edges_.clear();
                 std::vector<std::size_t> inDegree(n, 0);
                 for (std::size_t p = 0; p < n; ++p)
                 {
+                    if (ptc())
+                    {
+                        edges_.clear();
+                        fwdBegin_.assign(n + 1, 0);
+                        return;
+                    }
                     fwdBegin_[p] = edges_.size();
                     for (std::size_t q = 0; q < n; ++q)
                     {
@@ -805,6 +826,16 @@ namespace ompl
                 return ompl::base::PlannerStatus::INVALID_START;
             }
 
+            // A sample costs its VehicleState, its node and its OMPL state (twice the serialised size, for the
+            // allocator); refuse a count that cannot fit before sampling it.
+            const double bytesPerSample =
+                sizeof(VehicleState) + sizeof(Impl::Node) + 2.0 * si_->getStateSpace()->getSerializationLength();
+            const double requested = sampler_ == "random"       ? numSamples_
+                                     : sampler_ == "structured" ? double(numPositions_) * numAnglePairs_
+                                                                : 0.0;
+            const std::string fewer = "use fewer samples (num_positions, num_samples, a coarser grid_spacing_m)";
+            checkMemoryEstimate("TrimFMT with " + std::to_string(static_cast<long long>(requested)) + " samples",
+                                requested * bytesPerSample, fewer);
             SampleBounds bounds{space->lowerBounds(), space->upperBounds()};
             std::vector<VehicleState> samples;
             if (sampler_ == "random")
@@ -817,6 +848,9 @@ namespace ompl
                     gridConnectingAttitudes(model, bounds, gridSpacing_, static_cast<int>(gridAngleSteps_)));
             else
                 samples = sampleGridStates(model, bounds, gridSpacing_, numAnglePairs_, seed_);
+
+            checkMemoryEstimate("TrimFMT with " + std::to_string(samples.size()) + " samples",
+                                static_cast<double>(samples.size()) * bytesPerSample, fewer);
 
             const auto *gliderGoal = dynamic_cast<const GliderGoal *>(goal);
             std::vector<VehicleState> goals;
@@ -855,7 +889,7 @@ namespace ompl
             for (const auto &n : im.nodes_)
                 goalNodes += n.goal;
             if (!ptc())
-                im.buildEdges();
+                im.buildEdges(ptc);
             OMPL_INFORM("%s: %zu valid samples of %zu, %zu nodes at %zu positions, %zu candidate pairs",
                         getName().c_str(), validSamples, samples.size(), im.nodes_.size(), im.positions_.size(),
                         im.edges_.size());
