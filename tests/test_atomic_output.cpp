@@ -2,6 +2,8 @@
 // run cleanly: the best solution so far is written and the command says so.
 #define BOOST_TEST_MODULE atomic_output
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 #include "ReliabilityTestSupport.hpp"
 

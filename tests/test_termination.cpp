@@ -7,6 +7,8 @@
 #include "ReliabilityTestSupport.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/Solve.hpp"
+#include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Memory.hpp"
 
 namespace
 {
@@ -47,4 +49,35 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
                     BOOST_TEST(plan.stats.at("time_limit_s") == limit);
                 }
             }
+}
+
+BOOST_AUTO_TEST_CASE(graphs_beyond_the_memory_limit_are_refused_up_front)
+{
+    // benchmark.memory_limit_mb as the benchmark command sets it: 20000 positions x 8 angle pairs need far more
+    // than 8 MB, and the refusal must come before the allocation, quickly, with the estimate.
+    const std::string text = smallScenario(
+        "planner: {name: TrimFMT, time_limit_s: 10, seed: 1, params: "
+        "{num_positions: 20000}}\nbenchmark: {memory_limit_mb: 8}\n");
+    const auto scenario = ompl::glider::loadScenarioFromString(text, "memory.yaml", ".");
+    BOOST_TEST(scenario.benchmark.memoryLimitMb == 8.0);
+    ompl::glider::setMemoryLimitMb(scenario.benchmark.memoryLimitMb);
+    const auto start = std::chrono::steady_clock::now();
+    try
+    {
+        ompl::glider::solveScenario(scenario);
+        BOOST_ERROR("a graph far over the memory limit was planned");
+    }
+    catch (const ompl::glider::InputError &e)
+    {
+        const std::string what = e.what();
+        BOOST_TEST(what.find("needs about") != std::string::npos, what);
+        BOOST_TEST(what.find("the memory limit of 8 MB (benchmark.memory_limit_mb)") != std::string::npos, what);
+        BOOST_TEST(what.find("use fewer samples") != std::string::npos, what);
+    }
+    BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0);
+    // A small graph under a generous limit still plans.
+    ompl::glider::setMemoryLimitMb(512);
+    const auto small = ompl::glider::loadScenarioFromString(smallScenario(), "small.yaml", ".");
+    BOOST_TEST(ompl::glider::solveScenario(small).solved);
+    ompl::glider::setMemoryLimitMb(0);
 }

@@ -2,6 +2,8 @@
 // current is stronger than the vehicle, the goal is beyond the forecast window, an obstacle is in the way.
 #define BOOST_TEST_MODULE unreachable
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 #include "ReliabilityTestSupport.hpp"
 #include "ompl_glider/io/Reachability.hpp"
