@@ -6,6 +6,7 @@
 #include "FlowPlanTestSupport.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/util/Error.hpp"
 
@@ -208,4 +209,19 @@ BOOST_AUTO_TEST_CASE(deterministic_and_honours_termination)
     BOOST_CHECK(status != ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_CHECK(!stopped.planner->plan().solved);
     BOOST_CHECK_THROW(stopped.planner->params().setParam("rrt_goal_bias", "2"), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(scenario_7_3_loads_and_its_parameters_are_the_planners)
+{
+    const Scenario scenario =
+        loadScenario(std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/thesis_7_3_rrt_obstacles.yaml");
+    BOOST_CHECK_EQUAL(scenario.planner.name, "HierarchicalRRT");
+    BOOST_REQUIRE_EQUAL(scenario.environment->zones().size(), 1u);
+    RrtCase c(scenario.flow, {9, 3}, scenario.start.position.head<2>(), scenario.goal.position.head<2>(),
+              scenario.goal.tolerance, scenario.environment->zones());
+    for (const auto &[key, value] : scenario.planner.params)
+        BOOST_CHECK_MESSAGE(c.planner->params().setParam(key, value), "parameter " << key);
+    // The zone lies on the straight segment between the first two state-line midpoints of the 6.3.1 path.
+    const ZoneSpec &zone = scenario.environment->zones().front();
+    BOOST_CHECK_LT(segmentDistance(zone.center, {1.0, 0.5}, {1.5, 1.0}), zone.radius);
 }
