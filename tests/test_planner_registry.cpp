@@ -6,6 +6,7 @@
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
@@ -249,6 +250,21 @@ BOOST_AUTO_TEST_CASE(ours_and_a_control_planner_give_consistent_plans)
             BOOST_CHECK_MESSAGE(report.ok(), report.summary());
         }
     }
+}
+
+BOOST_AUTO_TEST_CASE(bitstar_reports_only_its_best_cost_as_progress)
+{
+    // OMPL 1.5.2's other BIT* progress properties read its graph unlocked and crash ompl::tools::Benchmark's
+    // collector thread; the registry's BIT* keeps the one that reads a plain cost.
+    const PlannerRegistry registry = PlannerRegistry::withDefaults();
+    const Scenario scenario = testScenario();
+    const PlannerInputs inputs = makePlannerInputs(scenario);
+    const auto bit =
+        registry.make("ompl::geometric::BITstar", makeSpaceInformation(SetupKind::Geometric, inputs), inputs);
+    const auto &progress = bit->getPlannerProgressProperties();
+    BOOST_REQUIRE_EQUAL(progress.size(), 1u);
+    BOOST_CHECK_EQUAL(progress.begin()->first, "best cost DOUBLE");  // OMPL 1.5.2 BIT*'s own type name
+    BOOST_CHECK_EQUAL(std::static_pointer_cast<og::BITstar>(bit)->getUseKNearest(), false);
 }
 
 BOOST_AUTO_TEST_CASE(the_ompl_version_is_the_one_built_against)

@@ -136,7 +136,8 @@ namespace ompl
                 explicit BenchmarkSafeBITstar(const ompl::base::SpaceInformationPtr &si) : BITstar(si)
                 {
                     for (auto it = plannerProgressProperties_.begin(); it != plannerProgressProperties_.end();)
-                        it = it->first == "best cost REAL" ? std::next(it) : plannerProgressProperties_.erase(it);
+                        it = it->first.rfind("best cost ", 0) == 0 ? std::next(it)
+                                                                   : plannerProgressProperties_.erase(it);
                 }
             };
 

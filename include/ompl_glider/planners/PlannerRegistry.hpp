@@ -133,7 +133,7 @@ namespace ompl
                                         const std::string &where = "") const;
 
             /** \brief make() as an ompl::base::PlannerAllocator (for ompl::tools::Benchmark::addPlannerAllocator or
-                SimpleSetup::setPlannerAllocator). \a inputs is copied. */
+                SimpleSetup::setPlannerAllocator). \a inputs is copied; the registry must outlive the allocator. */
             ompl::base::PlannerAllocator allocator(const std::string &name, const PlannerInputs &inputs,
                                                    const std::map<std::string, std::string> &params = {}) const;
 
