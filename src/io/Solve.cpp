@@ -6,8 +6,10 @@
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/GliderSetup.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/io/Reachability.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Interrupt.hpp"
 
 namespace ompl
 {
@@ -93,6 +95,20 @@ namespace ompl
             if (!scenario.environment)
                 throw InputError(scenario.where("bounds") + "no environment");
 
+            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+            // Planning in the frozen flow would otherwise "reach" a goal the forecast does not cover.
+            if (const std::string proof = provenUnreachable(scenario); !proof.empty())
+            {
+                Plan plan;
+                plan.departureTime = scenario.departureTime;
+                plan.planner = "TrimFMT";
+                plan.objective = "energy";
+                plan.vehicle = "glider";
+                plan.stats["time_limit_s"] = limit;
+                plan.failureReason = "goal unreachable: " + proof;
+                return plan;
+            }
+
             const GliderModel model = scenario.gliderModel();
             const EnergyModel energy = scenario.energyModel();
             const FlowFieldPtr flow = planningFlow(scenario);
@@ -129,9 +145,9 @@ namespace ompl
                 apply(key, value, "planner parameter override: ");
             planner->setup();
 
-            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
-            const ompl::base::PlannerStatus status =
-                planner->solve(ompl::base::timedPlannerTerminationCondition(limit));
+            const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
+                ompl::base::timedPlannerTerminationCondition(limit),
+                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); })));
 
             Plan plan;
             if (planner->solution())
@@ -154,12 +170,21 @@ namespace ompl
                 const bool interrupted = plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0;
                 if (!plan.approximate)
                     plan.failureReason = std::string("no plan: ") + status.asString();
+                else if (interruptRequested())
+                    plan.failureReason =
+                        "interrupted (SIGINT) before the search reached the goal; the plan ends at "
+                        "the connected node nearest the goal";
                 else if (interrupted)
-                    plan.failureReason = "the time limit ended the search before it reached the goal; the plan ends "
-                                         "at the connected node nearest the goal";
+                    plan.failureReason =
+                        "the time limit ended the search before it reached the goal; the plan ends "
+                        "at the connected node nearest the goal";
                 else
-                    plan.failureReason = "no chain of feasible shots between these samples reaches the goal (more "
-                                         "samples may); the plan ends at the connected node nearest the goal";
+                    plan.failureReason =
+                        "no chain of feasible shots between these samples reaches the goal (more "
+                        "samples may); the plan ends at the connected node nearest the goal";
+                // Only a search that ran to completion says anything about reachability.
+                if (const std::string why = interrupted ? "" : unreachableReason(scenario); !why.empty())
+                    plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
             }
             return plan;
         }

@@ -19,6 +19,7 @@
 #include "ompl_glider/base/GliderSamplers.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/base/GliderGoal.hpp"
+#include "ompl_glider/util/Memory.hpp"
 
 namespace ompl
 {
@@ -228,7 +229,7 @@ namespace ompl
             };
 
             Impl(const ompl::base::SpaceInformationPtr &si, const TrimShooter &original, ShotMethod method,
-                 double maxDuration, double departure, unsigned int threads)
+                 double maxDuration, unsigned int seeds, double departure, unsigned int threads)
                 : si_(si),
                   space_(si->getStateSpace()->as<GliderTrimStateSpace>()),
                   model_(original.model()),
@@ -239,7 +240,7 @@ namespace ompl
                   maxHeadingChange_(original.settings().maxHeadingChange),
                   integrator_(original.settings().integrator),
                   shooter_(original.model(), original.energyModel(), original.flow(), nullptr,
-                           relaxed(original.settings(), method, maxDuration)),
+                           relaxed(original.settings(), method, maxDuration, seeds)),
                   departure_(departure),
                   pool_(threads)
             {
@@ -253,9 +254,11 @@ namespace ompl
 
             /** \brief The shooter settings for position-level shots: no environment and no change limits (both are
                 applied per node pair afterwards), the requested method and longest duration. */
-            static ShooterSettings relaxed(ShooterSettings settings, ShotMethod method, double maxDuration)
+            static ShooterSettings relaxed(ShooterSettings settings, ShotMethod method, double maxDuration,
+                                           unsigned int seeds)
             {
                 settings.method = method;
+                settings.seedGlideAngles = static_cast<int>(seeds);
                 settings.maxDuration = maxDuration;
                 settings.maxGlideChange = 4.0 * M_PI;
                 settings.maxHeadingChange = 4.0 * M_PI;
@@ -311,16 +314,36 @@ namespace ompl
                 return id;
             }
 
-            /** \brief The candidate pairs: every ordered pair of distinct positions within the reach bound. */
-            void buildEdges()
+            /** \brief The candidate pairs: every ordered pair of distinct positions within the reach bound. Refuses
+                (InputError) a graph whose estimated size exceeds the memory budget before allocating it; returns
+                early, with no pairs, when \a ptc fires (the loop is quadratic in the positions). */
+            void buildEdges(const ompl::base::PlannerTerminationCondition &ptc)
             {
                 const double reach = shooter_.reachBound();
                 const std::size_t n = positions_.size();
+                // Estimate the pair count from the neighbours of up to 256 evenly spread positions.
+                const std::size_t stride = std::max<std::size_t>(1, n / 256);
+                std::size_t probed = 0, neighbours = 0;
+                for (std::size_t p = 0; p < n && !ptc(); p += stride, ++probed)
+                    for (std::size_t q = 0; q < n; ++q)
+                        neighbours += q != p && (positions_[q] - positions_[p]).norm() <= reach;
+                const double pairs = probed == 0 ? 0.0 : static_cast<double>(neighbours) / probed * n;
+                checkMemoryEstimate("TrimFMT's graph of " + std::to_string(nodes_.size()) + " nodes at " +
+                                        std::to_string(n) + " positions (about " +
+                                        std::to_string(static_cast<long long>(pairs)) + " candidate pairs)",
+                                    pairs * (sizeof(Edge) + sizeof(bwd_[0]) + sizeof(int)),
+                                    "use fewer samples (num_positions, num_samples, a coarser grid_spacing_m)");
                 fwdBegin_.assign(n + 1, 0);
                 edges_.clear();
                 std::vector<std::size_t> inDegree(n, 0);
                 for (std::size_t p = 0; p < n; ++p)
                 {
+                    if (ptc())
+                    {
+                        edges_.clear();
+                        fwdBegin_.assign(n + 1, 0);
+                        return;
+                    }
                     fwdBegin_[p] = edges_.size();
                     for (std::size_t q = 0; q < n; ++q)
                     {
@@ -473,7 +496,9 @@ namespace ompl
                     const int r = bwd_[b].first;
                     const std::size_t e = bwd_[b].second;
                     const Edge &edge = edges_[e];
-                    if (openAt_[r].empty() || edge.status != Feasible)
+                    // An edge already found blocked cannot be the best parent's: skipping it lets x connect to the
+                    // best collision-free parent now instead of waiting for the blocked one to close.
+                    if (openAt_[r].empty() || edge.status != Feasible || edge.collision == Blocked)
                         continue;
                     // The departure part of the edge cost depends on the parent only; find the best parent here.
                     double bestFrom = kInf;
@@ -676,7 +701,9 @@ namespace ompl
             : ompl::base::Planner(si, "TrimFMT"),
               cache_(std::move(cache)),
               maxEdgeDuration_(cache_ ? cache_->shooter().settings().maxDuration : 3600.0),
-              shotMethod_(cache_ ? cache_->shooter().settings().method : ShotMethod::Newton)
+              shotMethod_(cache_ ? cache_->shooter().settings().method : ShotMethod::Newton),
+              shotSeeds_(cache_ ? static_cast<unsigned int>(std::max(0, cache_->shooter().settings().seedGlideAngles))
+                                : 0)
         {
             if (!cache_)
                 throw std::invalid_argument("TrimFMT: no shot cache");
@@ -703,6 +730,7 @@ namespace ompl
             declareParam<unsigned int>("threads", this, &TrimFMT::setThreads, &TrimFMT::getThreads, "0:1:64");
             declareParam<std::string>("shot_method", this, &TrimFMT::setShotMethod, &TrimFMT::getShotMethod,
                                       "newton,lookup");
+            declareParam<unsigned int>("shot_seeds", this, &TrimFMT::setShotSeeds, &TrimFMT::getShotSeeds, "0:1:10");
             declareParam<unsigned long>("seed", this, &TrimFMT::setSeed, &TrimFMT::getSeed);
             declareParam<unsigned int>("goal_samples", this, &TrimFMT::setGoalSamples, &TrimFMT::getGoalSamples,
                                        "1:1:1000");
@@ -781,7 +809,7 @@ namespace ompl
             const auto *space = si_->getStateSpace()->as<GliderTrimStateSpace>();
             const GliderModel &model = space->model();
             const unsigned int threads = threads_ > 0 ? threads_ : std::max(1u, std::thread::hardware_concurrency());
-            impl_ = std::make_unique<Impl>(si_, cache_->shooter(), shotMethod_, maxEdgeDuration_,
+            impl_ = std::make_unique<Impl>(si_, cache_->shooter(), shotMethod_, maxEdgeDuration_, shotSeeds_,
                                            cache_->departureTime(), threads);
             solution_.reset();
             stats_.clear();
@@ -800,6 +828,16 @@ namespace ompl
                 return ompl::base::PlannerStatus::INVALID_START;
             }
 
+            // A sample costs its VehicleState, its node and its OMPL state (twice the serialised size, for the
+            // allocator); refuse a count that cannot fit before sampling it.
+            const double bytesPerSample =
+                sizeof(VehicleState) + sizeof(Impl::Node) + 2.0 * si_->getStateSpace()->getSerializationLength();
+            const double requested = sampler_ == "random"       ? numSamples_
+                                     : sampler_ == "structured" ? double(numPositions_) * numAnglePairs_
+                                                                : 0.0;
+            const std::string fewer = "use fewer samples (num_positions, num_samples, a coarser grid_spacing_m)";
+            checkMemoryEstimate("TrimFMT with " + std::to_string(static_cast<long long>(requested)) + " samples",
+                                requested * bytesPerSample, fewer);
             SampleBounds bounds{space->lowerBounds(), space->upperBounds()};
             std::vector<VehicleState> samples;
             if (sampler_ == "random")
@@ -812,6 +850,9 @@ namespace ompl
                     gridConnectingAttitudes(model, bounds, gridSpacing_, static_cast<int>(gridAngleSteps_)));
             else
                 samples = sampleGridStates(model, bounds, gridSpacing_, numAnglePairs_, seed_);
+
+            checkMemoryEstimate("TrimFMT with " + std::to_string(samples.size()) + " samples",
+                                static_cast<double>(samples.size()) * bytesPerSample, fewer);
 
             const auto *gliderGoal = dynamic_cast<const GliderGoal *>(goal);
             std::vector<VehicleState> goals;
@@ -850,7 +891,7 @@ namespace ompl
             for (const auto &n : im.nodes_)
                 goalNodes += n.goal;
             if (!ptc())
-                im.buildEdges();
+                im.buildEdges(ptc);
             OMPL_INFORM("%s: %zu valid samples of %zu, %zu nodes at %zu positions, %zu candidate pairs",
                         getName().c_str(), validSamples, samples.size(), im.nodes_.size(), im.positions_.size(),
                         im.edges_.size());

@@ -18,6 +18,8 @@ namespace ompl
         namespace
         {
             constexpr double kPi = 3.14159265358979323846;
+            /** Fraction of a state line's length at each end within which a crossing counts as through a vertex. */
+            constexpr double kVertexMargin = 1e-3;
 
             std::vector<Eigen::Vector3d> polyline(const Trajectory &trajectory)
             {
@@ -257,6 +259,13 @@ namespace ompl
                 }
                 if (target < 0)
                     return crossing;
+                // An exit through a grid vertex belongs to no line (and a path running along a line exits only
+                // through vertices), so it is not a crossing; neither is one that takes no time.
+                const auto &line = nodes_[static_cast<std::size_t>(target)];
+                const Eigen::Vector2d along = line.lineB - line.lineA;
+                const double u = (state.p.head<2>() - line.lineA).dot(along) / along.squaredNorm();
+                if (u < kVertexMargin || u > 1.0 - kVertexMargin || !(state.t > from.t))
+                    return crossing;
                 crossing.crossed = true;
                 crossing.node = target;
                 crossing.arrival = state;
@@ -288,7 +297,10 @@ namespace ompl
             }
             VehicleState start;
             start.position = from.p;
-            start.attitude.ballast = from.diving ? vehicle.glider.params().mbMax : 0.0;
+            // The shooter wants a steady-glide node attitude; with the change limits lifted its value does not matter.
+            const double glide = 0.5 * (vehicle.glider.glideAngleMin() + vehicle.glider.glideAngleMax());
+            start.attitude.glideAngle = from.diving ? -glide : glide;
+            start.attitude.ballast = vehicle.glider.ballastFor(start.attitude.glideAngle);
             // Aim at the target's depth; when the goal takes any depth, aim where each glide of the control set
             // meets the goal's vertical, in the current phase, and keep the fastest shot that stays in the band.
             std::vector<double> depths{goalPosition.z()};
@@ -343,6 +355,8 @@ namespace ompl
                     throw InputError(invalidSetting("cells", "need at least two regions"));
                 if (s.kind == "prm" && s.samples < 1)
                     throw InputError(invalidSetting("samples", "must be at least 1"));
+                if (s.timeResolution < 0.0 || !std::isfinite(s.timeResolution))
+                    throw InputError(invalidSetting("time_resolution_s", "must be a finite number >= 0"));
                 if (!(s.maxEdgeDuration > 0.0))
                     throw InputError(invalidSetting("max_edge_duration_s", "must be positive"));
                 if (s.mergeTolerance < 0.0)
@@ -647,16 +661,41 @@ namespace ompl
 
             void run()
             {
+                auto &s0 = graph.settings_;
+                if (s0.cellsX == 0 && s0.cellsY == 0)
+                {
+                    const double wx = problem().upper.x() - problem().lower.x();
+                    const double wy = problem().upper.y() - problem().lower.y();
+                    const double longer = std::max(wx, wy);
+                    const int across =
+                        longer > 0.0 ? std::max(1, static_cast<int>(std::lround(16.0 * std::min(wx, wy) / longer))) : 1;
+                    s0.cellsX = wx >= wy ? 16 : across;
+                    s0.cellsY = wx >= wy ? across : 16;
+                }
                 validate();
                 const auto begin = std::chrono::steady_clock::now();
                 const auto &s = settings();
+                // integrateUntil looks for a sign change only between steps, so a step must be short against the
+                // smallest feature a crossing can hide in: a region, the depth band, or a roadmap edge.
+                const auto &v = problem().vehicle;
+                const double speed = (v.isGlider() ? v.glider.maxSpeed() : v.asvSpeed) + problem().flow->maxSpeed();
+                double feature = s.kind == "grid" ? std::min((problem().upper.x() - problem().lower.x()) / s.cellsX,
+                                                             (problem().upper.y() - problem().lower.y()) / s.cellsY)
+                                                  : std::numeric_limits<double>::infinity();
+                if (v.isGlider())
+                    feature = std::min(feature, v.depthMax - v.depthMin);
+                if (std::isfinite(feature) && speed > 0.0)
+                {
+                    graph.settings_.integrator.maxStep = std::min(s.integrator.maxStep, 0.05 * feature / speed);
+                    graph.settings_.integrator.initialStep =
+                        std::min(s.integrator.initialStep, graph.settings_.integrator.maxStep);
+                }
                 auto shooterSettings = s.shooter;
                 // Graph nodes carry no attitude, so the node-to-trim change limits do not apply to graph shots.
                 shooterSettings.maxGlideChange = 2.0 * kPi;
                 shooterSettings.maxHeadingChange = 2.0 * kPi;
                 shooterSettings.maxDuration = s.maxEdgeDuration;
-                shooterSettings.integrator = s.integrator;
-                const auto &v = problem().vehicle;
+                shooterSettings.integrator = graph.settings_.integrator;
                 graph.headingShooter_ = std::make_shared<HeadingShooter>(AsvModel(v.asvSpeed), problem().flow,
                                                                          problem().environment, shooterSettings);
                 graph.trimShooter_ = std::make_shared<TrimShooter>(
@@ -675,6 +714,15 @@ namespace ompl
                     evaluateRoadmap(profiles);
                 }
                 auto &stats = graph.stats_;
+                if (s.partitions > 1)
+                {
+                    const double lattice = s.timeResolution > 0.0 ? s.timeResolution : s.horizon / s.partitions / 16.0;
+                    stats.timeResolution = lattice;
+                    for (auto &[key, values] : profiles)
+                        for (auto &value : values)
+                            if (value)
+                                value = std::max(1.0, std::ceil(*value / lattice - 1e-9)) * lattice;
+                }
                 stats.mergeTolerance = s.mergeTolerance;
                 stats.threads = s.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : s.threads;
                 for (auto &[key, values] : profiles)

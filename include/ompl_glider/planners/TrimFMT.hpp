@@ -42,10 +42,10 @@ namespace ompl
             A shot's trim and duration depend only on the two positions and the departure time, so shots are made
             and cached once per ordered pair of sample positions, in parallel; the node attitudes enter through the
             change limits and the pinned EnergyModel transitions, which are cheap. Pairs farther apart than the
-            shooter's conservative reachBound() are pruned without shooting. Lazy: only the chosen best-parent edge
-            is collision-checked (its integrated trajectory against the environment and the bounds). Results do not
-            depend on the number of threads: every parallel step writes by index and is reduced in index order,
-            ties broken by node index.
+            shooter's conservative reachBound() are pruned without shooting. Lazy: only the chosen best-parent edge is
+           collision-checked (its integrated trajectory against the environment and the bounds); an edge once found
+           blocked is no longer a parent candidate. Results do not depend on the number of threads: every parallel step
+           writes by index and is reduced in index order, ties broken by node index.
 
             Departure time: every shot departs at the cache's departure time, which is exact for static flows. */
         class TrimFMT : public ompl::base::Planner
@@ -111,6 +111,11 @@ namespace ompl
             void setShotMethod(const std::string &name);
             /** \brief The shot method. */
             std::string getShotMethod() const;
+            /** \brief Glide angles of the shooter's last-resort seed table (0 disables it: an unreachable target
+                then fails fast, at the risk of missing a reachable one that Newton from the closed forms misses). */
+            void setShotSeeds(unsigned int n) { shotSeeds_ = n; }
+            /** \brief Glide angles of the shooter's seed table. */
+            unsigned int getShotSeeds() const { return shotSeeds_; }
             /** \brief Seed of the sample generators. */
             void setSeed(unsigned long seed) { seed_ = seed; }
             /** \brief Seed of the sample generators. */
@@ -140,6 +145,7 @@ namespace ompl
             double maxEdgeDuration_;
             unsigned int threads_{0};
             ShotMethod shotMethod_{ShotMethod::Newton};
+            unsigned int shotSeeds_;
             unsigned long seed_{1};
             unsigned int goalSamples_{64};
             std::optional<TrimFMTSolution> solution_;
