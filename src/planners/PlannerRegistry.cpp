@@ -264,6 +264,17 @@ namespace ompl
             registry.add({"PFTDSP", SetupKind::Geometric, makePftdsp, pftdspPlan,
                           "PF-TDSP policy and branching synthesis (thesis ch. 5-6), time-optimal in a time-varying "
                           "flow"});
+            registry.add(
+                {"HierarchicalRRT", SetupKind::Geometric,
+                 [](const ompl::base::SpaceInformationPtr &, const PlannerInputs &inputs) -> ompl::base::PlannerPtr
+                 {
+                     // Known by name so that scenarios naming it get this reason, not "unknown planner".
+                     throw InputError(inputs.scenario->where("benchmark.planners") +
+                                      "HierarchicalRRT plans for an ASV on a RealVectorStateSpace; the "
+                                      "registry's setups are the glider's (planners/HierarchicalRRT.hpp "
+                                      "is used directly for ASV scenarios)");
+                 },
+                 PlanExtractor(), "PF-TDSP schedule with RRT synthesis (thesis 7.3), ASV only"});
             registry.add(stock(
                 "ompl::geometric::RRTstar", SetupKind::Geometric,
                 [](const ompl::base::SpaceInformationPtr &si, const PlannerInputs &inputs)

@@ -102,8 +102,9 @@ namespace ompl
             /** \brief An empty registry. */
             PlannerRegistry() = default;
 
-            /** \brief A registry with ours (TrimFMT, PFTDSP) and OMPL's stock planners (ompl::geometric::RRTstar,
-                PRMstar, FMT, BITstar; ompl::control::SST, RRT, KPIECE1). */
+            /** \brief A registry with ours (TrimFMT, PFTDSP; HierarchicalRRT by name, whose make() throws since it
+                is ASV-only and the registry's setups are the glider's) and OMPL's stock planners
+               (ompl::geometric::RRTstar, PRMstar, FMT, BITstar; ompl::control::SST, RRT, KPIECE1). */
             static PlannerRegistry withDefaults();
 
             /** \brief The process-wide registry (withDefaults() on first use) that the ompl_glider commands use;
