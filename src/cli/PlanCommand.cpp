@@ -9,6 +9,7 @@
 #include "ompl_glider/cli/Commands.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/PftdspSolve.hpp"
+#include "ompl_glider/io/Plots.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/ScenarioSummary.hpp"
 #include "ompl_glider/io/Solve.hpp"
@@ -16,6 +17,7 @@
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Interrupt.hpp"
+#include "ompl_glider/util/Progress.hpp"
 
 namespace ompl
 {
@@ -115,6 +117,8 @@ namespace ompl
 
             void runPlan(const PlanOptions &options)
             {
+                if (options.quiet)
+                    Progress::setDefaultQuiet(true);
                 const std::string path = options.scenario.empty() ? defaultScenarioPath() : options.scenario;
                 ScenarioLoadOptions load;
                 load.checkPlannerName = [](const std::string &name)
@@ -198,6 +202,15 @@ namespace ompl
                 {
                     writeResultJson(plan, scenario, (out / "result.json").string());
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
+                    // Pictures are a convenience: a missing Python or matplotlib never fails the plan.
+                    const PlotOutcome plots = plotResult((out / "result.json").string(), out.string());
+                    if (!options.quiet)
+                    {
+                        if (!plots.message.empty())
+                            std::cout << "plots: " << plots.message << "\n";
+                        for (const std::string &file : plots.files)
+                            std::cout << "wrote " << file << "\n";
+                    }
                 }
                 if (interruptRequested())
                     throw CLI::RuntimeError(
