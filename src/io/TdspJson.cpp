@@ -259,7 +259,7 @@ namespace ompl
             {
                 doc = Json::parse(text);
             }
-            catch (const Json::parse_error &e)
+            catch (const Json::exception &e)  // parse_error, and out_of_range for a number like 1e999
             {
                 std::string what = e.what();
                 const auto bracket = what.find("] ");
