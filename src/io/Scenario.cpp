@@ -748,7 +748,14 @@ namespace ompl
             s.name = root.has("name") ? root.require("name").text() : std::filesystem::path(origin).stem().string();
             if (auto description = root.get("description"))
                 s.description = description->text();
-            s.sourceJson = yamlToJson(root.node());
+            try
+            {
+                s.sourceJson = yamlToJson(root.node());
+            }
+            catch (const std::exception &e)  // nlohmann's type_error for text that is not UTF-8
+            {
+                root.fail(std::string("the text is not valid UTF-8 (") + e.what() + ")");
+            }
             r.vehicle(root);
 
             r.startBlock = root.require("start");
