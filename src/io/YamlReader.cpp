@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -118,6 +119,26 @@ namespace ompl
                     return std::stod(s);
                 return s;
             }
+
+            /** The message with control characters (a newline in a quoted key or value) written as \xNN, so that an
+                error stays one line. */
+            std::string printable(const std::string &message)
+            {
+                std::string out;
+                for (const char c : message)
+                {
+                    const auto u = static_cast<unsigned char>(c);
+                    if (u < 0x20 || u == 0x7f)
+                    {
+                        char escaped[8];
+                        std::snprintf(escaped, sizeof escaped, "\\x%02X", u);
+                        out += escaped;
+                    }
+                    else
+                        out += c;
+                }
+                return out;
+            }
         }  // namespace
 
         YamlValue::YamlValue(YAML::Node node, std::string path, std::shared_ptr<YamlOrigin> origin)
@@ -158,7 +179,7 @@ namespace ompl
 
         void YamlValue::fail(const std::string &problem) const
         {
-            throw InputError(where() + problem);
+            throw InputError(printable(where() + problem));
         }
 
         void YamlValue::allowOnly(std::initializer_list<const char *> allowed) const
