@@ -27,9 +27,10 @@ namespace
 
 BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
 {
-    // Sample counts: the first makes sampling and edge building the long phase, the second (a strong shear that
-    // makes shots expensive) the search.
-    const std::vector<std::string> sizes{"num_positions: 20000", "num_positions: 3000, num_angle_pairs: 16"};
+    // Sample counts: the first (80000 nodes, 6 million candidate pairs) makes sampling and edge building the long
+    // phase, the second the search in a strong shear that makes shots expensive.
+    const std::vector<std::string> sizes{"num_positions: 2500, num_angle_pairs: 32",
+                                         "num_positions: 3000, num_angle_pairs: 16"};
     for (const std::string &planner : ompl::glider::solvablePlanners())
         for (const std::string &size : sizes)
             for (const double limit : {0.05, 0.2, 0.6})

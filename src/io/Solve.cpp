@@ -96,6 +96,10 @@ namespace ompl
                 throw InputError(scenario.where("bounds") + "no environment");
 
             const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+            // The clock starts here, so that building the context and the planner's setup count against the limit.
+            const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
+                ompl::base::timedPlannerTerminationCondition(limit),
+                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
             // Planning in the frozen flow would otherwise "reach" a goal the forecast does not cover.
             if (const std::string proof = provenUnreachable(scenario); !proof.empty())
             {
@@ -145,9 +149,7 @@ namespace ompl
                 apply(key, value, "planner parameter override: ");
             planner->setup();
 
-            const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
-                ompl::base::timedPlannerTerminationCondition(limit),
-                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); })));
+            const ompl::base::PlannerStatus status = planner->solve(ptc);
 
             Plan plan;
             if (planner->solution())
