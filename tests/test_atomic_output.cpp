@@ -67,13 +67,21 @@ BOOST_AUTO_TEST_CASE(sigint_keeps_the_best_solution_and_says_so)
     const RunResult r = runCli({"plan", "scenario.yaml", "--out", "out", "--quiet"}, dir, 2.0, SIGINT);
     BOOST_TEST(r.exitCode == 130, "exit " << r.exitCode << ", stderr: " << r.err);
     BOOST_TEST(r.seconds < 2.0 + 1.5);
-    BOOST_TEST(r.err.find("interrupted; kept the best solution so far") != std::string::npos, r.err);
+    BOOST_TEST(r.err.find("ompl_glider plan: interrupted; ") != std::string::npos, r.err);
+    BOOST_TEST(r.err.find("result.json") != std::string::npos, r.err);
     const nlohmann::json result = nlohmann::json::parse(readFile(dir / "out" / "result.json"));
-    // Either the search had already finished (solved, not interrupted) or it was cut short and the best partial
-    // chain is kept, marked approximate.
-    const bool interrupted = result["stats"]["interrupted"].get<double>() == 1.0;
-    BOOST_TEST((interrupted || result["solved"].get<bool>()));
-    BOOST_TEST((result["solved"].get<bool>() || result["approximate"].get<bool>()));
+    // Either the search had already finished (solved, not interrupted), or it was cut short: then the best partial
+    // chain is kept, marked approximate, or, stopped before any chain existed, the plan is a failure with a reason.
+    const bool solved = result["solved"].get<bool>();
+    BOOST_TEST((result["stats"]["interrupted"].get<double>() == 1.0 || solved));
+    if (!solved)
+    {
+        BOOST_TEST(!result["failure_reason"].get<std::string>().empty());
+        const bool kept = result["approximate"].get<bool>();
+        BOOST_TEST((r.err.find(kept ? "kept the best solution so far" : "no solution had been found yet") !=
+                    std::string::npos),
+                   r.err);
+    }
     for (const auto &entry : fs::directory_iterator(dir / "out"))
         BOOST_TEST(entry.path().filename().string().find(".tmp.") == std::string::npos);
 }

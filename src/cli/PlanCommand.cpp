@@ -153,9 +153,12 @@ namespace ompl
                 }
                 if (interruptRequested())
                     throw CLI::RuntimeError(
-                        std::string("ompl_glider plan: interrupted; kept the best solution so far (") +
-                            (plan.solved ? "it reaches the goal" : "it does not reach the goal") +
-                            (options.out.empty() ? ")" : ") in " + (out / "result.json").string()),
+                        std::string("ompl_glider plan: interrupted; ") +
+                            (plan.waypoints.empty()
+                                 ? "no solution had been found yet"
+                                 : std::string("kept the best solution so far (") +
+                                       (plan.solved ? "it reaches the goal)" : "it does not reach the goal)")) +
+                            (options.out.empty() ? "" : "; wrote " + (out / "result.json").string()),
                         130);
                 if (!plan.solved)
                     throw CLI::RuntimeError("ompl_glider plan: " + (plan.failureReason.empty() ? std::string("no plan")
