@@ -38,11 +38,14 @@ for t in "${targets[@]}"; do
     mkdir -p "$corpus" "$findings"
     cp -n "$root/tests/fuzz/corpus/$t/"* "$corpus/" 2>/dev/null || true
     max_len=4096
-    [ "$t" = fuzz_netcdf_flow ] && max_len=16384
+    malloc_limit=2048
+    # libnetcdf's classic-header reader mallocs a mutated name length (seen: 3.5 GB) before refusing the file; the
+    # block is never touched, so RSS stays small. Allow the one big malloc, keep the 2 GB RSS limit.
+    [ "$t" = fuzz_netcdf_flow ] && max_len=16384 && malloc_limit=8192
     log="$build/$t.log"
     # The loaders read files and build grids: 10 s for one input or 2 GB is a hang or a runaway allocation.
     if (cd "$findings" && ASAN_OPTIONS=detect_leaks=1:quarantine_size_mb=16 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions="$root/tests/fuzz/lsan.supp" \
-        "$build/bin/$t" "$corpus" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
+        "$build/bin/$t" "$corpus" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
         -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1); then
         verdict="nothing found"
     else
