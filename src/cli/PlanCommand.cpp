@@ -106,7 +106,7 @@ namespace ompl
                                     : std::string(", never aground")) +
                                "\n";
                 }
-                if (!plan.waypoints.empty())
+                if (plan.waypoints.size() > 1)
                     out += "  consistency " + check.summary() +
                            fixed(" (worst landing error %.3g m)\n", check.worstLandingError);
                 return out;
@@ -143,7 +143,7 @@ namespace ompl
                 const bool timeOptimal = scenario.planner.name == "PFTDSP";
                 const Plan plan = timeOptimal ? solvePftdspScenario(scenario, solve) : solveScenario(scenario, solve);
                 PlanCheckReport check;
-                if (timeOptimal && !plan.waypoints.empty())
+                if (timeOptimal && plan.waypoints.size() > 1)
                 {
                     // PFTDSP plans in the true time-varying flow (or the frozen one of a comparison), and an ASV has
                     // no trims for checkPlan: its check is the open-loop replay with independent integration.
@@ -168,7 +168,7 @@ namespace ompl
                         check.problems.push_back(
                             fixed("the replayed chain leaves the water at t = %.1f s", replay.groundedAt));
                 }
-                else if (!plan.waypoints.empty())
+                else if (!timeOptimal && !plan.waypoints.empty())
                 {
                     const PlanCheckTarget target{scenario.start.position, scenario.goal.position,
                                                  scenario.goal.tolerance, scenario.goal.anyDepth};
