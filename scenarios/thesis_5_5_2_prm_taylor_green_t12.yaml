@@ -10,6 +10,6 @@ departure_time_s: 12
 objective: time
 planner:
   name: PFTDSP
-  time_limit_s: 600
+  time_limit_s: 1500
   seed: 1
-  params: {graph: prm, samples: 200, radius: 1.735, partitions: 60, horizon_s: 120, shot_tolerance_m: 0.02}
+  params: {graph: prm, samples: 200, radius: 1.735, partitions: 30, horizon_s: 120, shot_tolerance_m: 0.02}

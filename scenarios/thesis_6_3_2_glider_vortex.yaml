@@ -12,6 +12,6 @@ departure_time_s: 0
 objective: time
 planner:
   name: PFTDSP
-  time_limit_s: 600
-  params: {graph: grid, cells: "9,3", partitions: 120, horizon_s: 60, headings: 36, glide_angles_deg: "20,35",
-           branches: 8}
+  time_limit_s: 1500
+  params: {graph: grid, cells: "9,3", partitions: 30, horizon_s: 60, headings: 24, glide_angles_deg: "30",
+           branches: 4}

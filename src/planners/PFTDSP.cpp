@@ -272,6 +272,8 @@ namespace ompl
                     FlowVehicleState state;
                     bool complete;
                 };
+                const bool roadmap = graph.kind() == "prm";
+                const bool glider = graph.problem().vehicle.isGlider();
                 std::vector<Entry> tree;
                 using Key = std::pair<double, std::size_t>;
                 std::priority_queue<Key, std::vector<Key>, std::greater<Key>> open;
@@ -310,7 +312,13 @@ namespace ompl
                     {
                         const Entry &step = tree[*it];
                         const Entry &from = tree[static_cast<std::size_t>(step.parent)];
-                        if (step.control >= 0)
+                        if (step.control >= 0 && roadmap)
+                        {
+                            const int to = graph.edges()[static_cast<std::size_t>(step.control)].to;
+                            if (const auto leg = graph.shoot(branch.state, to))
+                                branch.legs.push_back(*leg);
+                        }
+                        else if (step.control >= 0)
                         {
                             const auto crossing = graph.propagate(from.node, branch.state,
                                                                   controls[static_cast<std::size_t>(step.control)],
@@ -367,27 +375,52 @@ namespace ompl
                     for (std::size_t index : batch)
                         if (tree[index].node != graph.goalNode())
                             onward.push_back(index);
-                    const std::size_t width = controls.size();
-                    std::vector<std::optional<std::pair<Entry, double>>> slots(onward.size() * width);
+                    // Grid: every control from every branch. Roadmap: a shot along every edge out of its node, at
+                    // the branch's actual time (the option is then the edge index).
+                    std::vector<std::pair<std::size_t, int>> tasks;
+                    for (std::size_t parent : onward)
+                    {
+                        if (!roadmap)
+                            for (std::size_t c = 0; c < controls.size(); ++c)
+                                tasks.emplace_back(parent, static_cast<int>(c));
+                        else
+                            for (std::size_t e = 0; e < graph.edges().size(); ++e)
+                                if (graph.edges()[e].from == tree[parent].node)
+                                    tasks.emplace_back(parent, static_cast<int>(e));
+                    }
+                    std::vector<std::optional<std::pair<Entry, double>>> slots(tasks.size());
                     parallelFor(
                         slots.size(), settings.threads,
                         [&](std::size_t task)
                         {
-                            const std::size_t parent = onward[task / width];
+                            const auto [parent, option] = tasks[task];
                             const Entry &from = tree[parent];
-                            const auto crossing = graph.propagate(from.node, from.state, controls[task % width],
-                                                                  settings.maxStageDuration);
                             ++integrations;
-                            if (!crossing.crossed)
-                                return;
-                            const auto remaining = profileAt(
-                                discrete.travelTimes[static_cast<std::size_t>(crossing.node)], crossing.arrival.t);
+                            Entry next{static_cast<long>(parent), option, -1, from.state, false};
+                            if (roadmap)
+                            {
+                                const int to = graph.edges()[static_cast<std::size_t>(option)].to;
+                                const auto leg = graph.shoot(from.state, to);
+                                if (!leg)
+                                    return;
+                                next.node = to;
+                                next.state = endOf(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
+                            }
+                            else
+                            {
+                                const auto crossing =
+                                    graph.propagate(from.node, from.state, controls[static_cast<std::size_t>(option)],
+                                                    settings.maxStageDuration);
+                                if (!crossing.crossed)
+                                    return;
+                                next.node = crossing.node;
+                                next.state = crossing.arrival;
+                            }
+                            const auto remaining =
+                                profileAt(discrete.travelTimes[static_cast<std::size_t>(next.node)], next.state.t);
                             if (!remaining)
                                 return;
-                            slots[task] =
-                                std::make_pair(Entry{static_cast<long>(parent), static_cast<int>(task % width),
-                                                     crossing.node, crossing.arrival, false},
-                                               crossing.arrival.t + settings.heuristicWeight * *remaining);
+                            slots[task] = std::make_pair(next, next.state.t + settings.heuristicWeight * *remaining);
                         },
                         stop);
                     for (const auto &slot : slots)
@@ -441,7 +474,7 @@ namespace ompl
                 }
             };
 
-            if (settings.mode == "schedule" || roadmap)
+            if (settings.mode == "schedule")
             {
                 // Thesis 6.1.2: follow Lambda line by line, keeping the N arrivals closest to the schedule. On a
                 // roadmap every stage is a shot to the next node at the actual time.
