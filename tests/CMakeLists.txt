@@ -19,3 +19,10 @@ file(GLOB OMPL_GLIDER_TEST_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 foreach(script ${OMPL_GLIDER_TEST_SCRIPTS})
     include(${script})
 endforeach()
+
+# Tests that measure wall-clock limits or kill a run part-way run alone, so a parallel ctest cannot starve them.
+foreach(name test_termination test_atomic_output)
+    if(TEST ${name})
+        set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+    endif()
+endforeach()
