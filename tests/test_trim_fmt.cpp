@@ -203,19 +203,30 @@ BOOST_AUTO_TEST_CASE(reach_bound_never_prunes_a_feasible_shot)
 BOOST_AUTO_TEST_CASE(termination_returns_best_so_far_flagged_approximate)
 {
     const Problem problem = sawtoothProblem();
-    auto planner = problem.planner(kSawtoothGrid);
-    // A condition that stops after a handful of checks: the tree has barely started, the goal is unreached.
-    int calls = 0;
-    ompl::base::PlannerTerminationCondition ptc([&calls] { return ++calls > 200; });
-    const auto status = planner->solve(ptc);
-    BOOST_TEST(
-        (status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION || status == ompl::base::PlannerStatus::TIMEOUT));
-    BOOST_TEST(planner->statistics().at("interrupted") == 1.0);
-    if (status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
+    const double full = problem.plan(*problem.planner(kSawtoothGrid)).energy.total();
+    // Conditions that stop after a number of checks (one per sample, per popped node and per shot): early, when the
+    // tree has started but no goal node is connected; later, when one is connected but not yet the cheapest.
+    for (const int limit : {3000, 20000})
     {
+        auto planner = problem.planner(kSawtoothGrid);
+        problem.pdef->clearSolutionPaths();
+        int calls = 0;
+        ompl::base::PlannerTerminationCondition ptc([&calls, limit] { return ++calls > limit; });
+        const auto status = planner->solve(ptc);
+        BOOST_TEST(planner->statistics().at("interrupted") == 1.0);
         BOOST_REQUIRE(planner->solution());
-        BOOST_TEST(!planner->solution()->exact);
-        BOOST_TEST(problem.pdef->hasApproximateSolution());
+        if (limit == 3000)
+        {
+            BOOST_TEST(status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+            BOOST_TEST(!planner->solution()->exact);
+            BOOST_TEST(problem.pdef->hasApproximateSolution());
+        }
+        else
+        {
+            BOOST_TEST(status == ompl::base::PlannerStatus::EXACT_SOLUTION);
+            BOOST_TEST(planner->solution()->exact);
+            BOOST_TEST(planner->solution()->cost >= full - 1e-9);
+        }
     }
 }
 
