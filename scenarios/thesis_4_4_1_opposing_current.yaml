@@ -11,6 +11,6 @@ goal: {x: 950, y: 0, z: 5, tolerance_m: 1.0, glide_angle_deg: 11.459155902616466
 objective: energy
 planner:
   name: TrimFMT
-  time_limit_s: 600
+  time_limit_s: 1800
   seed: 1
   params: {sampler: structured, num_positions: 600, num_angle_pairs: 8}

@@ -12,6 +12,6 @@ goal: {x: 500, y: 250, z: 5, tolerance_m: 1.0, glide_angle_deg: 11.4591559026164
 objective: energy
 planner:
   name: TrimFMT
-  time_limit_s: 600
+  time_limit_s: 1800
   seed: 1
   params: {sampler: structured, num_positions: 600, num_angle_pairs: 8}
