@@ -12,4 +12,5 @@ planner:
   name: PFTDSP
   time_limit_s: 1500
   seed: 1
-  params: {graph: prm, samples: 200, radius: 1.735, partitions: 30, horizon_s: 120, shot_tolerance_m: 0.02}
+  params: {graph: prm, samples: 200, radius: 1.735, partitions: 30, horizon_s: 120, shot_tolerance_m: 0.02,
+           integrator_tolerance: 1.0e-9}

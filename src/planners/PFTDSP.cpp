@@ -710,6 +710,15 @@ namespace ompl
                 "shot_tolerance_m", [this](double v) { graphSettings_.shooter.tolerance = v; },
                 [this] { return graphSettings_.shooter.tolerance; });
             p.declareParam<double>(
+                "integrator_tolerance",
+                [this](double v)
+                {
+                    if (!(v > 0.0) || !std::isfinite(v))
+                        throw InputError("PFTDSP: parameter 'integrator_tolerance': must be a positive number");
+                    graphSettings_.integrator.absTol = graphSettings_.integrator.relTol = v;
+                },
+                [this] { return graphSettings_.integrator.absTol; });
+            p.declareParam<double>(
                 "integrator_max_step_s",
                 [this](double v)
                 {
