@@ -98,10 +98,11 @@ namespace ompl
         /** \brief A profile's value at t: nothing before its first breakpoint or in an unreachable piece. */
         std::optional<double> profileAt(const EdgeProfile &profile, double t);
 
-        /** \brief Branching synthesis: from the start at the departure, hold every control until the next state
-            line of Lambda is crossed, keep the N branches closest to the schedule, repeat, then reach the goal by
-            a final shot when the last crossing is not already within its tolerance; the fastest branch wins. On a
-            roadmap the legs are shots along Lambda at the actual times. */
+        /** \brief Branching synthesis (thesis 6.1.2) in the mode of \a settings: "policy" (default) expands branches
+            best first by predicted arrival t' + T_s'(t') over crossings of any state line (roadmap: shots along every
+            out-edge at the actual time); "schedule" follows Lambda line by line keeping the N arrivals closest to the
+            schedule (roadmap: shots along Lambda). Either way the goal is reached by a final shot when the last
+            crossing is not already within its tolerance, and the fastest complete branch wins. */
         SynthesisResult synthesiseBranching(const FlowGraph &graph, const DiscreteSolution &discrete,
                                             const SynthesisSettings &settings, const StopRequest &stop = StopRequest());
 
