@@ -155,17 +155,18 @@ namespace ompl
             }
             catch (const YAML::ParserException &e)
             {
-                throw InputError(origin->name + ":" + std::to_string(e.mark.line + 1) + ": syntax error: " + e.msg);
+                throw InputError(
+                    printable(origin->name + ":" + std::to_string(e.mark.line + 1) + ": syntax error: " + e.msg));
             }
             catch (const YAML::Exception &e)
             {
-                throw InputError(origin->name + ":1: cannot read: " + e.msg);
+                throw InputError(printable(origin->name + ":1: cannot read: " + e.msg));
             }
             if (!root || root.IsNull())
                 throw InputError(origin->name + ":1: the file is empty (expected a mapping of scenario keys)");
             if (!root.IsMap())
-                throw InputError(origin->name + ":" + std::to_string(lineOf(root, 1)) +
-                                 ": expected a mapping of scenario keys, got " + kindOf(root));
+                throw InputError(printable(origin->name + ":" + std::to_string(lineOf(root, 1)) +
+                                           ": expected a mapping of scenario keys, got " + kindOf(root)));
             return YamlValue(root, "", std::move(origin));
         }
 
