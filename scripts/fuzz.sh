@@ -45,7 +45,7 @@ for t in "${targets[@]}"; do
     log="$build/$t.log"
     # The loaders read files and build grids: 10 s for one input or 2 GB is a hang or a runaway allocation.
     if (cd "$findings" && ASAN_OPTIONS=detect_leaks=1:quarantine_size_mb=16 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions="$root/tests/fuzz/lsan.supp" \
-        "$build/bin/$t" "$corpus" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
+        "$build/bin/$t" "$corpus" -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb="$malloc_limit" \
         -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1); then
         verdict="nothing found"
     else
