@@ -202,8 +202,11 @@ namespace ompl
                 {
                     writeResultJson(plan, scenario, (out / "result.json").string());
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
-                    // Pictures are a convenience: a missing Python or matplotlib never fails the plan.
-                    const PlotOutcome plots = plotResult((out / "result.json").string(), out.string());
+                    // Pictures are a convenience: a missing Python or matplotlib never fails the plan, and an
+                    // interrupted run stops at once rather than spend seconds drawing.
+                    const PlotOutcome plots = interruptRequested()
+                                                  ? PlotOutcome{false, false, {}, "skipped (interrupted)"}
+                                                  : plotResult((out / "result.json").string(), out.string());
                     if (!options.quiet)
                     {
                         if (!plots.message.empty())
