@@ -32,17 +32,7 @@ namespace
         FlowGraphVehicle vehicle;
         vehicle.asvSpeed = speed;
         auto planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<> s(si), g(si);
-        s[0] = start.x();
-        s[1] = start.y();
-        g[0] = goal.x();
-        g[1] = goal.y();
-        pdef->addStartState(s);
-        auto goalState = std::make_shared<ob::GoalState>(si);
-        goalState->setState(g);
-        goalState->setThreshold(tolerance);
-        pdef->setGoal(goalState);
+        auto pdef = testsupport::asvProblem(si, start, goal, tolerance);
         planner->setProblemDefinition(pdef);
         planner->setup();
         planner->solve(ob::timedPlannerTerminationCondition(120.0));
