@@ -43,6 +43,8 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
                     const auto scenario = ompl::glider::loadScenarioFromString(text, "termination.yaml", ".");
                     ompl::glider::Plan plan;
                     const double seconds = timedSolve(scenario, limit, plan);
+                    BOOST_TEST_MESSAGE(planner << " " << size << " limit " << limit << " s: returned after " << seconds
+                                               << " s");
                     BOOST_TEST(seconds <= limit * 1.05 + 0.1, "took " << seconds << " s");
                     // Cut short, the plan is never passed off as a solution that reaches the goal.
                     if (!plan.solved)

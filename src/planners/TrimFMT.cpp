@@ -205,13 +205,21 @@ namespace ompl
 
             /** \brief The shot between an ordered pair of sample positions: the position-level part of every
                 node-to-node edge between them. */
+            /** \brief The trim and duration a feasible shot found. */
+            struct Leg
+            {
+                Attitude trim;
+                double duration{0.0};
+            };
+            static constexpr std::uint32_t kNoLeg = std::numeric_limits<std::uint32_t>::max();
+            /** \brief A candidate pair. Graphs hold millions of them and only a few thousand get shot, so the shot's
+                result lives in legs_ and an unshot pair costs 12 bytes. */
             struct Edge
             {
                 int to;
+                std::uint32_t leg{kNoLeg};
                 std::uint8_t status{NotShot};
                 std::uint8_t collision{Unchecked};
-                Attitude trim;
-                double duration{0.0};
             };
 
             struct Group
@@ -242,14 +250,17 @@ namespace ompl
                   shooter_(original.model(), original.energyModel(), original.flow(), nullptr,
                            relaxed(original.settings(), method, maxDuration, seeds)),
                   departure_(departure),
-                  pool_(threads)
+                  pool_(threads),
+                  scratch_(si->allocState())
             {
             }
 
             ~Impl()
             {
                 for (ompl::base::State *s : states_)
-                    si_->freeState(s);
+                    if (s)
+                        si_->freeState(s);
+                si_->freeState(scratch_);
             }
 
             /** \brief The shooter settings for position-level shots: no environment and no change limits (both are
@@ -284,34 +295,48 @@ namespace ompl
                 return id;
             }
 
-            /** \brief Add a node unless it is invalid or a duplicate; returns its index or -1. */
+            /** \brief Add a node unless it is invalid or a duplicate; returns its index or -1. Nodes keep no OMPL
+                state: graphs have ~10^5 nodes and a compound state is ten allocations, which made freeing a
+                graph cut short by its time limit cost more than the limit's slack. */
             int addNode(const VehicleState &v, const ompl::base::Goal *goal)
             {
-                ompl::base::State *s = si_->allocState();
-                space_->fromVehicleState(v, s);
-                if (!si_->isValid(s))
-                {
-                    si_->freeState(s);
+                space_->fromVehicleState(v, scratch_);
+                if (!si_->isValid(scratch_))
                     return -1;
-                }
-                const VehicleState snapped = space_->toVehicleState(s);
+                const VehicleState snapped = space_->toVehicleState(scratch_);
                 const int p = addPosition(snapped.position);
+                const bool satisfied = goal && goal->isSatisfied(scratch_);
                 for (int other : nodesAt_[p])
-                    if (si_->getStateSpace()->equalStates(states_[other], s))
+                    if (sameAttitude(nodes_[other].attitude, snapped.attitude))
                     {
-                        si_->freeState(s);
-                        nodes_[other].goal = nodes_[other].goal || (goal && goal->isSatisfied(s));
+                        nodes_[other].goal = nodes_[other].goal || satisfied;
                         return other;
                     }
                 Node node;
                 node.position = p;
                 node.attitude = snapped.attitude;
-                node.goal = goal && goal->isSatisfied(s);
+                node.goal = satisfied;
                 nodes_.push_back(node);
-                states_.push_back(s);
+                states_.push_back(nullptr);
                 const int id = static_cast<int>(nodes_.size()) - 1;
                 nodesAt_[p].push_back(id);
                 return id;
+            }
+
+            static bool sameAttitude(const Attitude &a, const Attitude &b)
+            {
+                return a.glideAngle == b.glideAngle && a.heading == b.heading && a.ballast == b.ballast;
+            }
+
+            /** \brief Node \a id as an OMPL state, made on first use and owned by the graph. */
+            const ompl::base::State *state(int id)
+            {
+                if (!states_[id])
+                {
+                    states_[id] = si_->allocState();
+                    space_->fromVehicleState({positions_[nodes_[id].position], nodes_[id].attitude}, states_[id]);
+                }
+                return states_[id];
             }
 
             /** \brief The candidate pairs: every ordered pair of distinct positions within the reach bound. Refuses
@@ -331,19 +356,28 @@ namespace ompl
                 checkMemoryEstimate("TrimFMT's graph of " + std::to_string(nodes_.size()) + " nodes at " +
                                         std::to_string(n) + " positions (about " +
                                         std::to_string(static_cast<long long>(pairs)) + " candidate pairs)",
-                                    pairs * (sizeof(Edge) + sizeof(bwd_[0]) + sizeof(int)),
+                                    pairs * (sizeof(Edge) + sizeof(bwd_[0]) + sizeof(sourceOf_[0])),
                                     "use fewer samples (num_positions, num_samples, a coarser grid_spacing_m)");
+                // Each pass below is linear in the pairs (millions on large graphs), so each polls ptc per position.
+                auto abandoned = [&]
+                {
+                    if (!ptc())
+                        return false;
+                    edges_.clear();
+                    bwd_.clear();
+                    sourceOf_.clear();
+                    fwdBegin_.assign(n + 1, 0);
+                    bwdBegin_.assign(n + 1, 0);
+                    return true;
+                };
                 fwdBegin_.assign(n + 1, 0);
                 edges_.clear();
+                edges_.reserve(static_cast<std::size_t>(1.05 * pairs));
                 std::vector<std::size_t> inDegree(n, 0);
                 for (std::size_t p = 0; p < n; ++p)
                 {
-                    if (ptc())
-                    {
-                        edges_.clear();
-                        fwdBegin_.assign(n + 1, 0);
+                    if (abandoned())
                         return;
-                    }
                     fwdBegin_[p] = edges_.size();
                     for (std::size_t q = 0; q < n; ++q)
                     {
@@ -361,18 +395,24 @@ namespace ompl
                     }
                 }
                 fwdBegin_[n] = edges_.size();
+                if (abandoned())
+                    return;
                 bwdBegin_.assign(n + 1, 0);
                 for (std::size_t q = 0; q < n; ++q)
                     bwdBegin_[q + 1] = bwdBegin_[q] + inDegree[q];
                 bwd_.resize(edges_.size());
                 std::vector<std::size_t> fill(bwdBegin_.begin(), bwdBegin_.end() - 1);
-                for (std::size_t p = 0; p < n; ++p)
-                    for (std::size_t e = fwdBegin_[p]; e < fwdBegin_[p + 1]; ++e)
-                        bwd_[fill[edges_[e].to]++] = {static_cast<int>(p), e};
                 sourceOf_.resize(edges_.size());
                 for (std::size_t p = 0; p < n; ++p)
+                {
+                    if (abandoned())
+                        return;
                     for (std::size_t e = fwdBegin_[p]; e < fwdBegin_[p + 1]; ++e)
+                    {
+                        bwd_[fill[edges_[e].to]++] = e;
                         sourceOf_[e] = static_cast<int>(p);
+                    }
+                }
             }
 
             /** \brief The still-water attitude from p towards q, clamped into the limits: a neutral starting
@@ -397,6 +437,14 @@ namespace ompl
                                               return done;
                                           }),
                            list.end());
+                // Legs are handed out before the parallel loop so that the workers write disjoint slots; a shot cut
+                // short keeps its slot for the next attempt.
+                for (std::size_t e : list)
+                    if (edges_[e].leg == kNoLeg)
+                    {
+                        edges_[e].leg = static_cast<std::uint32_t>(legs_.size());
+                        legs_.emplace_back();
+                    }
                 std::atomic<bool> stopped{false};
                 pool_.run(list.size(),
                           [&](std::size_t i)
@@ -412,8 +460,7 @@ namespace ompl
                               const Eigen::Vector3d &from = positions_[sourceOf_[list[i]]];
                               const Eigen::Vector3d &to = positions_[e.to];
                               const Shot shot = shooter_.shoot(VehicleState{from, towards(from, to)}, to, departure_);
-                              e.trim = shot.trim;
-                              e.duration = shot.duration;
+                              legs_[e.leg] = Leg{shot.trim, shot.duration};
                               e.status = shot.feasible() ? Feasible : Infeasible;
                           });
                 for (std::size_t e : list)
@@ -460,8 +507,9 @@ namespace ompl
             {
                 try
                 {
-                    const Trajectory path = integrateConstantVelocity(*flow_, model_.waterVelocity(e.trim), from,
-                                                                      departure_, e.duration, integrator_);
+                    const Leg &leg = legs_[e.leg];
+                    const Trajectory path = integrateConstantVelocity(*flow_, model_.waterVelocity(leg.trim), from,
+                                                                      departure_, leg.duration, integrator_);
                     std::vector<Eigen::Vector3d> polyline;
                     polyline.reserve(path.size());
                     const double slack = 1e-6;
@@ -493,23 +541,23 @@ namespace ompl
                     best[k].node = group.nodes[k];
                 for (std::size_t b = bwdBegin_[q]; b < bwdBegin_[q + 1]; ++b)
                 {
-                    const int r = bwd_[b].first;
-                    const std::size_t e = bwd_[b].second;
+                    const std::size_t e = bwd_[b];
+                    const int r = sourceOf_[e];
                     const Edge &edge = edges_[e];
                     // An edge already found blocked cannot be the best parent's: skipping it lets x connect to the
                     // best collision-free parent now instead of waiting for the blocked one to close.
                     if (openAt_[r].empty() || edge.status != Feasible || edge.collision == Blocked)
                         continue;
+                    const Leg &leg = legs_[edge.leg];
                     // The departure part of the edge cost depends on the parent only; find the best parent here.
                     double bestFrom = kInf;
                     int parent = -1;
                     for (int y : openAt_[r])
                     {
                         const Node &ny = nodes_[y];
-                        if (!compatible(ny.attitude, edge.trim))
+                        if (!compatible(ny.attitude, leg.trim))
                             continue;
-                        const double c =
-                            ny.cost + energy_.transition(ny.attitude, edge.trim, positions_[r].z()).total();
+                        const double c = ny.cost + energy_.transition(ny.attitude, leg.trim, positions_[r].z()).total();
                         if (c < bestFrom || (c == bestFrom && y < parent))
                         {
                             bestFrom = c;
@@ -518,13 +566,13 @@ namespace ompl
                     }
                     if (parent < 0)
                         continue;
-                    const double held = bestFrom + energy_.hotel(edge.duration).total();
+                    const double held = bestFrom + energy_.hotel(leg.duration).total();
                     for (std::size_t k = 0; k < group.nodes.size(); ++k)
                     {
                         const Node &nx = nodes_[group.nodes[k]];
-                        if (!compatible(nx.attitude, edge.trim))
+                        if (!compatible(nx.attitude, leg.trim))
                             continue;
-                        const double c = held + energy_.transition(edge.trim, nx.attitude, zQ).total();
+                        const double c = held + energy_.transition(leg.trim, nx.attitude, zQ).total();
                         if (c < best[k].cost || (c == best[k].cost && parent < best[k].parent))
                             best[k] = Choice{group.nodes[k], parent, e, c};
                     }
@@ -590,11 +638,11 @@ namespace ompl
                     for (std::size_t e : forward)
                     {
                         const Edge &edge = edges_[e];
-                        if (edge.status != Feasible || !compatible(za, edge.trim))
+                        if (edge.status != Feasible || !compatible(za, legs_[edge.leg].trim))
                             continue;
                         Group g{edge.to, {}};
                         for (int x : nodesAt_[edge.to])
-                            if (nodes_[x].state == Unvisited && compatible(nodes_[x].attitude, edge.trim))
+                            if (nodes_[x].state == Unvisited && compatible(nodes_[x].attitude, legs_[edge.leg].trim))
                                 g.nodes.push_back(x);
                         if (!g.nodes.empty())
                             groups.push_back(std::move(g));
@@ -605,10 +653,10 @@ namespace ompl
                         std::vector<std::size_t> backward;
                         for (const Group &g : groups)
                             for (std::size_t b = bwdBegin_[g.position]; b < bwdBegin_[g.position + 1]; ++b)
-                                if (!openAt_[bwd_[b].first].empty())
+                                if (!openAt_[sourceOf_[bwd_[b]]].empty())
                                 {
-                                    backward.push_back(bwd_[b].second);
-                                    cacheHits_ += edges_[bwd_[b].second].status != NotShot;
+                                    backward.push_back(bwd_[b]);
+                                    cacheHits_ += edges_[bwd_[b]].status != NotShot;
                                 }
                         if (!shoot(backward, ptc))
                         {
@@ -659,7 +707,10 @@ namespace ompl
                 {
                     solution.nodes.push_back({positions_[nodes_[n].position], nodes_[n].attitude});
                     if (nodes_[n].parent >= 0)
-                        solution.legs.push_back({edges_[nodes_[n].edge].trim, edges_[nodes_[n].edge].duration});
+                    {
+                        const Leg &leg = legs_[edges_[nodes_[n].edge].leg];
+                        solution.legs.push_back({leg.trim, leg.duration});
+                    }
                 }
                 std::reverse(solution.nodes.begin(), solution.nodes.end());
                 std::reverse(solution.legs.begin(), solution.legs.end());
@@ -683,12 +734,16 @@ namespace ompl
             std::vector<Eigen::Vector3d> positions_;
             std::vector<std::vector<int>> nodesAt_;
             std::vector<Node> nodes_;
+            /** \brief OMPL states of the nodes that needed one (a path, planner data); null for the others. */
             std::vector<ompl::base::State *> states_;
+            ompl::base::State *scratch_;
             std::vector<int> starts_;
             std::vector<std::size_t> fwdBegin_, bwdBegin_;
             std::vector<Edge> edges_;
             std::vector<int> sourceOf_;
-            std::vector<std::pair<int, std::size_t>> bwd_;
+            /** \brief Edge indices grouped by target position (bwdBegin_ delimits them). */
+            std::vector<std::size_t> bwd_;
+            std::vector<Leg> legs_;
             std::vector<std::vector<int>> openAt_;
             std::vector<int> unvisitedAt_;
 
@@ -924,7 +979,7 @@ namespace ompl
                         d = offset.norm();
                     }
                     else
-                        goal->isSatisfied(im.states_[i], &d);
+                        goal->isSatisfied(im.state(static_cast<int>(i)), &d);
                     if (d < nearest)
                     {
                         nearest = d;
@@ -965,7 +1020,7 @@ namespace ompl
             solution_->exact = !approximate;
             auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
             for (int n = best; n >= 0; n = im.nodes_[n].parent)
-                path->append(im.states_[n]);
+                path->append(im.state(n));
             path->reverse();
             ompl::base::PlannerSolution psol(path);
             psol.setPlannerName(getName());
@@ -985,17 +1040,18 @@ namespace ompl
             Planner::getPlannerData(data);
             if (!impl_)
                 return;
-            const Impl &im = *impl_;
+            // Planner data needs every connected node as a state; the graph makes them on demand.
+            Impl &im = *impl_;
             for (int s : im.starts_)
-                data.addStartVertex(ompl::base::PlannerDataVertex(im.states_[s]));
+                data.addStartVertex(ompl::base::PlannerDataVertex(im.state(s)));
             for (std::size_t i = 0; i < im.nodes_.size(); ++i)
             {
                 const auto &n = im.nodes_[i];
                 if (n.goal && n.state != Impl::Unvisited)
-                    data.addGoalVertex(ompl::base::PlannerDataVertex(im.states_[i]));
+                    data.addGoalVertex(ompl::base::PlannerDataVertex(im.state(static_cast<int>(i))));
                 if (n.parent >= 0)
-                    data.addEdge(ompl::base::PlannerDataVertex(im.states_[n.parent]),
-                                 ompl::base::PlannerDataVertex(im.states_[i]));
+                    data.addEdge(ompl::base::PlannerDataVertex(im.state(n.parent)),
+                                 ompl::base::PlannerDataVertex(im.state(static_cast<int>(i))));
             }
         }
     }  // namespace glider
