@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE termination
 #include <boost/test/unit_test.hpp>
 #include <chrono>
+#include <map>
 #include "ReliabilityTestSupport.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/Solve.hpp"
@@ -27,12 +28,24 @@ namespace
 
 BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
 {
-    // Sample counts: the first (80000 nodes, 6 million candidate pairs) makes sampling and edge building the long
-    // phase, the second the search in a strong shear that makes shots expensive.
-    const std::vector<std::string> sizes{"num_positions: 2500, num_angle_pairs: 32",
-                                         "num_positions: 3000, num_angle_pairs: 16"};
+    // Per planner, problem sizes where one phase alone takes longer than the largest limit. TrimFMT: 80000 nodes
+    // and 6 million candidate pairs make sampling and edge building the long phase, then the search in a strong
+    // shear that makes shots expensive. The time-optimal planners: a PRM* roadmap and a fine state-line grid with
+    // many departure partitions (graph building), and many branches (synthesis).
+    const std::map<std::string, std::vector<std::string>> sizes{
+        {"TrimFMT", {"num_positions: 2500, num_angle_pairs: 32", "num_positions: 3000, num_angle_pairs: 16"}},
+        {"PFTDSP",
+         {"graph: prm, samples: 3000, partitions: 64", "graph: grid, cells: '60,10', partitions: 64",
+          "graph: grid, cells: '12,3', partitions: 8, branches: 400"}}};
     for (const std::string &planner : ompl::glider::solvablePlanners())
-        for (const std::string &size : sizes)
+    {
+        const auto own = sizes.find(planner);
+        if (own == sizes.end())
+        {
+            BOOST_ERROR("no termination problem sizes for planner " << planner);
+            continue;
+        }
+        for (const std::string &size : own->second)
             for (const double limit : {0.05, 0.2, 0.6})
             {
                 BOOST_TEST_CONTEXT(planner << " with " << size << ", limit " << limit << " s")
@@ -52,6 +65,7 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
                     BOOST_TEST(plan.stats.at("time_limit_s") == limit);
                 }
             }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(graphs_beyond_the_memory_limit_are_refused_up_front)

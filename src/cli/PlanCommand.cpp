@@ -121,8 +121,7 @@ namespace ompl
                     Progress::setDefaultQuiet(true);
                 const std::string path = options.scenario.empty() ? defaultScenarioPath() : options.scenario;
                 ScenarioLoadOptions load;
-                load.checkPlannerName = [](const std::string &name)
-                { return name == "PFTDSP" ? std::string() : checkSolvablePlanner(name); };
+                load.checkPlannerName = checkSolvablePlanner;
                 const Scenario scenario = loadScenario(path, load);
                 const std::string summary = summarizeScenario(scenario);
                 if (!options.quiet)
@@ -145,41 +144,8 @@ namespace ompl
                         throw InputError("--set '" + kv + "': expected KEY=VALUE");
                     solve.params[kv.substr(0, eq)] = kv.substr(eq + 1);
                 }
-                const bool timeOptimal = scenario.planner.name == "PFTDSP";
-                const Plan plan = timeOptimal ? solvePftdspScenario(scenario, solve) : solveScenario(scenario, solve);
-                PlanCheckReport check;
-                if (timeOptimal && plan.waypoints.size() > 1)
-                {
-                    // PFTDSP plans in the true time-varying flow (or the frozen one of a comparison), and an ASV has
-                    // no trims for checkPlan: its check is the open-loop replay with independent integration.
-                    FlowFieldPtr planned = scenario.flow;
-                    if (const auto it = plan.stats.find("frozen_flow_time_s"); it != plan.stats.end())
-                    {
-                        Scenario frozen = scenario;
-                        frozen.departureTime = it->second;
-                        planned = planningFlow(frozen);
-                    }
-                    const PlanReplay replay = replayPlan(plan, *planned, scenario);
-                    check.worstLandingError = replay.worstLandingError;
-                    check.goalDistance = replay.goalDistance;
-                    const double allowance = std::max(1e-3, 1e-3 * plan.length());
-                    if (!(replay.worstLandingError <= allowance))
-                        check.problems.push_back(
-                            fixed("a segment re-integrates %.3g m from its end", replay.worstLandingError));
-                    if (plan.solved && replay.goalDistance > scenario.goal.tolerance + allowance)
-                        check.problems.push_back(
-                            fixed("the replayed chain ends %.3g m from the goal", replay.goalDistance));
-                    if (replay.grounded)
-                        check.problems.push_back(
-                            fixed("the replayed chain leaves the water at t = %.1f s", replay.groundedAt));
-                }
-                else if (!timeOptimal && !plan.waypoints.empty())
-                {
-                    const PlanCheckTarget target{scenario.start.position, scenario.goal.position,
-                                                 scenario.goal.tolerance, scenario.goal.anyDepth};
-                    check = checkPlan(plan, *planningFlow(scenario), scenario.gliderModel(), scenario.energyModel(),
-                                      target);
-                }
+                const Plan plan = solveScenario(scenario, solve);
+                const PlanCheckReport check = checkScenarioPlan(plan, scenario);
                 std::string report = planSummary(plan, check);
                 if (hasSawtoothBaselines(scenario))
                 {

@@ -9,6 +9,7 @@
 #include "ompl_glider/base/GliderValidityChecker.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Interrupt.hpp"
 
 namespace ompl
 {
@@ -62,6 +63,11 @@ namespace ompl
 
         Plan solvePftdspScenario(const Scenario &scenario, const SolveOptions &options)
         {
+            // The clock starts here, as for TrimFMT, so that the graph's setup counts against the limit.
+            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+            const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
+                ompl::base::timedPlannerTerminationCondition(limit),
+                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
             std::map<std::string, std::string> params = scenario.planner.params;
             for (const auto &[key, value] : options.params)
                 params[key] = value;
@@ -173,10 +179,12 @@ namespace ompl
             pdef->setGoal(goalRegion);
             planner->setProblemDefinition(pdef);
             planner->setup();
-            planner->solve(
-                ompl::base::timedPlannerTerminationCondition(options.timeLimit.value_or(scenario.planner.timeLimit)));
+            planner->solve(ptc);
             Plan plan = planner->plan();
-            plan.planner = "PFTDSP";
+            plan.planner = planner->getName();
+            plan.stats["time_limit_s"] = limit;
+            if (!plan.solved && interruptRequested())
+                plan.failureReason = "interrupted (SIGINT): " + plan.failureReason;
             if (frozenAt && plan.waypoints.size() > 1)
             {
                 const PlanReplay replay = replayPlan(plan, *scenario.flow, scenario);

@@ -1,11 +1,13 @@
 #include "ompl_glider/io/Solve.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/GliderSetup.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/io/PftdspSolve.hpp"
 #include "ompl_glider/io/Reachability.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
@@ -62,7 +64,12 @@ namespace ompl
 
         std::vector<std::string> solvablePlanners()
         {
-            return {"TrimFMT"};
+            return {"TrimFMT", "PFTDSP"};
+        }
+
+        bool isTimeOptimalPlanner(const std::string &name)
+        {
+            return name != "TrimFMT";
         }
 
         std::string checkSolvablePlanner(const std::string &name)
@@ -82,113 +89,165 @@ namespace ompl
             return std::make_shared<FrozenFlow>(scenario.flow, scenario.departureTime);
         }
 
+        namespace
+        {
+            Plan solveTrimFmtScenario(const Scenario &scenario, const SolveOptions &options)
+            {
+                if (scenario.vehicleType != "glider")
+                    throw InputError(scenario.where("vehicle.type") + "TrimFMT plans for a glider, not an '" +
+                                     scenario.vehicleType + "'");
+                if (scenario.objective != "energy")
+                    throw InputError(scenario.where("objective") + "TrimFMT minimises energy, not '" +
+                                     scenario.objective + "'");
+                if (!scenario.environment)
+                    throw InputError(scenario.where("bounds") + "no environment");
+
+                const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+                // The clock starts here, so that building the context and the planner's setup count against the limit.
+                const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
+                    ompl::base::timedPlannerTerminationCondition(limit),
+                    ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
+                // Planning in the frozen flow would otherwise "reach" a goal the forecast does not cover.
+                if (const std::string proof = provenUnreachable(scenario); !proof.empty())
+                {
+                    Plan plan;
+                    plan.departureTime = scenario.departureTime;
+                    plan.planner = "TrimFMT";
+                    plan.objective = "energy";
+                    plan.vehicle = "glider";
+                    plan.stats["time_limit_s"] = limit;
+                    plan.failureReason = "goal unreachable: " + proof;
+                    return plan;
+                }
+
+                const GliderModel model = scenario.gliderModel();
+                const EnergyModel energy = scenario.energyModel();
+                const FlowFieldPtr flow = planningFlow(scenario);
+                const ShooterSettings settings = shooterSettings(scenario);
+                const GliderContext context =
+                    makeGliderContext(model, energy, flow, scenario.environment, settings, scenario.departureTime,
+                                      scenario.environment->lower(), scenario.environment->upper());
+                const auto si = makeGeometricSpaceInformation(context);
+                auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+                ompl::base::ScopedState<> start(si);
+                context.space->fromVehicleState(scenario.start, start.get());
+                pdef->addStartState(start);
+                pdef->setGoal(std::make_shared<GliderGoal>(si, scenario.goal.position, scenario.goal.tolerance,
+                                                           scenario.goal.anyDepth, scenario.goal.attitude));
+                pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
+
+                auto planner = std::make_shared<TrimFMT>(si, context.cache);
+                planner->setProblemDefinition(pdef);
+                planner->setSeed(scenario.planner.seed);
+                auto apply = [&](const std::string &key, const std::string &value, const std::string &where)
+                {
+                    if (!planner->params().hasParam(key))
+                    {
+                        std::vector<std::string> names;
+                        planner->params().getParamNames(names);
+                        throw InputError(where + "unknown TrimFMT parameter '" + key + "' (known: " + joined(names) +
+                                         ")");
+                    }
+                    if (!planner->params().setParam(key, value))
+                        throw InputError(where + "bad value '" + value + "' for TrimFMT parameter '" + key + "'");
+                };
+                for (const auto &[key, value] : scenario.planner.params)
+                    apply(key, value, scenario.where("planner.params." + key));
+                for (const auto &[key, value] : options.params)
+                    apply(key, value, "planner parameter override: ");
+                planner->setup();
+
+                const ompl::base::PlannerStatus status = planner->solve(ptc);
+
+                Plan plan;
+                if (planner->solution())
+                {
+                    const TrimFMTSolution &chain = *planner->solution();
+                    PlanBuilder builder(model, energy, flow, settings.integrator);
+                    plan = builder.build(chain.nodes, chain.legs, scenario.departureTime);
+                }
+                else
+                    plan.departureTime = scenario.departureTime;
+                plan.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+                plan.approximate = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+                plan.planner = planner->getName();
+                plan.objective = "energy";
+                plan.vehicle = "glider";
+                plan.stats = planner->statistics();
+                plan.stats["time_limit_s"] = limit;
+                if (!plan.solved)
+                {
+                    const bool interrupted = plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0;
+                    if (!plan.approximate)
+                        plan.failureReason = std::string("no plan: ") + status.asString();
+                    else if (interruptRequested())
+                        plan.failureReason =
+                            "interrupted (SIGINT) before the search reached the goal; the plan ends at "
+                            "the connected node nearest the goal";
+                    else if (interrupted)
+                        plan.failureReason =
+                            "the time limit ended the search before it reached the goal; the plan ends "
+                            "at the connected node nearest the goal";
+                    else
+                        plan.failureReason =
+                            "no chain of feasible shots between these samples reaches the goal (more "
+                            "samples may); the plan ends at the connected node nearest the goal";
+                    // Only a search that ran to completion says anything about reachability.
+                    if (const std::string why = interrupted ? "" : unreachableReason(scenario); !why.empty())
+                        plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
+                }
+                return plan;
+            }
+        }  // namespace
+
         Plan solveScenario(const Scenario &scenario, const SolveOptions &options)
         {
             if (const std::string problem = checkSolvablePlanner(scenario.planner.name); !problem.empty())
                 throw InputError(scenario.where("planner.name") + problem);
-            if (scenario.vehicleType != "glider")
-                throw InputError(scenario.where("vehicle.type") + "TrimFMT plans for a glider, not an '" +
-                                 scenario.vehicleType + "'");
-            if (scenario.objective != "energy")
-                throw InputError(scenario.where("objective") + "TrimFMT minimises energy, not '" + scenario.objective +
-                                 "'");
-            if (!scenario.environment)
-                throw InputError(scenario.where("bounds") + "no environment");
+            return isTimeOptimalPlanner(scenario.planner.name) ? solvePftdspScenario(scenario, options)
+                                                               : solveTrimFmtScenario(scenario, options);
+        }
 
-            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
-            // The clock starts here, so that building the context and the planner's setup count against the limit.
-            const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
-                ompl::base::timedPlannerTerminationCondition(limit),
-                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
-            // Planning in the frozen flow would otherwise "reach" a goal the forecast does not cover.
-            if (const std::string proof = provenUnreachable(scenario); !proof.empty())
+        PlanCheckReport checkScenarioPlan(const Plan &plan, const Scenario &scenario)
+        {
+            PlanCheckReport check;
+            if (plan.waypoints.empty())
+                return check;
+            if (isTimeOptimalPlanner(plan.planner))
             {
-                Plan plan;
-                plan.departureTime = scenario.departureTime;
-                plan.planner = "TrimFMT";
-                plan.objective = "energy";
-                plan.vehicle = "glider";
-                plan.stats["time_limit_s"] = limit;
-                plan.failureReason = "goal unreachable: " + proof;
-                return plan;
-            }
-
-            const GliderModel model = scenario.gliderModel();
-            const EnergyModel energy = scenario.energyModel();
-            const FlowFieldPtr flow = planningFlow(scenario);
-            const ShooterSettings settings = shooterSettings(scenario);
-            const GliderContext context =
-                makeGliderContext(model, energy, flow, scenario.environment, settings, scenario.departureTime,
-                                  scenario.environment->lower(), scenario.environment->upper());
-            const auto si = makeGeometricSpaceInformation(context);
-            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            ompl::base::ScopedState<> start(si);
-            context.space->fromVehicleState(scenario.start, start.get());
-            pdef->addStartState(start);
-            pdef->setGoal(std::make_shared<GliderGoal>(si, scenario.goal.position, scenario.goal.tolerance,
-                                                       scenario.goal.anyDepth, scenario.goal.attitude));
-            pdef->setOptimizationObjective(makeObjective(si, context, "energy"));
-
-            auto planner = std::make_shared<TrimFMT>(si, context.cache);
-            planner->setProblemDefinition(pdef);
-            planner->setSeed(scenario.planner.seed);
-            auto apply = [&](const std::string &key, const std::string &value, const std::string &where)
-            {
-                if (!planner->params().hasParam(key))
+                // Time-optimal plans hold in the true time-varying flow (or the frozen one of a comparison), and an
+                // ASV has no trims for checkPlan: their check is the open-loop replay with independent integration.
+                FlowFieldPtr planned = scenario.flow;
+                if (const auto it = plan.stats.find("frozen_flow_time_s"); it != plan.stats.end())
                 {
-                    std::vector<std::string> names;
-                    planner->params().getParamNames(names);
-                    throw InputError(where + "unknown TrimFMT parameter '" + key + "' (known: " + joined(names) + ")");
+                    Scenario frozen = scenario;
+                    frozen.departureTime = it->second;
+                    planned = planningFlow(frozen);
                 }
-                if (!planner->params().setParam(key, value))
-                    throw InputError(where + "bad value '" + value + "' for TrimFMT parameter '" + key + "'");
-            };
-            for (const auto &[key, value] : scenario.planner.params)
-                apply(key, value, scenario.where("planner.params." + key));
-            for (const auto &[key, value] : options.params)
-                apply(key, value, "planner parameter override: ");
-            planner->setup();
-
-            const ompl::base::PlannerStatus status = planner->solve(ptc);
-
-            Plan plan;
-            if (planner->solution())
-            {
-                const TrimFMTSolution &chain = *planner->solution();
-                PlanBuilder builder(model, energy, flow, settings.integrator);
-                plan = builder.build(chain.nodes, chain.legs, scenario.departureTime);
+                const PlanReplay replay = replayPlan(plan, *planned, scenario);
+                check.worstLandingError = replay.worstLandingError;
+                check.goalDistance = replay.goalDistance;
+                const double allowance = std::max(1e-3, 1e-3 * plan.length());
+                auto metres = [](const char *format, double value)
+                {
+                    char text[160];
+                    std::snprintf(text, sizeof text, format, value);
+                    return std::string(text);
+                };
+                if (!(replay.worstLandingError <= allowance))
+                    check.problems.push_back(
+                        metres("a segment re-integrates %.3g m from its end", replay.worstLandingError));
+                if (plan.solved && replay.goalDistance > scenario.goal.tolerance + allowance)
+                    check.problems.push_back(
+                        metres("the replayed chain ends %.3g m from the goal", replay.goalDistance));
+                if (replay.grounded)
+                    check.problems.push_back(
+                        metres("the replayed chain leaves the water at t = %.1f s", replay.groundedAt));
+                return check;
             }
-            else
-                plan.departureTime = scenario.departureTime;
-            plan.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-            plan.approximate = status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
-            plan.planner = planner->getName();
-            plan.objective = "energy";
-            plan.vehicle = "glider";
-            plan.stats = planner->statistics();
-            plan.stats["time_limit_s"] = limit;
-            if (!plan.solved)
-            {
-                const bool interrupted = plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0;
-                if (!plan.approximate)
-                    plan.failureReason = std::string("no plan: ") + status.asString();
-                else if (interruptRequested())
-                    plan.failureReason =
-                        "interrupted (SIGINT) before the search reached the goal; the plan ends at "
-                        "the connected node nearest the goal";
-                else if (interrupted)
-                    plan.failureReason =
-                        "the time limit ended the search before it reached the goal; the plan ends "
-                        "at the connected node nearest the goal";
-                else
-                    plan.failureReason =
-                        "no chain of feasible shots between these samples reaches the goal (more "
-                        "samples may); the plan ends at the connected node nearest the goal";
-                // Only a search that ran to completion says anything about reachability.
-                if (const std::string why = interrupted ? "" : unreachableReason(scenario); !why.empty())
-                    plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
-            }
-            return plan;
+            const PlanCheckTarget target{scenario.start.position, scenario.goal.position, scenario.goal.tolerance,
+                                         scenario.goal.anyDepth};
+            return checkPlan(plan, *planningFlow(scenario), scenario.gliderModel(), scenario.energyModel(), target);
         }
 
         bool hasSawtoothBaselines(const Scenario &scenario)

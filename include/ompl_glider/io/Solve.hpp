@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/planners/PlanCheck.hpp"
 #include "ompl_glider/planners/Sawtooth.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 
@@ -22,7 +23,8 @@ namespace ompl
             std::map<std::string, std::string> params;
         };
 
-        /** \brief The names of the planners solveScenario() runs ("TrimFMT"). */
+        /** \brief The names of the planners solveScenario() runs: TrimFMT (energy-optimal, glider) and the
+            time-optimal hierarchical planners. */
         std::vector<std::string> solvablePlanners();
 
         /** \brief "" if solveScenario() can run planner \a name, else the problem (for ScenarioLoadOptions). */
@@ -33,12 +35,23 @@ namespace ompl
             solveScenario() are consistent in this flow. */
         FlowFieldPtr planningFlow(const Scenario &scenario);
 
-        /** \brief Run the scenario's planner (TrimFMT) on it: state space, validity, shot cache and objective from
-            the base layer, the goal as a GliderGoal, planner.params then \a options.params through the planner's
-            ParamSet, the seed, the time limit; then the chain becomes a Plan (PlanBuilder) with the planner's
-            statistics. An unknown planner, parameter or value throws InputError naming the scenario line. A plan
-            that does not reach the goal comes back with solved false (approximate if it is the best so far). */
+        /** \brief True for the planners that minimise travel time in the time-varying flow (all but TrimFMT). */
+        bool isTimeOptimalPlanner(const std::string &name);
+
+        /** \brief Run the scenario's planner on it, within the time limit (counted from this call, SIGINT ends it
+            too). TrimFMT: state space, validity, shot cache and objective from the base layer, the goal as a
+            GliderGoal, planner.params then \a options.params through the planner's ParamSet, the seed; then the
+            chain becomes a Plan (PlanBuilder) with the planner's statistics. The time-optimal planners go through
+            solvePftdspScenario(). An unknown planner, parameter or value throws InputError naming the scenario line.
+            A plan that does not reach the goal comes back with solved false (approximate if it is the best so far)
+            and a failureReason. */
         Plan solveScenario(const Scenario &scenario, const SolveOptions &options = SolveOptions());
+
+        /** \brief The consistency check of a plan of solveScenario(), independent of the planner's integration:
+            TrimFMT plans by checkPlan() in the planning flow; time-optimal plans by their open-loop replay
+            (replayPlan) in the flow they were planned in, segment by segment and as a chain, and against the
+            environment. */
+        PlanCheckReport checkScenarioPlan(const Plan &plan, const Scenario &scenario);
 
         /** \brief True for a thesis-4.3.4-like scenario: a glider in the xz-plane (degenerate y), start and goal at
             one depth, where regular sawtooth baselines make sense. */
