@@ -247,133 +247,152 @@ namespace ompl
                             }
             }
 
-            void writeHycom(const std::string &path, double epoch)
+            /** The parts in which the HYCOM and CMEMS layouts differ; everything else is written alike. */
+            struct ForecastLayout
             {
-                ForecastGrid g;
-                g.times = range(0.0, 1.0, 16);
-                g.depths = range(0.0, 165.0, 7);
-                g.lats = range(-36.0, 0.05, 181);
-                g.lons = range(151.0, 0.035, 101);
+                std::string title;
+                ForecastGrid grid;
+                std::string latName, lonName;
+                nc_type coordinateType;  // depth, lat, lon (time is always double)
+                std::vector<std::pair<std::string, std::string>> timeAttributes, depthAttributes;
+                std::string timeOrigin;                                   // ISO time the "hours since" counts from
+                std::array<std::array<std::string, 3>, 2> velocityNames;  // name, long_name, standard_name
+                std::string velocityUnits;
+                bool packed;  // shorts with a scale factor (HYCOM) or floats (CMEMS)
+            };
+
+            void writeForecast(const std::string &path, double epoch, const ForecastLayout &layout)
+            {
+                const ForecastGrid &g = layout.grid;
                 Writer w(path);
-                globalAttributes(w, "Synthetic EAC forecast, HYCOM GOFS 3.1 layout (water_u/water_v packed shorts)");
+                globalAttributes(w, layout.title);
                 const int dt = w.dimension("time", g.times.size()), dz = w.dimension("depth", g.depths.size());
-                const int dy = w.dimension("lat", g.lats.size()), dx = w.dimension("lon", g.lons.size());
-                const int vt = w.variable("time", NC_DOUBLE, {dt}), vz = w.variable("depth", NC_DOUBLE, {dz});
-                const int vy = w.variable("lat", NC_DOUBLE, {dy}), vx = w.variable("lon", NC_DOUBLE, {dx});
-                w.text(vt, "long_name", "Valid Time");
-                w.text(vt, "units", "hours since 2000-01-01 00:00:00");
-                w.text(vt, "calendar", "gregorian");
-                w.text(vt, "axis", "T");
-                w.text(vz, "long_name", "Depth");
-                w.text(vz, "standard_name", "depth");
-                w.text(vz, "units", "m");
-                w.text(vz, "positive", "down");
-                w.text(vz, "axis", "Z");
+                const int dy = w.dimension(layout.latName, g.lats.size());
+                const int dx = w.dimension(layout.lonName, g.lons.size());
+                const int vt = w.variable("time", NC_DOUBLE, {dt}),
+                          vz = w.variable("depth", layout.coordinateType, {dz});
+                const int vy = w.variable(layout.latName, layout.coordinateType, {dy});
+                const int vx = w.variable(layout.lonName, layout.coordinateType, {dx});
+                for (const auto &[name, value] : layout.timeAttributes)
+                    w.text(vt, name, value);
+                for (const auto &[name, value] : layout.depthAttributes)
+                    w.text(vz, name, value);
                 latLonAttributes(w, vy, vx);
-                std::vector<int> velocity;
-                for (const auto &[name, longName, standard] :
-                     {std::array<std::string, 3>{"water_u", "Eastward Water Velocity", "eastward_sea_water_velocity"},
-                      std::array<std::string, 3>{"water_v", "Northward Water Velocity",
-                                                 "northward_sea_water_velocity"}})
-                {
-                    const int var = w.variable(name, NC_SHORT, {dt, dz, dy, dx});
-                    w.compress(var, {1, 1, g.lats.size(), g.lons.size()});
-                    w.text(var, "long_name", longName);
-                    w.text(var, "standard_name", standard);
-                    w.text(var, "units", "m/s");
-                    w.number(var, "_FillValue", NC_SHORT, -30000);
-                    w.number(var, "missing_value", NC_SHORT, -30000);
-                    w.number(var, "scale_factor", NC_FLOAT, 0.001);
-                    w.number(var, "add_offset", NC_FLOAT, 0.0);
-                    velocity.push_back(var);
-                }
-                w.endDefinitions();
-                const double hoursFrom2000 = (epoch - *netcdf::parseIsoTime("2000-01-01T00:00:00Z")) / 3600.0;
-                std::vector<double> hours;
-                for (double day : g.times)
-                    hours.push_back(hoursFrom2000 + 24.0 * day);
-                w.put(vt, hours);
-                w.put(vz, g.depths);
-                w.put(vy, g.lats);
-                w.put(vx, g.lons);
-                std::vector<double> u, v;
-                sample(g, u, v);
                 // The stored scale_factor is a float, as in HYCOM: pack with exactly the value readers apply.
                 const double scale = static_cast<double>(0.001f);
-                for (std::size_t c = 0; c < 2; ++c)
-                {
-                    const std::vector<double> &values = c == 0 ? u : v;
-                    std::vector<short> packed(values.size());
-                    for (std::size_t n = 0; n < values.size(); ++n)
-                        packed[n] =
-                            std::isnan(values[n]) ? short(-30000) : static_cast<short>(std::lround(values[n] / scale));
-                    w.put(velocity[c], packed);
-                }
-                w.close();
-            }
-
-            void writeCmems(const std::string &path, double epoch)
-            {
-                ForecastGrid g;
-                // Daily means stamped at noon, on the 1/12 degree grid and (a subset of) the depth levels of
-                // Copernicus Marine's global analysis and forecast.
-                g.times = range(0.5, 1.0, 16);
-                g.depths = {0.494025, 47.37369, 155.8507, 318.1274, 541.0889, 763.3331, 1045.854};
-                g.lats = range(-36.0, 1.0 / 12.0, 109);
-                g.lons = range(151.0, 1.0 / 12.0, 43);
-                Writer w(path);
-                globalAttributes(w, "Synthetic EAC forecast, Copernicus Marine (CMEMS) layout (uo/vo float)");
-                const int dt = w.dimension("time", g.times.size()), dz = w.dimension("depth", g.depths.size());
-                const int dy = w.dimension("latitude", g.lats.size()), dx = w.dimension("longitude", g.lons.size());
-                const int vt = w.variable("time", NC_DOUBLE, {dt}), vz = w.variable("depth", NC_FLOAT, {dz});
-                const int vy = w.variable("latitude", NC_FLOAT, {dy}), vx = w.variable("longitude", NC_FLOAT, {dx});
-                w.text(vt, "standard_name", "time");
-                w.text(vt, "units", "hours since 1950-01-01");
-                w.text(vt, "calendar", "gregorian");
-                w.text(vt, "axis", "T");
-                w.text(vz, "standard_name", "depth");
-                w.text(vz, "units", "m");
-                w.text(vz, "positive", "down");
-                w.text(vz, "axis", "Z");
-                latLonAttributes(w, vy, vx);
+                const short packedFill = -30000;
+                const float floatFill = 1e20f;
                 std::vector<int> velocity;
-                for (const auto &[name, longName, standard] :
-                     {std::array<std::string, 3>{"uo", "Eastward velocity", "eastward_sea_water_velocity"},
-                      std::array<std::string, 3>{"vo", "Northward velocity", "northward_sea_water_velocity"}})
+                for (const auto &[name, longName, standard] : layout.velocityNames)
                 {
-                    const int var = w.variable(name, NC_FLOAT, {dt, dz, dy, dx});
+                    const int var = w.variable(name, layout.packed ? NC_SHORT : NC_FLOAT, {dt, dz, dy, dx});
                     w.compress(var, {1, 1, g.lats.size(), g.lons.size()});
                     w.text(var, "long_name", longName);
                     w.text(var, "standard_name", standard);
-                    w.text(var, "units", "m s-1");
-                    w.number(var, "_FillValue", NC_FLOAT, 1e20);
+                    w.text(var, "units", layout.velocityUnits);
+                    if (layout.packed)
+                    {
+                        w.number(var, "_FillValue", NC_SHORT, packedFill);
+                        w.number(var, "missing_value", NC_SHORT, packedFill);
+                        w.number(var, "scale_factor", NC_FLOAT, 0.001);
+                        w.number(var, "add_offset", NC_FLOAT, 0.0);
+                    }
+                    else
+                        w.number(var, "_FillValue", NC_FLOAT, floatFill);
                     velocity.push_back(var);
                 }
                 w.endDefinitions();
-                const double hoursFrom1950 = (epoch - *netcdf::parseIsoTime("1950-01-01T00:00:00Z")) / 3600.0;
+                const double hoursFromOrigin = (epoch - *netcdf::parseIsoTime(layout.timeOrigin)) / 3600.0;
                 std::vector<double> hours;
                 for (double day : g.times)
-                    hours.push_back(hoursFrom1950 + 24.0 * day);
+                    hours.push_back(hoursFromOrigin + 24.0 * day);
                 w.put(vt, hours);
                 w.put(vz, g.depths);
                 w.put(vy, g.lats);
                 w.put(vx, g.lons);
-                std::vector<double> u, v;
-                // Sample at the coordinates as stored (float), so that the file's values belong to its nodes.
+                // Sample at the coordinates as stored, so that the file's values belong to its nodes.
                 ForecastGrid stored = g;
-                for (auto *axis : {&stored.depths, &stored.lats, &stored.lons})
-                    for (double &x : *axis)
-                        x = static_cast<float>(x);
+                if (layout.coordinateType == NC_FLOAT)
+                    for (auto *axis : {&stored.depths, &stored.lats, &stored.lons})
+                        for (double &x : *axis)
+                            x = static_cast<float>(x);
+                std::vector<double> u, v;
                 sample(stored, u, v);
                 for (std::size_t c = 0; c < 2; ++c)
                 {
                     const std::vector<double> &values = c == 0 ? u : v;
-                    std::vector<float> out(values.size());
-                    for (std::size_t n = 0; n < values.size(); ++n)
-                        out[n] = std::isnan(values[n]) ? 1e20f : static_cast<float>(values[n]);
-                    w.put(velocity[c], out);
+                    if (layout.packed)
+                    {
+                        std::vector<short> out(values.size());
+                        for (std::size_t n = 0; n < values.size(); ++n)
+                            out[n] =
+                                std::isnan(values[n]) ? packedFill : static_cast<short>(std::lround(values[n] / scale));
+                        w.put(velocity[c], out);
+                    }
+                    else
+                    {
+                        std::vector<float> out(values.size());
+                        for (std::size_t n = 0; n < values.size(); ++n)
+                            out[n] = std::isnan(values[n]) ? floatFill : static_cast<float>(values[n]);
+                        w.put(velocity[c], out);
+                    }
                 }
                 w.close();
+            }
+
+            void writeHycom(const std::string &path, double epoch)
+            {
+                ForecastLayout layout;
+                layout.title = "Synthetic EAC forecast, HYCOM GOFS 3.1 layout (water_u/water_v packed shorts)";
+                layout.grid.times = range(0.0, 1.0, 16);
+                layout.grid.depths = range(0.0, 165.0, 7);
+                layout.grid.lats = range(-36.0, 0.05, 181);
+                layout.grid.lons = range(151.0, 0.035, 101);
+                layout.latName = "lat";
+                layout.lonName = "lon";
+                layout.coordinateType = NC_DOUBLE;
+                layout.timeAttributes = {{"long_name", "Valid Time"},
+                                         {"units", "hours since 2000-01-01 00:00:00"},
+                                         {"calendar", "gregorian"},
+                                         {"axis", "T"}};
+                layout.depthAttributes = {{"long_name", "Depth"},
+                                          {"standard_name", "depth"},
+                                          {"units", "m"},
+                                          {"positive", "down"},
+                                          {"axis", "Z"}};
+                layout.timeOrigin = "2000-01-01T00:00:00Z";
+                layout.velocityNames = {{{"water_u", "Eastward Water Velocity", "eastward_sea_water_velocity"},
+                                         {"water_v", "Northward Water Velocity", "northward_sea_water_velocity"}}};
+                layout.velocityUnits = "m/s";
+                layout.packed = true;
+                writeForecast(path, epoch, layout);
+            }
+
+            void writeCmems(const std::string &path, double epoch)
+            {
+                ForecastLayout layout;
+                layout.title = "Synthetic EAC forecast, Copernicus Marine (CMEMS) layout (uo/vo float)";
+                // Daily means stamped at noon, on the 1/12 degree grid and (a subset of) the depth levels of
+                // Copernicus Marine's global analysis and forecast.
+                layout.grid.times = range(0.5, 1.0, 16);
+                layout.grid.depths = {0.494025, 47.37369, 155.8507, 318.1274, 541.0889, 763.3331, 1045.854};
+                layout.grid.lats = range(-36.0, 1.0 / 12.0, 109);
+                layout.grid.lons = range(151.0, 1.0 / 12.0, 43);
+                layout.latName = "latitude";
+                layout.lonName = "longitude";
+                layout.coordinateType = NC_FLOAT;
+                layout.timeAttributes = {{"standard_name", "time"},
+                                         {"units", "hours since 1950-01-01"},
+                                         {"calendar", "gregorian"},
+                                         {"axis", "T"}};
+                layout.depthAttributes = {
+                    {"standard_name", "depth"}, {"units", "m"}, {"positive", "down"}, {"axis", "Z"}};
+                layout.timeOrigin = "1950-01-01T00:00:00Z";
+                layout.velocityNames = {{{"uo", "Eastward velocity", "eastward_sea_water_velocity"},
+                                         {"vo", "Northward velocity", "northward_sea_water_velocity"}}};
+                layout.velocityUnits = "m s-1";
+                layout.packed = false;
+                writeForecast(path, epoch, layout);
             }
 
             void writeBathymetry(const std::string &path)
