@@ -12,25 +12,14 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include "TestFlows.hpp"
 #include "ompl_glider/flow/FlowField.hpp"
 #include "ompl_glider/model/GliderModel.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 
 namespace testsupport
 {
-    /** Constant current (u, v, w). */
-    class UniformFlow : public ompl::glider::FlowField
-    {
-    public:
-        explicit UniformFlow(const Eigen::Vector3d &w) : w_(w) {}
-        Eigen::Vector3d velocity(const Eigen::Vector3d &, double) const override { return w_; }
-        bool isTimeVarying() const override { return false; }
-        double maxSpeed() const override { return w_.norm(); }
-        std::string typeName() const override { return "test_uniform"; }
-
-    private:
-        Eigen::Vector3d w_;
-    };
+    using testflows::UniformFlow;
 
     /** Bryson & Ho's linear shear u = -V y / h. */
     class ShearFlow : public ompl::glider::FlowField

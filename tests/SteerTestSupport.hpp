@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include "TestFlows.hpp"
 #include "ompl_glider/flow/FlowField.hpp"
 #include "ompl_glider/util/Error.hpp"
 
@@ -18,19 +19,7 @@ namespace steer_test
 
     constexpr double kPi = 3.14159265358979323846;
 
-    /** \brief Constant current. */
-    class UniformFlow : public FlowField
-    {
-    public:
-        explicit UniformFlow(const Eigen::Vector3d &velocity) : velocity_(velocity) {}
-        Eigen::Vector3d velocity(const Eigen::Vector3d &, double) const override { return velocity_; }
-        bool isTimeVarying() const override { return false; }
-        double maxSpeed() const override { return velocity_.norm(); }
-        std::string typeName() const override { return "test_uniform"; }
-
-    private:
-        Eigen::Vector3d velocity_;
-    };
+    using testflows::UniformFlow;
 
     /** \brief (u, v) = (u0, v0) max(0, 1 - z / D), w = 0: the depth_decaying flow. */
     class DepthDecayingFlow : public FlowField

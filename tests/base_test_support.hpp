@@ -5,23 +5,12 @@
 
 #include <memory>
 #include "ompl_glider/base/GliderSetup.hpp"
+#include "TestFlows.hpp"
 #include "ompl_glider/flow/FlowField.hpp"
 
 namespace base_test
 {
-    /** A constant current (u east, v north, w up) in m/s; zero is still water. */
-    class UniformFlow : public ompl::glider::FlowField
-    {
-    public:
-        explicit UniformFlow(const Eigen::Vector3d &velocity = Eigen::Vector3d::Zero()) : velocity_(velocity) {}
-        Eigen::Vector3d velocity(const Eigen::Vector3d &, double) const override { return velocity_; }
-        bool isTimeVarying() const override { return false; }
-        double maxSpeed() const override { return velocity_.norm(); }
-        std::string typeName() const override { return "test_uniform"; }
-
-    private:
-        Eigen::Vector3d velocity_;
-    };
+    using testflows::UniformFlow;
 
     /** Hotel 1 W and unit coefficients (EnergyCoefficients' defaults), table A.1 glider, no environment. */
     inline ompl::glider::GliderContext makeContext(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
