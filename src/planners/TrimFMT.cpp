@@ -427,6 +427,28 @@ namespace ompl
                 return {gamma, horizontal > 0.0 ? std::atan2(d.y(), d.x()) : 0.0, model_.ballastFor(gamma)};
             }
 
+            /** \brief Run \a work on every listed edge in the pool; false if \a ptc stopped it (each worker polls it
+                before an edge, so a stop costs at most one edge per thread). */
+            template <typename Work>
+            bool forEachEdge(const std::vector<std::size_t> &list, const ompl::base::PlannerTerminationCondition &ptc,
+                             const Work &work)
+            {
+                std::atomic<bool> stopped{false};
+                pool_.run(list.size(),
+                          [&](std::size_t i)
+                          {
+                              if (stopped.load(std::memory_order_relaxed))
+                                  return;
+                              if (ptc())
+                              {
+                                  stopped = true;
+                                  return;
+                              }
+                              work(list[i]);
+                          });
+                return !stopped;
+            }
+
             /** \brief Shoot every listed edge not shot yet; false if \a ptc stopped it (done shots are kept). */
             bool shoot(std::vector<std::size_t> &list, const ompl::base::PlannerTerminationCondition &ptc)
             {
@@ -445,31 +467,24 @@ namespace ompl
                         edges_[e].leg = static_cast<std::uint32_t>(legs_.size());
                         legs_.emplace_back();
                     }
-                std::atomic<bool> stopped{false};
-                pool_.run(list.size(),
-                          [&](std::size_t i)
-                          {
-                              if (stopped.load(std::memory_order_relaxed))
-                                  return;
-                              if (ptc())
-                              {
-                                  stopped = true;
-                                  return;
-                              }
-                              Edge &e = edges_[list[i]];
-                              const Eigen::Vector3d &from = positions_[sourceOf_[list[i]]];
-                              const Eigen::Vector3d &to = positions_[e.to];
-                              const Shot shot = shooter_.shoot(VehicleState{from, towards(from, to)}, to, departure_);
-                              legs_[e.leg] = Leg{shot.trim, shot.duration};
-                              e.status = shot.feasible() ? Feasible : Infeasible;
-                          });
+                const bool finished = forEachEdge(
+                    list, ptc,
+                    [&](std::size_t index)
+                    {
+                        Edge &e = edges_[index];
+                        const Eigen::Vector3d &from = positions_[sourceOf_[index]];
+                        const Eigen::Vector3d &to = positions_[e.to];
+                        const Shot shot = shooter_.shoot(VehicleState{from, towards(from, to)}, to, departure_);
+                        legs_[e.leg] = Leg{shot.trim, shot.duration};
+                        e.status = shot.feasible() ? Feasible : Infeasible;
+                    });
                 for (std::size_t e : list)
                     if (edges_[e].status != NotShot)
                     {
                         ++shots_;
                         shotsFeasible_ += edges_[e].status == Feasible;
                     }
-                return !stopped;
+                return finished;
             }
 
             /** \brief Collision-check every listed edge not checked yet along its integrated trajectory. */
@@ -480,27 +495,20 @@ namespace ompl
                 list.erase(std::remove_if(list.begin(), list.end(),
                                           [this](std::size_t e) { return edges_[e].collision != Unchecked; }),
                            list.end());
-                std::atomic<bool> stopped{false};
-                pool_.run(list.size(),
-                          [&](std::size_t i)
-                          {
-                              if (stopped.load(std::memory_order_relaxed))
-                                  return;
-                              if (ptc())
-                              {
-                                  stopped = true;
-                                  return;
-                              }
-                              Edge &e = edges_[list[i]];
-                              e.collision = trajectoryFree(positions_[sourceOf_[list[i]]], e) ? Free : Blocked;
-                          });
+                const bool finished =
+                    forEachEdge(list, ptc,
+                                [&](std::size_t index)
+                                {
+                                    Edge &e = edges_[index];
+                                    e.collision = trajectoryFree(positions_[sourceOf_[index]], e) ? Free : Blocked;
+                                });
                 for (std::size_t e : list)
                     if (edges_[e].collision != Unchecked)
                     {
                         ++collisionChecks_;
                         collisions_ += edges_[e].collision == Blocked;
                     }
-                return !stopped;
+                return finished;
             }
 
             bool trajectoryFree(const Eigen::Vector3d &from, const Edge &e) const
