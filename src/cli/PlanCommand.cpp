@@ -31,6 +31,7 @@ namespace ompl
                 std::string out;
                 bool quiet{false};
                 bool validateOnly{false};
+                bool noPlots{false};
                 double timeLimit{0.0};
                 std::vector<std::string> params;
             };
@@ -170,9 +171,10 @@ namespace ompl
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
                     // Pictures are a convenience: a missing Python or matplotlib never fails the plan, and an
                     // interrupted run stops at once rather than spend seconds drawing.
-                    const PlotOutcome plots = interruptRequested()
-                                                  ? PlotOutcome{false, false, {}, "skipped (interrupted)"}
-                                                  : plotResult((out / "result.json").string(), out.string());
+                    const PlotOutcome plots =
+                        interruptRequested() ? PlotOutcome{false, false, {}, "skipped (interrupted)"}
+                        : options.noPlots    ? PlotOutcome{false, false, {}, "skipped (--no-plots)"}
+                                             : plotResult((out / "result.json").string(), out.string());
                     if (!options.quiet)
                     {
                         if (!plots.message.empty())
@@ -208,6 +210,8 @@ namespace ompl
                 "--out", options->out,
                 "Output directory (created if missing); gets result.json, flow_samples.json and summary.txt");
             sub->add_flag("--quiet", options->quiet, "Print nothing on success");
+            sub->add_flag("--no-plots", options->noPlots,
+                          "Write result.json, summary.txt and flow_samples.json but no PNG plots (batch runs)");
             sub->add_flag("--validate-only", options->validateOnly,
                           "Only load, validate and summarise the scenario (no planning)");
             sub->add_option("--time-limit", options->timeLimit,
