@@ -82,3 +82,17 @@ BOOST_AUTO_TEST_CASE(reachable_goals_get_no_reason)
     BOOST_TEST(ompl::glider::unreachableReason(loaded).empty());
     BOOST_TEST(ompl::glider::provenUnreachable(loaded).empty());
 }
+
+BOOST_AUTO_TEST_CASE(time_optimal_planners_give_the_reasons_too)
+{
+    // The same diagnoses through PFTDSP (a glider on a state-line grid), whose own message only says that the graph
+    // has no path.
+    const std::string pftdsp =
+        "planner: {name: PFTDSP, time_limit_s: 30, seed: 1, params: {graph: grid, cells: '6,2'}}\n";
+    checkUnreachable("pftdsp_strong_current", smallScenario(pftdsp, "flow: {type: uniform, velocity: [-1.5, 0, 0]}\n"),
+                     "the current is stronger than the vehicle");
+    checkUnreachable(
+        "pftdsp_wall",
+        smallScenario(pftdsp) + "environment: {islands: [{polygon: [[290, -80], [310, -80], [310, 80], [290, 80]]}]}\n",
+        "an obstacle is in the way");
+}

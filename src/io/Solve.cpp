@@ -1,5 +1,6 @@
 #include "ompl_glider/io/Solve.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ompl/base/ProblemDefinition.h>
@@ -107,19 +108,6 @@ namespace ompl
                 const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
                     ompl::base::timedPlannerTerminationCondition(limit),
                     ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
-                // Planning in the frozen flow would otherwise "reach" a goal the forecast does not cover.
-                if (const std::string proof = provenUnreachable(scenario); !proof.empty())
-                {
-                    Plan plan;
-                    plan.departureTime = scenario.departureTime;
-                    plan.planner = "TrimFMT";
-                    plan.objective = "energy";
-                    plan.vehicle = "glider";
-                    plan.stats["time_limit_s"] = limit;
-                    plan.failureReason = "goal unreachable: " + proof;
-                    return plan;
-                }
-
                 const GliderModel model = scenario.gliderModel();
                 const EnergyModel energy = scenario.energyModel();
                 const FlowFieldPtr flow = planningFlow(scenario);
@@ -192,9 +180,6 @@ namespace ompl
                         plan.failureReason =
                             "no chain of feasible shots between these samples reaches the goal (more "
                             "samples may); the plan ends at the connected node nearest the goal";
-                    // Only a search that ran to completion says anything about reachability.
-                    if (const std::string why = interrupted ? "" : unreachableReason(scenario); !why.empty())
-                        plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
                 }
                 return plan;
             }
@@ -204,8 +189,30 @@ namespace ompl
         {
             if (const std::string problem = checkSolvablePlanner(scenario.planner.name); !problem.empty())
                 throw InputError(scenario.where("planner.name") + problem);
-            return isTimeOptimalPlanner(scenario.planner.name) ? solvePftdspScenario(scenario, options)
-                                                               : solveTrimFmtScenario(scenario, options);
+            const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
+            // Planning in a frozen or held flow would otherwise "reach" a goal the forecast does not cover.
+            if (const std::string proof = provenUnreachable(scenario); !proof.empty())
+            {
+                Plan plan;
+                plan.departureTime = scenario.departureTime;
+                plan.planner = scenario.planner.name;
+                plan.objective = scenario.objective;
+                plan.vehicle = scenario.vehicleType;
+                plan.stats["time_limit_s"] = limit;
+                plan.failureReason = "goal unreachable: " + proof;
+                return plan;
+            }
+            const auto started = std::chrono::steady_clock::now();
+            Plan plan = isTimeOptimalPlanner(scenario.planner.name) ? solvePftdspScenario(scenario, options)
+                                                                    : solveTrimFmtScenario(scenario, options);
+            const bool cutShort =
+                interruptRequested() || (plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0) ||
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= limit;
+            // Only a search that ran to completion says anything about reachability.
+            if (!plan.solved && !cutShort)
+                if (const std::string why = unreachableReason(scenario); !why.empty())
+                    plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
+            return plan;
         }
 
         PlanCheckReport checkScenarioPlan(const Plan &plan, const Scenario &scenario)
