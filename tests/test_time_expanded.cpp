@@ -1,12 +1,18 @@
 #define BOOST_TEST_MODULE time_expanded
 #include <boost/test/unit_test.hpp>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
 #include "ompl_glider/env/Environment.hpp"
+#include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/planners/AsvQuery.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/util/Error.hpp"
+
+// The time-expanded Dijkstra baseline executes its lattice path closed loop: its plans must arrive and be
+// consistent (segments re-integrated by an independent RK4 land on their ends, the open-loop chain ends in the goal
+// disc), and in a uniform current their executed time is bounded below by Zermelo's analytic optimum and tends to it
+// as the lattice is refined.
 
 using namespace ompl::glider;
 namespace ob = ompl::base;
@@ -39,36 +45,107 @@ namespace
         }
         return best;
     }
+
+    /** The re-integration check every flow planner's plan passes: each segment, re-integrated by RK4 from its
+        'from', lands on its 'to'; the chain executed open loop from the start ends within the goal disc. */
+    void checkConsistent(const Plan &plan, const FlowField &flow, const FlowGraphProblem &problem)
+    {
+        BOOST_REQUIRE(!plan.segments.empty());
+        BOOST_CHECK_LE((plan.waypoints.front().state.position - problem.start).norm(), 1e-12);
+        BOOST_CHECK_LE(testsupport::replayError(plan, flow, problem.vehicle.asvSpeed, GliderModel(), 1e-3), 1e-3);
+        const Eigen::Vector3d end = testsupport::replayChain(plan, flow, problem.vehicle.asvSpeed, GliderModel(), 1e-3);
+        BOOST_CHECK_LE((end - problem.goal).head<2>().norm(), problem.goalTolerance + 1e-3);
+        BOOST_CHECK_CLOSE(plan.duration(),
+                          plan.segments.back().startTime + plan.segments.back().duration - plan.departureTime, 1e-9);
+    }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(uniform_flow_against_the_analytic_optimum)
+BOOST_AUTO_TEST_CASE(uniform_flow_executed_time_converges_to_the_analytic_optimum)
 {
+    // T = [-d.w + sqrt((d.w)^2 + (V^2 - |w|^2)|d|^2)] / (V^2 - |w|^2) to the nearest point of the goal disc: the
+    // optimum, and a lower bound for any plan that ends in the disc.
     const std::vector<Eigen::Vector2d> currents{{0.2, -0.1}, {-0.3, 0.1}, {0.0, 0.35}, {0.0, 0.0}};
-    TimeExpandedSettings settings;
-    settings.cellsX = 90;
-    settings.cellsY = 30;
-    // Arrivals round up to the step: it must be small against a move's duration (0.2 s to 1 s here).
-    settings.timeStep = 0.005;
-    settings.moveRadius = 4;
+    // Each level halves the cells and adds lattice headings (radius 1, 2, 3, 4: 8, 16, 32, 48 headings).
+    const int levels = 4;
     for (const auto &w : currents)
     {
         auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(w.x(), w.y(), 0.0));
-        const TimeExpandedResult result = planTimeExpanded(problemFor(flow, 0.05), 0.0, settings);
-        BOOST_REQUIRE(result.reached);
-        const Plan &plan = result.plan;
-        BOOST_REQUIRE(plan.solved);
-        const double optimum = uniformTimeToDisc(Eigen::Vector2d(7.6, 1.8), 0.05, w, 0.5);
-        BOOST_TEST_MESSAGE("w = " << w.transpose() << ": executed " << plan.duration() << " search "
-                                  << result.travelTime << " T*(disc) " << optimum);
-        // Straight moves in a uniform current are exact: never below the optimum, rounding only adds.
-        BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
-        BOOST_CHECK_GE(result.travelTime, plan.duration() - 1e-9);
-        BOOST_CHECK_LE(plan.duration(), 1.03 * optimum);
-        BOOST_CHECK_LE(result.travelTime, 1.06 * optimum);
-        BOOST_CHECK_LE(testsupport::replayError(plan, *flow, 0.5, GliderModel(), 1e-3), 1e-3);
-        const Eigen::Vector3d end = testsupport::replayChain(plan, *flow, 0.5, GliderModel(), 1e-3);
-        BOOST_CHECK_LE((end.head<2>() - Eigen::Vector2d(8.3, 2.4)).norm(), 0.05 + 1e-3);
+        const FlowGraphProblem problem = problemFor(flow, 0.05);
+        const double lower = uniformTimeToDisc(Eigen::Vector2d(7.6, 1.8), 0.05, w, 0.5);
+        double previousGap = std::numeric_limits<double>::infinity();
+        for (int level = 0; level < levels; ++level)
+        {
+            TimeExpandedSettings settings;
+            settings.cellsX = 18 << level;
+            settings.cellsY = 6 << level;
+            settings.moveRadius = level + 1;
+            settings.horizon = 120.0;
+            const TimeExpandedResult result = planTimeExpanded(problem, 0.0, settings);
+            BOOST_REQUIRE(result.reached);
+            const Plan &plan = result.plan;
+            BOOST_REQUIRE_MESSAGE(plan.solved, plan.failureReason);
+            const double gap = result.executedTime / lower - 1.0;
+            BOOST_TEST_MESSAGE("w = " << w.transpose() << " level " << level << ": executed " << result.executedTime
+                                      << " search " << result.travelTime << " T* " << lower << " gap " << gap);
+            BOOST_CHECK_CLOSE(result.executedTime, plan.duration(), 1e-9);
+            BOOST_CHECK_GE(result.executedTime, lower - 1e-6);
+            // In a uniform current a straight move is exact: the shots reproduce the search's moves.
+            BOOST_CHECK_CLOSE(result.travelTime, result.executedTime, 1e-4);
+            BOOST_CHECK_EQUAL(result.openLoopMoves, 0u);
+            BOOST_CHECK_LE(gap, previousGap + 1e-9);
+            previousGap = gap;
+            checkConsistent(plan, *flow, problem);
+        }
+        BOOST_CHECK_LE(previousGap, 0.01);
     }
+}
+
+BOOST_AUTO_TEST_CASE(vortex_sequence_plan_arrives_and_is_consistent)
+{
+    // Thesis 6.3.1's timed vortices (1 m/s, twice the vessel's speed): the search's straight moves in an averaged
+    // current miss the goal by metres when held open loop; executed by shots, the plan arrives.
+    FlowFieldPtr flow = makeAnalyticFlow("vortex_sequence", {});
+    FlowGraphProblem problem;
+    problem.flow = flow;
+    problem.upper = Eigen::Vector3d(9, 3, 0);
+    problem.vehicle.asvSpeed = 0.5;
+    problem.start = Eigen::Vector3d(0.5, 1.0, 0);
+    problem.goal = Eigen::Vector3d(8.5, 2.0, 0);
+    problem.goalTolerance = 0.5;
+    TimeExpandedSettings settings;
+    settings.cellsX = 36;
+    settings.cellsY = 12;
+    settings.timeStep = 0.1;
+    settings.horizon = 60.0;
+    const TimeExpandedResult result = planTimeExpanded(problem, 0.0, settings);
+    BOOST_REQUIRE(result.reached);
+    BOOST_TEST_MESSAGE("vortices: search " << result.travelTime << " executed " << result.executedTime << " shots "
+                                           << result.shots << " open loop " << result.openLoopMoves << " settled "
+                                           << result.settled);
+    BOOST_REQUIRE_MESSAGE(result.plan.solved, result.plan.failureReason);
+    BOOST_CHECK_GT(result.settled, 36u * 12u);  // labels per cell and step, not per cell
+    checkConsistent(result.plan, *flow, problem);
+    // Nothing reaches the goal faster than at the vessel's speed plus the strongest current along the distance.
+    BOOST_CHECK_GE(result.executedTime, (std::hypot(8.0, 1.0) - 0.5) / (0.5 + flow->maxSpeed()));
+}
+
+BOOST_AUTO_TEST_CASE(time_varying_turning_flow_plan_arrives_and_is_consistent)
+{
+    auto flow = std::make_shared<testsupport::TurningFlow>(0.2, 2.0 * kPi / 30.0);
+    const FlowGraphProblem problem = problemFor(flow, 0.1);
+    TimeExpandedSettings settings;
+    settings.cellsX = 54;
+    settings.cellsY = 18;
+    settings.timeStep = 0.25;
+    const auto result = planTimeExpanded(problem, 0.0, settings);
+    BOOST_REQUIRE(result.reached);
+    BOOST_TEST_MESSAGE("turning flow: search " << result.travelTime << " executed " << result.executedTime);
+    BOOST_REQUIRE_MESSAGE(result.plan.solved, result.plan.failureReason);
+    checkConsistent(result.plan, *flow, problem);
+    // The search takes each move's current at its departure; this one turns against the vessel during the moves
+    // (12 deg/s), so the shots that execute them take a little longer (3% here), not more.
+    BOOST_CHECK_GE(result.executedTime, result.travelTime);
+    BOOST_CHECK_LE(result.executedTime, 1.05 * result.travelTime);
 }
 
 BOOST_AUTO_TEST_CASE(finer_resolution_never_slower_than_coarser_in_still_water)
@@ -79,46 +156,26 @@ BOOST_AUTO_TEST_CASE(finer_resolution_never_slower_than_coarser_in_still_water)
     coarse.cellsX = 45;
     coarse.cellsY = 15;
     coarse.moveRadius = 1;
-    coarse.timeStep = 0.005;
     TimeExpandedSettings fine = coarse;
     fine.moveRadius = 3;
     const auto a = planTimeExpanded(problemFor(flow, 0.05), 0.0, coarse);
     const auto b = planTimeExpanded(problemFor(flow, 0.05), 0.0, fine);
-    BOOST_REQUIRE(a.reached && b.reached);
-    BOOST_CHECK_LT(b.plan.duration(), a.plan.duration());
-    BOOST_CHECK_GE(b.plan.duration(), (std::hypot(7.6, 1.8) - 0.05) / 0.5 - 1e-6);
+    BOOST_REQUIRE(a.plan.solved && b.plan.solved);
+    BOOST_CHECK_LT(b.executedTime, a.executedTime);
+    BOOST_CHECK_GE(b.executedTime, (std::hypot(7.6, 1.8) - 0.05) / 0.5 - 1e-6);
 }
 
 BOOST_AUTO_TEST_CASE(obstacles_and_the_planner_interface)
 {
     auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.05, 0.0));
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0.0);
-    bounds.setHigh(0, 9.0);
-    bounds.setHigh(1, 3.0);
-    space->setBounds(bounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ob::State *) { return true; });
-    si->setup();
     auto env = std::make_shared<Environment>(Eigen::Vector3d::Zero(), Eigen::Vector3d(9, 3, 0));
     env->addZone({Eigen::Vector2d(4.5, 1.5), 0.6});
-    auto planner = std::make_shared<TimeExpandedDijkstra>(si, flow, env, 0.5);
+    const AsvQuery query = makeAsvQuery({0, 0}, {9, 3}, {0.5, 1.5}, {8.5, 1.5}, 0.5, env);
+    auto planner = std::make_shared<TimeExpandedDijkstra>(query.si, flow, env, 0.5);
     planner->params().setParam("cells_x", "54");
     planner->params().setParam("cells_y", "18");
     planner->params().setParam("time_step_s", "0.25");
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> s(si), g(si);
-    s[0] = 0.5;
-    s[1] = 1.5;
-    g[0] = 8.5;
-    g[1] = 1.5;
-    pdef->addStartState(s);
-    auto goal = std::make_shared<ob::GoalState>(si);
-    goal->setState(g);
-    goal->setThreshold(0.5);
-    pdef->setGoal(goal);
-    planner->setProblemDefinition(pdef);
+    planner->setProblemDefinition(query.pdef);
     planner->setup();
     const auto status = planner->solve(ob::timedPlannerTerminationCondition(30.0));
     BOOST_REQUIRE(planner->result().reached);
@@ -126,32 +183,43 @@ BOOST_AUTO_TEST_CASE(obstacles_and_the_planner_interface)
     BOOST_TEST_MESSAGE("zone: search " << planner->result().travelTime << " executed " << plan.duration() << " miss "
                                        << plan.stats.at("replay_miss_m") << " settled " << planner->result().settled);
     BOOST_CHECK_EQUAL(status, ob::PlannerStatus::EXACT_SOLUTION);
-    BOOST_CHECK(pdef->hasSolution());
-    // In a uniform current the executed path is the lattice path: it goes round the zone.
+    BOOST_CHECK(query.pdef->hasSolution());
     double clearance = std::numeric_limits<double>::infinity();
     for (const auto &sample : plan.trajectory)
         clearance = std::min(clearance, (sample.p.head<2>() - Eigen::Vector2d(4.5, 1.5)).norm() - 0.6);
     BOOST_CHECK_GT(clearance, -1e-3);
-    BOOST_CHECK_GT(plan.duration(), 8.0 / 0.6);
+    // Round the zone takes longer than Zermelo's straight optimum onto the goal disc through open water.
+    BOOST_CHECK_GT(plan.duration(), uniformTimeToDisc(Eigen::Vector2d(8.0, 0.0), 0.5, {0.1, 0.05}, 0.5));
     BOOST_CHECK_THROW(planner->params().setParam("time_step_s", "-1"), InputError);
     TimeExpandedSettings bad;
     bad.cellsX = 0;
     BOOST_CHECK_THROW(planTimeExpanded(problemFor(flow, 0.5), 0.0, bad), InputError);
 }
 
-BOOST_AUTO_TEST_CASE(time_varying_flow_plan_records_what_its_headings_do)
+BOOST_AUTO_TEST_CASE(asv_query_bounds_validity_and_bad_input)
 {
-    auto flow = std::make_shared<testsupport::TurningFlow>(0.2, 2.0 * kPi / 30.0);
-    TimeExpandedSettings settings;
-    settings.cellsX = 54;
-    settings.cellsY = 18;
-    settings.timeStep = 0.25;
-    const auto result = planTimeExpanded(problemFor(flow, 0.5), 0.0, settings);
-    BOOST_REQUIRE(result.reached);
-    BOOST_CHECK_GT(result.settled, 54u * 18u);  // one label per cell and step, not per cell
-    BOOST_CHECK_LE(testsupport::replayError(result.plan, *flow, 0.5, GliderModel(), 1e-3), 1e-3);
-    BOOST_TEST_MESSAGE("turning flow: search " << result.travelTime << " executed " << result.plan.duration()
-                                               << " miss " << result.plan.stats.at("replay_miss_m"));
-    // The open-loop execution of averaged-current moves stays near the goal.
-    BOOST_CHECK_LE(result.plan.stats.at("replay_miss_m"), 1.0);
+    auto env = std::make_shared<Environment>(Eigen::Vector3d::Zero(), Eigen::Vector3d(9, 3, 10));
+    env->addZone({Eigen::Vector2d(4.5, 1.5), 0.6});
+    const AsvQuery query = makeAsvQuery({0, 0}, {9, 3}, {0.5, 1.5}, {8.5, 1.5}, 0.25, env, 2.0);
+    const auto *space = query.si->getStateSpace()->as<ob::RealVectorStateSpace>();
+    BOOST_CHECK_EQUAL(space->getDimension(), 2u);
+    BOOST_CHECK_EQUAL(space->getBounds().high[0], 9.0);
+    BOOST_CHECK_EQUAL(space->getBounds().high[1], 3.0);
+    ob::ScopedState<> inZone(query.si), open(query.si);
+    inZone[0] = 4.5;
+    inZone[1] = 1.6;
+    open[0] = 2.0;
+    open[1] = 0.5;
+    BOOST_CHECK(!query.si->isValid(inZone.get()));
+    BOOST_CHECK(query.si->isValid(open.get()));
+    const auto *goal = query.pdef->getGoal()->as<ob::GoalState>();
+    BOOST_CHECK_EQUAL(goal->getThreshold(), 0.25);
+    BOOST_CHECK_EQUAL(goal->getState()->as<ob::RealVectorStateSpace::StateType>()->values[0], 8.5);
+    BOOST_CHECK_EQUAL(query.pdef->getStartStateCount(), 1u);
+    // Without an environment every state in the bounds is valid.
+    BOOST_CHECK(makeAsvQuery({0, 0}, {9, 3}, {0.5, 1.5}, {8.5, 1.5}, 0.25).si->isValid(inZone.get()));
+    BOOST_CHECK_THROW(makeAsvQuery({0, 0}, {0, 3}, {0, 1}, {0, 2}, 0.25), InputError);
+    BOOST_CHECK_THROW(makeAsvQuery({0, 0}, {9, 3}, {0.5, 1.5}, {9.5, 1.5}, 0.25), InputError);
+    BOOST_CHECK_THROW(makeAsvQuery({0, 0}, {9, 3}, {0.5, 1.5}, {8.5, 1.5}, 0.0), InputError);
+    BOOST_CHECK_THROW(makeAsvQuery({0, 0}, {9, 3}, {std::nan(""), 1.5}, {8.5, 1.5}, 0.25), InputError);
 }

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <queue>
 #include <unordered_map>
 #include "AsvProblem.hpp"
+#include "ompl_glider/steer/TrimShooter.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl
@@ -17,14 +20,23 @@ namespace ompl
         {
             constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-            /** How a (node, step) label was reached: from which label, by a move (heading held for tau) or a wait. */
+            /** When a (node, time bucket) label is reached (s), from which label, by which move (heading held for
+                tau). */
             struct Label
             {
-                long step{0};
+                double time{0.0};
                 long parent{-1};
                 double heading{0.0};
                 double tau{0.0};
-                bool wait{false};
+                bool settled{false};
+            };
+
+            /** One move of the lattice path: its target (a cell centre or the goal) and the search's estimate of it. */
+            struct Move
+            {
+                Eigen::Vector2d target;
+                double heading{0.0};
+                double tau{0.0};
             };
 
             /** The heading that carries the vessel straight from p to q in the current w, and the travel time, or
@@ -34,6 +46,8 @@ namespace ompl
             {
                 const Eigen::Vector2d d = q - p;
                 const double length = d.norm();
+                if (!(length > 0.0))
+                    return {0.0, kInfinity};
                 const Eigen::Vector2d along = d / length;
                 const Eigen::Vector2d across = w - w.dot(along) * along;
                 if (across.squaredNorm() >= speed * speed)
@@ -44,6 +58,142 @@ namespace ompl
                     return {0.0, kInfinity};
                 const Eigen::Vector2d water = forward * along - across;
                 return {std::atan2(water.y(), water.x()), length / ground};
+            }
+
+            /** The current averaged over a move's ends and middle at its departure: the search's model of a move. */
+            Eigen::Vector2d averagedCurrent(const FlowField &flow, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                                            double z, double t)
+            {
+                Eigen::Vector2d w = Eigen::Vector2d::Zero();
+                for (const Eigen::Vector2d &p : {a, Eigen::Vector2d(0.5 * (a + b)), b})
+                    w += flow.velocity(Eigen::Vector3d(p.x(), p.y(), z), t).head<2>();
+                return w / 3.0;
+            }
+
+            /** Execute the lattice path in the flow as a vessel would, closed loop: the search's straight moves in
+                an averaged current are only estimates, and held open loop their errors add up along the path (1.8 to
+                3.3 m of miss in the 6.3.1 vortices). So each move is shot from where the vessel actually is, at the
+                time it is there, onto its target; the vessel departs as soon as it arrives. Moves are never skipped,
+                even when a later target could be shot: a loiter (out and back) keeps the schedule that the search
+                chose. When a target cannot be shot (the shooter seeds from the currents at the two ends, which in a
+                vortex may both exceed the vessel's speed where their average does not), the vessel re-aims by the
+                search's own model from where it is, and the next shot takes up the deviation. The goal is approached the same way when the path ends
+                outside its disc. */
+            void execute(const FlowGraphProblem &problem, double departure, const std::vector<Move> &moves,
+                         double cell, double horizon, const StopRequest &stop, TimeExpandedResult &result)
+            {
+                const double speed = problem.vehicle.asvSpeed;
+                const FlowField &flow = *problem.flow;
+                const AsvModel asv(speed);
+                ShooterSettings shooting;
+                // Landing errors at cell centres are taken up by the next shot; the goal's needs the margin.
+                shooting.tolerance = 0.01 * std::min(problem.goalTolerance, cell);
+                shooting.maxDuration = horizon;
+                // Samples dense enough to draw the path and to check it against the environment.
+                shooting.integrator.maxStep = 0.05 * cell / speed;
+                shooting.integrator.initialStep = std::min(shooting.integrator.initialStep, shooting.integrator.maxStep);
+                const HeadingShooter shooter(asv, problem.flow, problem.environment, shooting);
+                const Eigen::Vector2d goal = problem.goal.head<2>();
+                const double z = problem.start.z();
+
+                Plan &plan = result.plan;
+                PlanWaypoint waypoint;
+                waypoint.t = departure;
+                waypoint.state.position = problem.start;
+                plan.waypoints.push_back(waypoint);
+                auto append = [&](double heading, const Trajectory &piece)
+                {
+                    PlanSegment segment;
+                    segment.startTime = waypoint.t;
+                    segment.duration = piece.back().t - piece.front().t;
+                    segment.from = waypoint.state.position;
+                    segment.to = piece.back().p;
+                    segment.trim.heading = heading;
+                    plan.trajectory.insert(plan.trajectory.end(), piece.begin() + (plan.trajectory.empty() ? 0 : 1),
+                                           piece.end());
+                    plan.segments.push_back(segment);
+                    plan.energy.hotel += asv.hotelW() * segment.duration;
+                    waypoint.t += segment.duration;
+                    waypoint.state.position = segment.to;
+                    waypoint.state.attitude.heading = heading;
+                    plan.waypoints.push_back(waypoint);
+                };
+                auto distanceTo = [&](const Eigen::Vector2d &target)
+                { return (waypoint.state.position.head<2>() - target).norm(); };
+                auto shootAt = [&](const Eigen::Vector2d &target)
+                {
+                    Shot shot = shooter.shoot(waypoint.state.position, Eigen::Vector3d(target.x(), target.y(), z),
+                                              waypoint.t);
+                    if (!shot.feasible())
+                        return false;
+                    ++result.shots;
+                    append(shot.trim.heading, shot.trajectory);
+                    return true;
+                };
+                // One open-loop move by the search's model from where the vessel is, or the search's own heading
+                // and duration when the model sees no way there now; false if it collides.
+                auto reaim = [&](const Move &move)
+                {
+                    const Eigen::Vector2d p = waypoint.state.position.head<2>();
+                    auto [heading, tau] = straightMove(
+                        p, move.target, averagedCurrent(flow, p, move.target, z, waypoint.t), speed);
+                    if (!std::isfinite(tau))
+                    {
+                        heading = move.heading;
+                        tau = move.tau;
+                    }
+                    ++result.openLoopMoves;
+                    const Trajectory piece = integrateConstantVelocity(flow, asv.waterVelocity(heading),
+                                                                       waypoint.state.position, waypoint.t, tau,
+                                                                       shooting.integrator);
+                    std::vector<Eigen::Vector3d> polyline;
+                    for (const auto &sample : piece)
+                        polyline.push_back(sample.p);
+                    if (problem.environment && !problem.environment->isPathValid(polyline))
+                        return false;
+                    append(heading, piece);
+                    return true;
+                };
+                auto where = [](const Eigen::Vector2d &p)
+                { return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")"; };
+                try
+                {
+                    for (std::size_t i = 0; i < moves.size() && plan.failureReason.empty(); ++i)
+                    {
+                        if (stop && stop())
+                        {
+                            plan.failureReason = "stopped by the termination condition while executing the path";
+                            break;
+                        }
+                        // The start may sit on its cell's centre: nothing to shoot.
+                        const bool reached =
+                            distanceTo(moves[i].target) <= shooting.tolerance || shootAt(moves[i].target);
+                        if (!reached && !reaim(moves[i]))
+                            plan.failureReason =
+                                "no shot reaches " + where(moves[i].target) + " and the open-loop move there collides";
+                    }
+                    // A few re-aimed approaches: each lands closer, as the model's error shrinks with the distance.
+                    const Move onto{goal, 0.0, 0.0};
+                    for (int attempt = 0; attempt < 3 && plan.failureReason.empty() &&
+                                          distanceTo(goal) > problem.goalTolerance;
+                         ++attempt)
+                        if (!shootAt(goal) && !reaim(onto))
+                            plan.failureReason = "the approach to the goal collides";
+                }
+                catch (const OutOfDomainError &e)
+                {
+                    plan.failureReason = std::string("the execution left the flow's domain: ") + e.what();
+                }
+                const double miss = distanceTo(goal);
+                result.executedTime = plan.duration();
+                plan.stats["replay_miss_m"] = miss;
+                plan.stats["te_executed_time_s"] = result.executedTime;
+                plan.stats["te_shots"] = static_cast<double>(result.shots);
+                plan.stats["te_open_loop_moves"] = static_cast<double>(result.openLoopMoves);
+                plan.solved = plan.failureReason.empty() && miss <= problem.goalTolerance;
+                plan.approximate = !plan.solved;
+                if (!plan.solved && plan.failureReason.empty())
+                    plan.failureReason = "the executed path ends " + std::to_string(miss) + " m from the goal";
             }
         }  // namespace
 
@@ -64,7 +214,7 @@ namespace ompl
             const double dy = (problem.upper.y() - problem.lower.y()) / ny;
             const long cells = static_cast<long>(nx) * ny;
             const long source = cells;
-            const long steps = static_cast<long>(std::ceil(settings.horizon / settings.timeStep));
+            const long buckets = static_cast<long>(std::ceil(settings.horizon / settings.timeStep));
             const bool timeInvariant = !flow.isTimeVarying();
             const double dt = settings.timeStep;
             const Eigen::Vector2d goal = problem.goal.head<2>();
@@ -89,128 +239,117 @@ namespace ompl
             // The environment is static: a lattice move is checked once, whatever its departure.
             std::vector<signed char> moveFree(static_cast<std::size_t>(cells * static_cast<long>(offsets.size())), -1);
             auto current = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b, double t)
-            {
-                // The current averaged over the move's ends and middle at its departure.
-                Eigen::Vector2d w = Eigen::Vector2d::Zero();
-                for (const Eigen::Vector2d &p : {a, Eigen::Vector2d(0.5 * (a + b)), b})
-                    w += flow.velocity(Eigen::Vector3d(p.x(), p.y(), problem.start.z()), t).head<2>();
-                return Eigen::Vector2d(w / 3.0);
-            };
+            { return averagedCurrent(flow, a, b, problem.start.z(), t); };
 
-            const long stride = timeInvariant ? 0 : steps + 1;
-            auto key = [&](long node, long step) { return timeInvariant ? node : node * stride + step; };
+            // A cell keeps one label, its earliest arrival, per time bucket of width dt (per cell in a static flow,
+            // where arriving later never helps). Labels carry their exact times: rounding arrivals up to the bucket
+            // would delay the search's schedule by up to dt a move against the executed one, and in a time-varying
+            // flow a plan executed on another schedule meets another current.
+            const long stride = timeInvariant ? 0 : buckets + 1;
+            auto key = [&](long node, double t)
+            {
+                return timeInvariant ? node
+                                     : node * stride + std::min(buckets, static_cast<long>((t - departure) / dt));
+            };
             auto nodeOf = [&](long k) { return timeInvariant ? k : k / stride; };
             std::unordered_map<long, Label> labels;
-            std::unordered_map<long, bool> settled;
-            std::vector<std::vector<long>> buckets(static_cast<std::size_t>(steps + 1));
-            auto offer = [&](long node, long step, const Label &label)
+            using Entry = std::pair<double, long>;
+            std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+            auto offer = [&](long node, const Label &label)
             {
-                if (step > steps)
+                if (label.time - departure > settings.horizon)
                     return;
-                const long k = key(node, step);
+                const long k = key(node, label.time);
                 const auto it = labels.find(k);
-                if (it != labels.end() && it->second.step <= step)
+                if (it != labels.end() && it->second.time <= label.time)
                     return;
-                Label l = label;
-                l.step = step;
-                labels[k] = l;
-                buckets[static_cast<std::size_t>(step)].push_back(k);
+                labels[k] = label;
+                queue.push({label.time, k});
             };
             TimeExpandedResult result;
-            labels[key(source, 0)] = Label{};
-            buckets[0].push_back(key(source, 0));
+            labels[key(source, departure)] = Label{departure};
+            queue.push({departure, key(source, departure)});
             double goalArrival = kInfinity;
-            Label goalLabel;
-            for (long step = 0; step <= steps && departure + static_cast<double>(step) * dt < goalArrival; ++step)
+            // The label the goal is reached from, and the last move onto the goal (tau 0: the cell lies in the disc).
+            long goalParent = -1;
+            Move goalMove{goal, 0.0, 0.0};
+            for (std::size_t popped = 0; !queue.empty() && queue.top().first < goalArrival; ++popped)
             {
-                if (stop && stop())
+                if (popped % 1024 == 0 && stop && stop())
                 {
                     result.failure = "stopped by the termination condition";
                     break;
                 }
-                for (std::size_t b = 0; b < buckets[static_cast<std::size_t>(step)].size(); ++b)
+                const auto [t, k] = queue.top();
+                queue.pop();
+                Label &here = labels[k];
+                if (here.time != t || here.settled)
+                    continue;
+                here.settled = true;
+                ++result.settled;
+                const long node = nodeOf(k);
+                const Eigen::Vector2d p = position(node);
+                try
                 {
-                    const long k = buckets[static_cast<std::size_t>(step)][b];
-                    if (labels[k].step != step || settled[k])
-                        continue;
-                    settled[k] = true;
-                    ++result.settled;
-                    const long node = nodeOf(k);
-                    const Eigen::Vector2d p = position(node);
-                    const double t = departure + static_cast<double>(step) * dt;
-                    try
+                    if ((p - goal).norm() <= problem.goalTolerance)
                     {
-                        if ((p - goal).norm() <= problem.goalTolerance)
+                        goalArrival = t;
+                        goalParent = k;
+                        goalMove = Move{goal, 0.0, 0.0};
+                        continue;
+                    }
+                    if ((goal - p).norm() <= reach && free(p, goal))
+                    {
+                        const auto [heading, tau] = straightMove(p, goal, current(p, goal, t), speed);
+                        if (t + tau < goalArrival)
                         {
-                            if (t < goalArrival)
-                            {
-                                goalArrival = t;
-                                goalLabel = Label{step, k, 0.0, 0.0, false};
-                            }
-                            continue;
-                        }
-                        if ((goal - p).norm() <= reach && free(p, goal))
-                        {
-                            const auto [heading, tau] = straightMove(p, goal, current(p, goal, t), speed);
-                            if (t + tau < goalArrival)
-                            {
-                                goalArrival = t + tau;
-                                goalLabel = Label{step, k, heading, tau, false};
-                            }
-                        }
-                        const long ci = node == source ? std::clamp(static_cast<long>((p.x() - problem.lower.x()) / dx),
-                                                                    0L, static_cast<long>(nx) - 1)
-                                                       : node % nx;
-                        const long cj = node == source ? std::clamp(static_cast<long>((p.y() - problem.lower.y()) / dy),
-                                                                    0L, static_cast<long>(ny) - 1)
-                                                       : node / nx;
-                        for (std::size_t o = 0; o <= offsets.size(); ++o)
-                        {
-                            // The source also moves to the centre of its own cell.
-                            if (o == offsets.size() && node != source)
-                                break;
-                            const long i = ci + (o < offsets.size() ? offsets[o].first : 0);
-                            const long j = cj + (o < offsets.size() ? offsets[o].second : 0);
-                            if (i < 0 || j < 0 || i >= nx || j >= ny)
-                                continue;
-                            const long next = j * nx + i;
-                            const Eigen::Vector2d q = position(next);
-                            if (node == source)
-                            {
-                                if (!free(p, q))
-                                    continue;
-                            }
-                            else
-                            {
-                                auto &cached = moveFree[static_cast<std::size_t>(
-                                    node * static_cast<long>(offsets.size()) + static_cast<long>(o))];
-                                if (cached < 0)
-                                    cached = free(p, q) ? 1 : 0;
-                                if (cached == 0)
-                                    continue;
-                            }
-                            const auto [heading, tau] = straightMove(p, q, current(p, q, t), speed);
-                            if (!std::isfinite(tau))
-                                continue;
-                            const long arrival = step + std::max(1L, static_cast<long>(std::ceil(tau / dt - 1e-9)));
-                            offer(next, arrival, Label{0, k, heading, tau, false});
-                        }
-                        // Waiting is station keeping: only where the vessel can stem the current.
-                        if (!timeInvariant &&
-                            flow.velocity(Eigen::Vector3d(p.x(), p.y(), problem.start.z()), t).head<2>().norm() < speed)
-                        {
-                            const Eigen::Vector2d w =
-                                flow.velocity(Eigen::Vector3d(p.x(), p.y(), problem.start.z()), t).head<2>();
-                            offer(node, step + 1, Label{0, k, std::atan2(-w.y(), -w.x()), dt, true});
+                            goalArrival = t + tau;
+                            goalParent = k;
+                            goalMove = Move{goal, heading, tau};
                         }
                     }
-                    catch (const OutOfDomainError &)
+                    const long ci = node == source ? std::clamp(static_cast<long>((p.x() - problem.lower.x()) / dx), 0L,
+                                                                static_cast<long>(nx) - 1)
+                                                   : node % nx;
+                    const long cj = node == source ? std::clamp(static_cast<long>((p.y() - problem.lower.y()) / dy), 0L,
+                                                                static_cast<long>(ny) - 1)
+                                                   : node / nx;
+                    for (std::size_t o = 0; o <= offsets.size(); ++o)
                     {
-                        continue;
+                        // The source also moves to the centre of its own cell.
+                        if (o == offsets.size() && node != source)
+                            break;
+                        const long i = ci + (o < offsets.size() ? offsets[o].first : 0);
+                        const long j = cj + (o < offsets.size() ? offsets[o].second : 0);
+                        if (i < 0 || j < 0 || i >= nx || j >= ny)
+                            continue;
+                        const long next = j * nx + i;
+                        const Eigen::Vector2d q = position(next);
+                        if (node == source)
+                        {
+                            if (!free(p, q))
+                                continue;
+                        }
+                        else
+                        {
+                            auto &cached = moveFree[static_cast<std::size_t>(node * static_cast<long>(offsets.size()) +
+                                                                             static_cast<long>(o))];
+                            if (cached < 0)
+                                cached = free(p, q) ? 1 : 0;
+                            if (cached == 0)
+                                continue;
+                        }
+                        const auto [heading, tau] = straightMove(p, q, current(p, q, t), speed);
+                        if (std::isfinite(tau))
+                            offer(next, Label{t + tau, k, heading, tau, false});
                     }
                 }
+                catch (const OutOfDomainError &)
+                {
+                    continue;
+                }
             }
-            result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            result.searchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             Plan &plan = result.plan;
             plan.planner = "TimeExpandedDijkstra";
             plan.objective = "time";
@@ -221,67 +360,30 @@ namespace ompl
             plan.stats["te_cells_y"] = ny;
             plan.stats["te_time_step_s"] = dt;
             plan.stats["te_move_radius"] = settings.moveRadius;
-            plan.stats["solve_time_s"] = result.seconds;
+            plan.stats["te_search_time_s"] = result.searchSeconds;
             if (!std::isfinite(goalArrival))
             {
                 if (result.failure.empty())
                     result.failure = "the goal cannot be reached within the horizon on this grid";
                 plan.failureReason = result.failure;
+                result.seconds = result.searchSeconds;
+                plan.stats["solve_time_s"] = result.seconds;
                 return result;
             }
             result.reached = true;
             result.travelTime = goalArrival - departure;
             plan.stats["te_travel_time_s"] = result.travelTime;
 
-            // The actions from the start: the final move to the goal, then back through the labels.
-            std::vector<Label> actions;
-            if (goalLabel.tau > 0.0)
-                actions.push_back(goalLabel);
-            for (long k = goalLabel.parent; labels[k].parent >= 0; k = labels[k].parent)
-                actions.push_back(labels[k]);
-            std::reverse(actions.begin(), actions.end());
-            // Executed open loop, each move as soon as the previous one ends, as a vessel would.
-            IntegratorSettings integrator;
-            integrator.holdDepth = true;
-            integrator.maxStep = std::min(dt, 0.05 * std::min(dx, dy) / speed);
-            integrator.initialStep = std::min(integrator.initialStep, integrator.maxStep);
-            const AsvModel asv(speed);
-            PlanWaypoint waypoint;
-            waypoint.t = departure;
-            waypoint.state.position = problem.start;
-            plan.waypoints.push_back(waypoint);
-            try
-            {
-                for (const auto &action : actions)
-                {
-                    PlanSegment segment;
-                    segment.startTime = waypoint.t;
-                    segment.duration = action.tau;
-                    segment.from = waypoint.state.position;
-                    segment.trim.heading = action.heading;
-                    const Trajectory piece =
-                        integrateConstantVelocity(flow, asv.waterVelocity(action.heading), segment.from,
-                                                  segment.startTime, action.tau, integrator);
-                    segment.to = piece.back().p;
-                    plan.trajectory.insert(plan.trajectory.end(), piece.begin() + (plan.trajectory.empty() ? 0 : 1),
-                                           piece.end());
-                    plan.segments.push_back(segment);
-                    waypoint.t += action.tau;
-                    waypoint.state.position = segment.to;
-                    waypoint.state.attitude.heading = action.heading;
-                    plan.waypoints.push_back(waypoint);
-                }
-            }
-            catch (const OutOfDomainError &e)
-            {
-                plan.failureReason = std::string("the open-loop execution left the flow's domain: ") + e.what();
-            }
-            const double miss = (plan.waypoints.back().state.position.head<2>() - goal).norm();
-            plan.stats["replay_miss_m"] = miss;
-            plan.solved = plan.failureReason.empty() && miss <= problem.goalTolerance + 1e-6;
-            plan.approximate = !plan.solved;
-            if (!plan.solved && plan.failureReason.empty())
-                plan.failureReason = "the open-loop execution ends " + std::to_string(miss) + " m from the goal";
+            // The moves from the start: back from the goal through the labels.
+            std::vector<Move> moves;
+            if (goalMove.tau > 0.0)
+                moves.push_back(goalMove);
+            for (long k = goalParent; labels[k].parent >= 0; k = labels[k].parent)
+                moves.push_back({position(nodeOf(k)), labels[k].heading, labels[k].tau});
+            std::reverse(moves.begin(), moves.end());
+            execute(problem, departure, moves, std::min(dx, dy), settings.horizon, stop, result);
+            result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            plan.stats["solve_time_s"] = result.seconds;
             return result;
         }
 

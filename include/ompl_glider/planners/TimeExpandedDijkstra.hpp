@@ -17,7 +17,8 @@ namespace ompl
             int cellsX{90};
             /** \brief Lattice rows (cell centres along y). */
             int cellsY{30};
-            /** \brief Time step (s): arrivals are rounded up to it. */
+            /** \brief Width (s) of the time buckets: in a time-varying flow a cell keeps one label, its earliest
+                arrival, per bucket. */
             double timeStep{0.25};
             /** \brief Longest travel time searched (s). */
             double horizon{600.0};
@@ -26,31 +27,45 @@ namespace ompl
             int moveRadius{2};
         };
 
-        /** \brief The answer of a time-expanded search with its counters. */
+        /** \brief The answer of a time-expanded search, its executed plan and their counters. */
         struct TimeExpandedResult
         {
-            /** \brief True if the goal was reached within the horizon. */
+            /** \brief True if the search reached the goal within the horizon (the plan may still fail to). */
             bool reached{false};
-            /** \brief The search's travel time (s): arrival labels rounded up to the time step. */
+            /** \brief The search's travel time (s): the sum of its moves' estimates (straight in the averaged
+                current). */
             double travelTime{0.0};
-            /** \brief The headings held for each move's travel time, executed open loop from the start (waits
-                included), as a plan; the stat replay_miss_m is its end's distance from the goal. */
+            /** \brief The executed plan's travel time (s), re-integrated: plan.duration(). */
+            double executedTime{0.0};
+            /** \brief The lattice path executed closed loop: each move re-shot from the position the vessel actually
+                reached, at the time it reached it, onto the next cell centre, and a final shot onto the goal. Solved
+                when its end lies within the goal tolerance; the stat replay_miss_m is that end's distance from the
+                goal. */
             Plan plan;
-            /** \brief (cell, time step) nodes settled. */
+            /** \brief (cell, time bucket) labels settled. */
             std::size_t settled{0};
-            /** \brief Wall time (s). */
+            /** \brief Moves executed by a shot. */
+            std::size_t shots{0};
+            /** \brief Moves whose shot failed, executed open loop instead, re-aimed by the search's model from where
+                the vessel was (the next shot corrects the deviation). */
+            std::size_t openLoopMoves{0};
+            /** \brief Wall time of the search alone (s). */
+            double searchSeconds{0.0};
+            /** \brief Wall time of search and execution (s). */
             double seconds{0.0};
             /** \brief Why it failed, when it did. */
             std::string failure;
         };
 
-        /** \brief Time-optimal planning for an ASV on a time-expanded grid: nodes are (lattice cell, time step),
-            a move holds the heading that carries the vessel straight to a neighbouring cell in the current
-            averaged along the move at its departure, its arrival rounded up to the next step; a wait (station
-            keeping, where the vessel can stem the current) advances one step. Dijkstra (a bucket queue, costs are
-            whole steps) from the start to the first arrival within the goal tolerance, the last move going
-            straight to the goal. Moves are checked against the problem's environment. A static flow needs one label
-            per cell. The baseline the benchmark sets against PFTDSP. */
+        /** \brief Time-optimal planning for an ASV on a time-expanded grid. Nodes are (lattice cell, time bucket); a
+            move holds the heading that carries the vessel straight to a neighbouring cell in the current averaged
+            along the move at its departure. Labels keep exact times; an arrival in a bucket that already holds an
+            earlier one is dropped. The vessel keeps its speed through the water, as PFTDSP's does, so there is no
+            waiting: a loiter is a move out and back, which the per-bucket labels of a time-varying flow represent.
+            Dijkstra runs from the start to the first arrival within the goal tolerance, the last move going straight
+            to the goal. Moves are checked against the problem's environment. A static flow needs one label per cell.
+            The lattice path is then executed in the flow (see TimeExpandedResult::plan), so that the plan arrives and
+            its executed time can be set against other planners'. The baseline the benchmark sets against PFTDSP. */
         TimeExpandedResult planTimeExpanded(const FlowGraphProblem &problem, double departure,
                                             const TimeExpandedSettings &settings,
                                             const StopRequest &stop = StopRequest());
