@@ -1,12 +1,12 @@
 // Time-optimal planning benchmarks of the hierarchical planners.
-//  1. PFTDSP against the time-expanded-grid Dijkstra baseline at equal final travel time: the baseline is refined
-//     (cells and time step halved) until its executed plan reaches the goal no later than PFTDSP's T_sigma, and
-//     the wall times of the two are compared at that resolution (thesis 6.3.1's vortex sequence, reduced).
+//  1. PFTDSP against the time-expanded-grid Dijkstra baseline at equal final travel time, on thesis 6.3.1's vortex
+//     sequence (reduced) and on Bryson & Ho's linear shear: the baseline's lattice is refined (cells doubled, time
+//     buckets halved, one more ring of move headings per level) until its executed plan, which arrives, takes no
+//     longer than 1% over PFTDSP's T_sigma; the wall times of the two are compared at that level, in this run.
 //  2. HierarchicalRRT against branching synthesis (PFTDSP's policy and schedule modes) on scenario 7.3
 //     (scenarios/thesis_7_3_rrt_obstacles.yaml): travel time, wall time and clearance from the obstacles.
-// Usage: bench_time_expanded [--quick]   (--quick: coarser settings, for a smoke run)
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+// Usage: bench_time_expanded [--quick]   (--quick: coarser PFTDSP settings, for a smoke run)
+#include <ompl/util/Console.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,12 +15,14 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/planners/AsvQuery.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
-#include "ompl_glider/steer/Integrate.hpp"
 
 using namespace ompl::glider;
 namespace ob = ompl::base;
@@ -30,37 +32,6 @@ namespace
     double now()
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    }
-
-    /** An ASV query on [lower, upper] with a start, a goal disc and an always-valid checker (the planners check
-        the environment themselves). */
-    ob::ProblemDefinitionPtr asvQuery(ob::SpaceInformationPtr &si, const Eigen::Vector2d &lower,
-                                      const Eigen::Vector2d &upper, const Eigen::Vector2d &start,
-                                      const Eigen::Vector2d &goal, double tolerance)
-    {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-        ob::RealVectorBounds bounds(2);
-        for (int i = 0; i < 2; ++i)
-        {
-            bounds.setLow(i, lower[i]);
-            bounds.setHigh(i, upper[i]);
-        }
-        space->setBounds(bounds);
-        si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker([](const ob::State *) { return true; });
-        si->setup();
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<> s(si), g(si);
-        s[0] = start.x();
-        s[1] = start.y();
-        g[0] = goal.x();
-        g[1] = goal.y();
-        pdef->addStartState(s);
-        auto goalState = std::make_shared<ob::GoalState>(si);
-        goalState->setState(g);
-        goalState->setThreshold(tolerance);
-        pdef->setGoal(goalState);
-        return pdef;
     }
 
     /** Smallest clearance (m) of a plan's recorded trajectory from the scenario's zones. */
@@ -73,75 +44,141 @@ namespace
         return worst;
     }
 
-    void equalTravelTime(bool quick)
+    /** One case of the equal-travel-time comparison. */
+    struct EqualTimeCase
     {
-        std::printf(
-            "\n1. PFTDSP vs time-expanded Dijkstra at equal final travel time (vortex sequence, ASV 0.5 m/s,"
-            " (0.5, 1) -> (8.5, 2), goal radius 0.5 m)\n");
-        FlowFieldPtr flow = makeAnalyticFlow("vortex_sequence", {});
-        ob::SpaceInformationPtr si;
-        auto pdef = asvQuery(si, {0, 0}, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+        std::string title;
+        FlowFieldPtr flow;
+        Eigen::Vector2d lower, upper, start, goal;
+        double tolerance{0.5};
+        double speed{0.5};
+        /** PFTDSP's parameters beyond its defaults. */
+        std::vector<std::pair<std::string, std::string>> pftdspParams;
+        /** The baseline's coarsest level. */
+        TimeExpandedSettings coarsest;
+        /** Zermelo's analytic optimum when known (NaN otherwise). */
+        double optimum{std::nan("")};
+    };
+
+    void equalTravelTime(const EqualTimeCase &c, int levels)
+    {
+        std::printf("\n1. %s\n", c.title.c_str());
+        const AsvQuery query = makeAsvQuery(c.lower, c.upper, c.start, c.goal, c.tolerance);
         FlowGraphVehicle vehicle;
-        vehicle.asvSpeed = 0.5;
-        auto pftdsp = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
-        pftdsp->params().setParam("cells", "9,3");
-        pftdsp->params().setParam("headings", quick ? "36" : "72");
-        pftdsp->params().setParam("partitions", quick ? "60" : "240");
-        pftdsp->params().setParam("horizon_s", "60");
-        pftdsp->params().setParam("threads", "1");
-        pftdsp->setProblemDefinition(pdef);
+        vehicle.asvSpeed = c.speed;
+        auto pftdsp = std::make_shared<PFTDSP>(query.si, c.flow, nullptr, vehicle);
+        std::string settings;
+        for (const auto &[key, value] : c.pftdspParams)
+        {
+            pftdsp->params().setParam(key, value);
+            settings += (settings.empty() ? "" : ", ") + key + " " + value;
+        }
+        pftdsp->setProblemDefinition(query.pdef);
         pftdsp->setup();
         double begin = now();
-        pftdsp->solve(ob::timedPlannerTerminationCondition(600.0));
+        pftdsp->solve(ob::timedPlannerTerminationCondition(1200.0));
         const double pftdspSeconds = now() - begin;
         const Plan &reference = pftdsp->plan();
         const double target = reference.duration();
+        auto stat = [&](const char *key) { return reference.stats.count(key) ? reference.stats.at(key) : 0.0; };
         std::printf(
-            "   PFTDSP (9x3 grid, %s headings, %s partitions, 1 thread): solved %d, T_Lambda %.3f s, "
-            "T_sigma %.3f s, wall %.3f s\n",
-            quick ? "36" : "72", quick ? "60" : "240", reference.solved ? 1 : 0,
-            reference.discrete ? reference.discrete->travelTimeS : 0.0, target, pftdspSeconds);
-        std::printf("   %-10s %-8s %-6s %-10s %-10s %-9s %-10s %-9s\n", "cells", "dt_s", "radius", "T_search", "T_exec",
-                    "miss_m", "settled", "wall_s");
-        FlowGraphProblem problem;
-        problem.flow = flow;
-        problem.upper = Eigen::Vector3d(9, 3, 0);
-        problem.vehicle.asvSpeed = 0.5;
-        problem.start = Eigen::Vector3d(0.5, 1.0, 0);
-        problem.goal = Eigen::Vector3d(8.5, 2.0, 0);
-        problem.goalTolerance = 0.5;
-        bool matched = false;
-        const int levels = quick ? 3 : 5;
-        for (int level = 0; level < levels && !matched; ++level)
+            "   PFTDSP (%s): solved %d, T_Lambda %.3f s, T_sigma %.3f s, graph %.0f nodes %.0f edges, wall %.3f s\n",
+            settings.empty() ? "defaults" : settings.c_str(), reference.solved ? 1 : 0,
+            reference.discrete ? reference.discrete->travelTimeS : 0.0, target, stat("graph_nodes"),
+            stat("graph_edges"), pftdspSeconds);
+        if (std::isfinite(c.optimum))
+            std::printf("   Zermelo optimum T* = %.4f s: PFTDSP T_sigma / T* = %.4f\n", c.optimum, target / c.optimum);
+        if (!reference.solved)
         {
-            TimeExpandedSettings settings;
-            settings.cellsX = 18 << level;
-            settings.cellsY = 6 << level;
-            settings.timeStep = 1.0 / (1 << level);
-            settings.horizon = 60.0;
-            settings.moveRadius = 2;
+            std::printf("   PFTDSP did not solve (%s): no equal-time comparison\n", reference.failureReason.c_str());
+            return;
+        }
+        std::printf("   %-10s %-8s %-6s %-10s %-10s %-8s %-6s %-6s %-10s %-9s %-9s\n", "cells", "bucket_s", "radius",
+                    "T_search", "T_exec", "miss_m", "shots", "open", "settled", "search_s", "wall_s");
+        FlowGraphProblem problem;
+        problem.flow = c.flow;
+        problem.lower = Eigen::Vector3d(c.lower.x(), c.lower.y(), 0);
+        problem.upper = Eigen::Vector3d(c.upper.x(), c.upper.y(), 0);
+        problem.vehicle.asvSpeed = c.speed;
+        problem.start = Eigen::Vector3d(c.start.x(), c.start.y(), 0);
+        problem.goal = Eigen::Vector3d(c.goal.x(), c.goal.y(), 0);
+        problem.goalTolerance = c.tolerance;
+        // Every level is run, so that the table shows how the baseline converges; the first level whose executed
+        // plan arrives within 1% over T_sigma is the equal-time point.
+        bool matched = false;
+        for (int level = 0; level < levels; ++level)
+        {
+            TimeExpandedSettings s = c.coarsest;
+            s.cellsX <<= level;
+            s.cellsY <<= level;
+            s.timeStep /= 1 << level;
+            s.moveRadius += level;
             begin = now();
-            const TimeExpandedResult result = planTimeExpanded(problem, 0.0, settings);
+            const TimeExpandedResult result = planTimeExpanded(problem, 0.0, s);
             const double seconds = now() - begin;
             const Plan &plan = result.plan;
-            const double executed = plan.duration();
-            const double miss = result.reached ? plan.stats.at("replay_miss_m") : -1.0;
-            std::printf("   %4dx%-5d %-8.4f %-6d %-10.3f %-10.3f %-9.3f %-10zu %-9.3f\n", settings.cellsX,
-                        settings.cellsY, settings.timeStep, settings.moveRadius, result.travelTime, executed, miss,
-                        result.settled, seconds);
-            if (result.reached && plan.solved && executed <= target)
+            const bool equal = !matched && plan.solved && result.executedTime <= 1.01 * target;
+            std::printf("   %4dx%-5d %-8.4f %-6d %-10.3f %-10.3f %-8.3f %-6zu %-6zu %-10zu %-9.3f %-9.3f%s%s\n",
+                        s.cellsX, s.cellsY, s.timeStep, s.moveRadius, result.travelTime, result.executedTime,
+                        result.reached ? plan.stats.at("replay_miss_m") : -1.0, result.shots, result.openLoopMoves,
+                        result.settled, result.searchSeconds, seconds, equal ? " <- equal time" : "",
+                        plan.solved ? "" : (" (" + plan.failureReason + ")").c_str());
+            if (equal)
             {
                 matched = true;
                 std::printf(
-                    "   matched at %dx%d, dt %.4f s: Dijkstra %.3f s vs PFTDSP %.3f s: ratio %.2f "
-                    "(Dijkstra / PFTDSP wall time)\n",
-                    settings.cellsX, settings.cellsY, settings.timeStep, seconds, pftdspSeconds,
-                    seconds / pftdspSeconds);
+                    "   equal time at %dx%d, bucket %.4f s, radius %d: T_exec %.3f s vs T_sigma %.3f s (%+.2f%%); "
+                    "wall %.3f s vs %.3f s: ratio %.2e (Dijkstra / PFTDSP)\n",
+                    s.cellsX, s.cellsY, s.timeStep, s.moveRadius, result.executedTime, target,
+                    100.0 * (result.executedTime / target - 1.0), seconds, pftdspSeconds, seconds / pftdspSeconds);
             }
         }
         if (!matched)
-            std::printf(
-                "   the baseline did not reach PFTDSP's T_sigma with an executable plan at these resolutions\n");
+            std::printf("   the baseline's executed plan did not come within 1%% of T_sigma in %d levels\n", levels);
+    }
+
+    void equalTravelTime(bool quick)
+    {
+        EqualTimeCase vortices;
+        vortices.title =
+            "PFTDSP vs time-expanded Dijkstra at equal final travel time: vortex sequence (6.3.1), ASV 0.5 m/s, "
+            "(0.5, 1) -> (8.5, 2), goal radius 0.5 m, departing at 0";
+        vortices.flow = makeAnalyticFlow("vortex_sequence", {});
+        vortices.lower = {0, 0};
+        vortices.upper = {9, 3};
+        vortices.start = {0.5, 1.0};
+        vortices.goal = {8.5, 2.0};
+        vortices.pftdspParams = {{"cells", "9,3"},
+                                 {"headings", quick ? "36" : "72"},
+                                 {"partitions", quick ? "60" : "240"},
+                                 {"horizon_s", "60"},
+                                 {"threads", "1"}};
+        vortices.coarsest.cellsX = 18;
+        vortices.coarsest.cellsY = 6;
+        vortices.coarsest.timeStep = 1.0;
+        vortices.coarsest.horizon = 60.0;
+        vortices.coarsest.moveRadius = 2;
+        equalTravelTime(vortices, 4);
+
+        EqualTimeCase shear;
+        shear.title =
+            "PFTDSP vs time-expanded Dijkstra at equal final travel time: linear shear u = -V y / h (Bryson & Ho), "
+            "V = h = 1, (3.66, -1.86) -> (0, 0), goal radius 0.01 m";
+        shear.flow = makeAnalyticFlow("linear_shear", {{"rate", {-1.0}}, {"y_range", {-2.5, 1.5}}});
+        shear.lower = {-1.0, -2.5};
+        shear.upper = {6.0, 1.5};
+        shear.start = {3.66, -1.86};
+        shear.goal = {0.0, 0.0};
+        shear.tolerance = 0.01;
+        shear.speed = 1.0;
+        shear.pftdspParams = {{"threads", "1"}};
+        shear.coarsest.cellsX = 28;
+        shear.coarsest.cellsY = 16;
+        shear.coarsest.horizon = 60.0;
+        // Radius 1 (8 headings) cannot stem the 1.86 m/s current at the start.
+        shear.coarsest.moveRadius = 2;
+        shear.optimum = 5.457865;
+        equalTravelTime(shear, 5);
     }
 
     void rrtAgainstBranching(bool quick)
@@ -149,10 +186,12 @@ namespace
         std::printf("\n2. HierarchicalRRT vs branching on scenario 7.3 (obstacles on the discrete path)\n");
         const Scenario scenario =
             loadScenario(std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/thesis_7_3_rrt_obstacles.yaml");
-        ob::SpaceInformationPtr si;
-        const Eigen::Vector3d lower = scenario.environment->lower(), upper = scenario.environment->upper();
-        auto pdef = asvQuery(si, lower.head<2>(), upper.head<2>(), scenario.start.position.head<2>(),
-                             scenario.goal.position.head<2>(), scenario.goal.tolerance);
+        // The planners check the environment themselves: the query's states are all valid.
+        const AsvQuery query =
+            makeAsvQuery(scenario.environment->lower().head<2>(), scenario.environment->upper().head<2>(),
+                         scenario.start.position.head<2>(), scenario.goal.position.head<2>(), scenario.goal.tolerance);
+        const ob::SpaceInformationPtr &si = query.si;
+        const ob::ProblemDefinitionPtr &pdef = query.pdef;
         FlowGraphVehicle vehicle;
         vehicle.asvSpeed = scenario.asvSpeed;
         std::printf("   %-28s %-8s %-10s %-10s %-12s %-9s\n", "planner", "solved", "T_Lambda", "T_sigma", "clearance_m",
@@ -201,6 +240,7 @@ namespace
 int main(int argc, char **argv)
 {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const std::time_t t = std::time(nullptr);
     char date[64];
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));

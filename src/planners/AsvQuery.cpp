@@ -35,8 +35,8 @@ namespace ompl
             auto inside = [&](const Eigen::Vector2d &p)
             { return (p.array() >= lower.array()).all() && (p.array() <= upper.array()).all(); };
             if (!inside(start) || !inside(goal))
-                throw InputError("ASV query: the " + std::string(inside(start) ? "goal " + point(goal)
-                                                                                : "start " + point(start)) +
+                throw InputError("ASV query: the " +
+                                 std::string(inside(start) ? "goal " + point(goal) : "start " + point(start)) +
                                  " lies outside the bounds " + point(lower) + " to " + point(upper));
 
             auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);

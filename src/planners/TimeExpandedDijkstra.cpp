@@ -77,10 +77,10 @@ namespace ompl
                 even when a later target could be shot: a loiter (out and back) keeps the schedule that the search
                 chose. When a target cannot be shot (the shooter seeds from the currents at the two ends, which in a
                 vortex may both exceed the vessel's speed where their average does not), the vessel re-aims by the
-                search's own model from where it is, and the next shot takes up the deviation. The goal is approached the same way when the path ends
-                outside its disc. */
-            void execute(const FlowGraphProblem &problem, double departure, const std::vector<Move> &moves,
-                         double cell, double horizon, const StopRequest &stop, TimeExpandedResult &result)
+                search's own model from where it is, and the next shot takes up the deviation. The goal is approached
+               the same way when the path ends outside its disc. */
+            void execute(const FlowGraphProblem &problem, double departure, const std::vector<Move> &moves, double cell,
+                         double horizon, const StopRequest &stop, TimeExpandedResult &result)
             {
                 const double speed = problem.vehicle.asvSpeed;
                 const FlowField &flow = *problem.flow;
@@ -91,7 +91,8 @@ namespace ompl
                 shooting.maxDuration = horizon;
                 // Samples dense enough to draw the path and to check it against the environment.
                 shooting.integrator.maxStep = 0.05 * cell / speed;
-                shooting.integrator.initialStep = std::min(shooting.integrator.initialStep, shooting.integrator.maxStep);
+                shooting.integrator.initialStep =
+                    std::min(shooting.integrator.initialStep, shooting.integrator.maxStep);
                 const HeadingShooter shooter(asv, problem.flow, problem.environment, shooting);
                 const Eigen::Vector2d goal = problem.goal.head<2>();
                 const double z = problem.start.z();
@@ -122,8 +123,8 @@ namespace ompl
                 { return (waypoint.state.position.head<2>() - target).norm(); };
                 auto shootAt = [&](const Eigen::Vector2d &target)
                 {
-                    Shot shot = shooter.shoot(waypoint.state.position, Eigen::Vector3d(target.x(), target.y(), z),
-                                              waypoint.t);
+                    Shot shot =
+                        shooter.shoot(waypoint.state.position, Eigen::Vector3d(target.x(), target.y(), z), waypoint.t);
                     if (!shot.feasible())
                         return false;
                     ++result.shots;
@@ -135,17 +136,17 @@ namespace ompl
                 auto reaim = [&](const Move &move)
                 {
                     const Eigen::Vector2d p = waypoint.state.position.head<2>();
-                    auto [heading, tau] = straightMove(
-                        p, move.target, averagedCurrent(flow, p, move.target, z, waypoint.t), speed);
+                    auto [heading, tau] =
+                        straightMove(p, move.target, averagedCurrent(flow, p, move.target, z, waypoint.t), speed);
                     if (!std::isfinite(tau))
                     {
                         heading = move.heading;
                         tau = move.tau;
                     }
                     ++result.openLoopMoves;
-                    const Trajectory piece = integrateConstantVelocity(flow, asv.waterVelocity(heading),
-                                                                       waypoint.state.position, waypoint.t, tau,
-                                                                       shooting.integrator);
+                    const Trajectory piece =
+                        integrateConstantVelocity(flow, asv.waterVelocity(heading), waypoint.state.position, waypoint.t,
+                                                  tau, shooting.integrator);
                     std::vector<Eigen::Vector3d> polyline;
                     for (const auto &sample : piece)
                         polyline.push_back(sample.p);
@@ -174,8 +175,8 @@ namespace ompl
                     }
                     // A few re-aimed approaches: each lands closer, as the model's error shrinks with the distance.
                     const Move onto{goal, 0.0, 0.0};
-                    for (int attempt = 0; attempt < 3 && plan.failureReason.empty() &&
-                                          distanceTo(goal) > problem.goalTolerance;
+                    for (int attempt = 0;
+                         attempt < 3 && plan.failureReason.empty() && distanceTo(goal) > problem.goalTolerance;
                          ++attempt)
                         if (!shootAt(goal) && !reaim(onto))
                             plan.failureReason = "the approach to the goal collides";
@@ -246,8 +247,7 @@ namespace ompl
             // would delay the search's schedule by up to dt a move against the executed one, and in a time-varying
             // flow a plan executed on another schedule meets another current.
             const long stride = timeInvariant ? 0 : buckets + 1;
-            auto key = [&](long node, double t)
-            {
+            auto key = [&](long node, double t) {
                 return timeInvariant ? node
                                      : node * stride + std::min(buckets, static_cast<long>((t - departure) / dt));
             };
