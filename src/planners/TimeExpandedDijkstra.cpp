@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <optional>
 #include <queue>
 #include <unordered_map>
 #include "AsvProblem.hpp"
@@ -78,7 +77,7 @@ namespace ompl
                 chose. When a target cannot be shot (the shooter seeds from the currents at the two ends, which in a
                 vortex may both exceed the vessel's speed where their average does not), the vessel re-aims by the
                 search's own model from where it is, and the next shot takes up the deviation. The goal is approached
-               the same way when the path ends outside its disc. */
+                the same way when the path ends outside its disc. */
             void execute(const FlowGraphProblem &problem, double departure, const std::vector<Move> &moves, double cell,
                          double horizon, const StopRequest &stop, TimeExpandedResult &result)
             {
@@ -131,9 +130,11 @@ namespace ompl
                     append(shot.trim.heading, shot.trajectory);
                     return true;
                 };
-                // One open-loop move by the search's model from where the vessel is, or the search's own heading
-                // and duration when the model sees no way there now; false if it collides.
-                auto reaim = [&](const Move &move)
+                auto where = [](const Eigen::Vector2d &p)
+                { return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")"; };
+                // One open-loop move by the search's model from where the vessel is, or with the search's own heading
+                // and duration when the model sees no way there now. Returns why it cannot be made, or "".
+                auto reaim = [&](const Move &move) -> std::string
                 {
                     const Eigen::Vector2d p = waypoint.state.position.head<2>();
                     auto [heading, tau] =
@@ -143,6 +144,8 @@ namespace ompl
                         heading = move.heading;
                         tau = move.tau;
                     }
+                    if (!(tau > 0.0))
+                        return "no shot reaches " + where(move.target) + " and the current there cannot be stemmed";
                     ++result.openLoopMoves;
                     const Trajectory piece =
                         integrateConstantVelocity(flow, asv.waterVelocity(heading), waypoint.state.position, waypoint.t,
@@ -151,12 +154,10 @@ namespace ompl
                     for (const auto &sample : piece)
                         polyline.push_back(sample.p);
                     if (problem.environment && !problem.environment->isPathValid(polyline))
-                        return false;
+                        return "no shot reaches " + where(move.target) + " and the open-loop move there collides";
                     append(heading, piece);
-                    return true;
+                    return "";
                 };
-                auto where = [](const Eigen::Vector2d &p)
-                { return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")"; };
                 try
                 {
                     for (std::size_t i = 0; i < moves.size() && plan.failureReason.empty(); ++i)
@@ -167,19 +168,15 @@ namespace ompl
                             break;
                         }
                         // The start may sit on its cell's centre: nothing to shoot.
-                        const bool reached =
-                            distanceTo(moves[i].target) <= shooting.tolerance || shootAt(moves[i].target);
-                        if (!reached && !reaim(moves[i]))
-                            plan.failureReason =
-                                "no shot reaches " + where(moves[i].target) + " and the open-loop move there collides";
+                        if (distanceTo(moves[i].target) > shooting.tolerance && !shootAt(moves[i].target))
+                            plan.failureReason = reaim(moves[i]);
                     }
                     // A few re-aimed approaches: each lands closer, as the model's error shrinks with the distance.
-                    const Move onto{goal, 0.0, 0.0};
                     for (int attempt = 0;
                          attempt < 3 && plan.failureReason.empty() && distanceTo(goal) > problem.goalTolerance;
                          ++attempt)
-                        if (!shootAt(goal) && !reaim(onto))
-                            plan.failureReason = "the approach to the goal collides";
+                        if (!shootAt(goal))
+                            plan.failureReason = reaim(Move{goal, 0.0, 0.0});
                 }
                 catch (const OutOfDomainError &e)
                 {
