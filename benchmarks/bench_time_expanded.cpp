@@ -19,10 +19,12 @@
 #include <vector>
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/model/GliderModel.hpp"
 #include "ompl_glider/planners/AsvQuery.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
+#include "ompl_glider/steer/Integrate.hpp"
 
 using namespace ompl::glider;
 namespace ob = ompl::base;
@@ -42,6 +44,30 @@ namespace
             for (const auto &zone : env.zones())
                 worst = std::min(worst, (sample.p.head<2>() - zone.center).norm() - zone.radius);
         return worst;
+    }
+
+    /** The re-integration check, with an integrator much tighter than the planners': the worst distance (m) between
+        a segment re-integrated from its 'from' and its 'to', and where the chain executed open loop from the start
+        ends (distance from the goal, m). */
+    std::pair<double, double> reintegrate(const Plan &plan, const FlowField &flow, double speed,
+                                          const Eigen::Vector3d &goal)
+    {
+        const IntegratorSettings tight{1e-10, 1e-10, 0.01, 0.05, true};
+        const AsvModel asv(speed);
+        double worst = 0.0;
+        Eigen::Vector3d chain = plan.waypoints.front().state.position;
+        for (const auto &segment : plan.segments)
+        {
+            const Eigen::Vector3d water = asv.waterVelocity(segment.trim.heading);
+            worst = std::max(
+                worst, (integrateConstantVelocity(flow, water, segment.from, segment.startTime, segment.duration, tight)
+                            .back()
+                            .p -
+                        segment.to)
+                           .norm());
+            chain = integrateConstantVelocity(flow, water, chain, segment.startTime, segment.duration, tight).back().p;
+        }
+        return {worst, (chain - goal).head<2>().norm()};
     }
 
     /** One case of the equal-travel-time comparison. */
@@ -82,10 +108,20 @@ namespace
         const double target = reference.duration();
         auto stat = [&](const char *key) { return reference.stats.count(key) ? reference.stats.at(key) : 0.0; };
         std::printf(
-            "   PFTDSP (%s): solved %d, T_Lambda %.3f s, T_sigma %.3f s, graph %.0f nodes %.0f edges, wall %.3f s\n",
+            "   PFTDSP (%s): solved %d, T_Lambda %.3f s, T_sigma %.3f s, graph %.0f nodes %.0f edges, wall %.3f s "
+            "(build %.3f, policy %.3f, synthesis %.3f)\n",
             settings.empty() ? "defaults" : settings.c_str(), reference.solved ? 1 : 0,
             reference.discrete ? reference.discrete->travelTimeS : 0.0, target, stat("graph_nodes"),
-            stat("graph_edges"), pftdspSeconds);
+            stat("graph_edges"), pftdspSeconds, stat("build_time_s"), stat("tdsp_solve_time_s"),
+            stat("synthesis_time_s"));
+        const Eigen::Vector3d goal(c.goal.x(), c.goal.y(), 0.0);
+        if (reference.solved)
+        {
+            const auto [worst, chain] = reintegrate(reference, *c.flow, c.speed, goal);
+            std::printf(
+                "   PFTDSP re-integrated: worst segment landing %.2e m, open-loop chain ends %.3f m from the goal\n",
+                worst, chain);
+        }
         if (std::isfinite(c.optimum))
             std::printf("   Zermelo optimum T* = %.4f s: PFTDSP T_sigma / T* = %.4f\n", c.optimum, target / c.optimum);
         if (!reference.solved)
@@ -93,8 +129,9 @@ namespace
             std::printf("   PFTDSP did not solve (%s): no equal-time comparison\n", reference.failureReason.c_str());
             return;
         }
-        std::printf("   %-10s %-8s %-6s %-10s %-10s %-8s %-6s %-6s %-10s %-9s %-9s\n", "cells", "bucket_s", "radius",
-                    "T_search", "T_exec", "miss_m", "shots", "open", "settled", "search_s", "wall_s");
+        std::printf("   %-10s %-8s %-6s %-10s %-10s %-8s %-9s %-8s %-6s %-6s %-10s %-9s %-9s\n", "cells", "bucket_s",
+                    "radius", "T_search", "T_exec", "miss_m", "reint_m", "chain_m", "shots", "open", "settled",
+                    "search_s", "wall_s");
         FlowGraphProblem problem;
         problem.flow = c.flow;
         problem.lower = Eigen::Vector3d(c.lower.x(), c.lower.y(), 0);
@@ -118,11 +155,14 @@ namespace
             const double seconds = now() - begin;
             const Plan &plan = result.plan;
             const bool equal = !matched && plan.solved && result.executedTime <= 1.01 * target;
-            std::printf("   %4dx%-5d %-8.4f %-6d %-10.3f %-10.3f %-8.3f %-6zu %-6zu %-10zu %-9.3f %-9.3f%s%s\n",
-                        s.cellsX, s.cellsY, s.timeStep, s.moveRadius, result.travelTime, result.executedTime,
-                        result.reached ? plan.stats.at("replay_miss_m") : -1.0, result.shots, result.openLoopMoves,
-                        result.settled, result.searchSeconds, seconds, equal ? " <- equal time" : "",
-                        plan.solved ? "" : (" (" + plan.failureReason + ")").c_str());
+            const auto [worst, chain] = plan.segments.empty() ? std::pair<double, double>{-1.0, -1.0}
+                                                              : reintegrate(plan, *c.flow, c.speed, goal);
+            std::printf(
+                "   %4dx%-5d %-8.4f %-6d %-10.3f %-10.3f %-8.3f %-9.2e %-8.3f %-6zu %-6zu %-10zu %-9.3f %-9.3f%s%s\n",
+                s.cellsX, s.cellsY, s.timeStep, s.moveRadius, result.travelTime, result.executedTime,
+                result.reached ? plan.stats.at("replay_miss_m") : -1.0, worst, chain, result.shots,
+                result.openLoopMoves, result.settled, result.searchSeconds, seconds, equal ? " <- equal time" : "",
+                plan.solved ? "" : (" (" + plan.failureReason + ")").c_str());
             if (equal)
             {
                 matched = true;
