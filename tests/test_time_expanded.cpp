@@ -1,6 +1,7 @@
 #define BOOST_TEST_MODULE time_expanded
 #include <boost/test/unit_test.hpp>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <array>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
 #include "ompl_glider/env/Environment.hpp"
@@ -112,21 +113,30 @@ BOOST_AUTO_TEST_CASE(vortex_sequence_plan_arrives_and_is_consistent)
     problem.start = Eigen::Vector3d(0.5, 1.0, 0);
     problem.goal = Eigen::Vector3d(8.5, 2.0, 0);
     problem.goalTolerance = 0.5;
-    TimeExpandedSettings settings;
-    settings.cellsX = 36;
-    settings.cellsY = 12;
-    settings.timeStep = 0.1;
-    settings.horizon = 60.0;
-    const TimeExpandedResult result = planTimeExpanded(problem, 0.0, settings);
-    BOOST_REQUIRE(result.reached);
-    BOOST_TEST_MESSAGE("vortices: search " << result.travelTime << " executed " << result.executedTime << " shots "
-                                           << result.shots << " open loop " << result.openLoopMoves << " settled "
-                                           << result.settled);
-    BOOST_REQUIRE_MESSAGE(result.plan.solved, result.plan.failureReason);
-    BOOST_CHECK_GT(result.settled, 36u * 12u);  // labels per cell and step, not per cell
-    checkConsistent(result.plan, *flow, problem);
-    // Nothing reaches the goal faster than at the vessel's speed plus the strongest current along the distance.
-    BOOST_CHECK_GE(result.executedTime, (std::hypot(8.0, 1.0) - 0.5) / (0.5 + flow->maxSpeed()));
+    // The benchmark's first three levels, and a finer time bucket.
+    const std::vector<std::array<double, 4>> levels{
+        {18, 6, 1.0, 2}, {36, 12, 0.5, 3}, {36, 12, 0.1, 2}, {72, 24, 0.25, 4}};
+    for (const auto &[cellsX, cellsY, bucket, radius] : levels)
+    {
+        TimeExpandedSettings settings;
+        settings.cellsX = static_cast<int>(cellsX);
+        settings.cellsY = static_cast<int>(cellsY);
+        settings.timeStep = bucket;
+        settings.moveRadius = static_cast<int>(radius);
+        settings.horizon = 60.0;
+        const TimeExpandedResult result = planTimeExpanded(problem, 0.0, settings);
+        BOOST_REQUIRE(result.reached);
+        BOOST_TEST_MESSAGE("vortices " << cellsX << "x" << cellsY << " bucket " << bucket << " radius " << radius
+                                       << ": search " << result.travelTime << " executed " << result.executedTime
+                                       << " shots " << result.shots << " open loop " << result.openLoopMoves
+                                       << " settled " << result.settled);
+        BOOST_REQUIRE_MESSAGE(result.plan.solved, result.plan.failureReason);
+        // Labels per cell and bucket, not per cell.
+        BOOST_CHECK_GT(result.settled, static_cast<std::size_t>(settings.cellsX * settings.cellsY));
+        checkConsistent(result.plan, *flow, problem);
+        // Nothing reaches the goal faster than at the vessel's speed plus the strongest current along the distance.
+        BOOST_CHECK_GE(result.executedTime, (std::hypot(8.0, 1.0) - 0.5) / (0.5 + flow->maxSpeed()));
+    }
 }
 
 BOOST_AUTO_TEST_CASE(time_varying_turning_flow_plan_arrives_and_is_consistent)
