@@ -15,6 +15,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 #include "ompl_glider/flow/FlowFactory.hpp"
@@ -86,47 +87,62 @@ namespace
         double optimum{std::nan("")};
     };
 
-    void equalTravelTime(const EqualTimeCase &c, int levels)
+    /** PFTDSP on the case (with \a synthesis when not empty): its plan and wall time, reported as one line. */
+    std::pair<Plan, double> runPftdsp(const EqualTimeCase &c, const std::string &synthesis)
     {
-        std::printf("\n1. %s\n", c.title.c_str());
         const AsvQuery query = makeAsvQuery(c.lower, c.upper, c.start, c.goal, c.tolerance);
         FlowGraphVehicle vehicle;
         vehicle.asvSpeed = c.speed;
         auto pftdsp = std::make_shared<PFTDSP>(query.si, c.flow, nullptr, vehicle);
+        auto params = c.pftdspParams;
+        if (!synthesis.empty())
+            params.emplace_back("synthesis", synthesis);
         std::string settings;
-        for (const auto &[key, value] : c.pftdspParams)
+        for (const auto &[key, value] : params)
         {
             pftdsp->params().setParam(key, value);
             settings += (settings.empty() ? "" : ", ") + key + " " + value;
         }
         pftdsp->setProblemDefinition(query.pdef);
         pftdsp->setup();
-        double begin = now();
+        const double begin = now();
         pftdsp->solve(ob::timedPlannerTerminationCondition(1200.0));
-        const double pftdspSeconds = now() - begin;
-        const Plan &reference = pftdsp->plan();
-        const double target = reference.duration();
-        auto stat = [&](const char *key) { return reference.stats.count(key) ? reference.stats.at(key) : 0.0; };
+        const double seconds = now() - begin;
+        const Plan &plan = pftdsp->plan();
+        auto stat = [&](const char *key) { return plan.stats.count(key) ? plan.stats.at(key) : 0.0; };
         std::printf(
             "   PFTDSP (%s): solved %d, T_Lambda %.3f s, T_sigma %.3f s, graph %.0f nodes %.0f edges, wall %.3f s "
             "(build %.3f, policy %.3f, synthesis %.3f)\n",
-            settings.empty() ? "defaults" : settings.c_str(), reference.solved ? 1 : 0,
-            reference.discrete ? reference.discrete->travelTimeS : 0.0, target, stat("graph_nodes"),
-            stat("graph_edges"), pftdspSeconds, stat("build_time_s"), stat("tdsp_solve_time_s"),
-            stat("synthesis_time_s"));
+            settings.empty() ? "defaults" : settings.c_str(), plan.solved ? 1 : 0,
+            plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration(), stat("graph_nodes"), stat("graph_edges"),
+            seconds, stat("build_time_s"), stat("tdsp_solve_time_s"), stat("synthesis_time_s"));
         const Eigen::Vector3d goal(c.goal.x(), c.goal.y(), 0.0);
-        if (reference.solved)
+        if (plan.solved)
         {
-            const auto [worst, chain] = reintegrate(reference, *c.flow, c.speed, goal);
+            const auto [worst, chain] = reintegrate(plan, *c.flow, c.speed, goal);
             std::printf(
                 "   PFTDSP re-integrated: worst segment landing %.2e m, open-loop chain ends %.3f m from the goal\n",
                 worst, chain);
         }
+        else
+            std::printf("   PFTDSP did not solve: %s\n", plan.failureReason.c_str());
+        return {plan, seconds};
+    }
+
+    void equalTravelTime(const EqualTimeCase &c, int levels)
+    {
+        std::printf("\n1. %s\n", c.title.c_str());
+        auto [reference, pftdspSeconds] = runPftdsp(c, "");
+        // The thesis's own synthesis (6.1.2: one control per stage, closest to the schedule) when the default fails.
+        if (!reference.solved)
+            std::tie(reference, pftdspSeconds) = runPftdsp(c, "schedule");
+        const double target = reference.duration();
+        const Eigen::Vector3d goal(c.goal.x(), c.goal.y(), 0.0);
         if (std::isfinite(c.optimum))
             std::printf("   Zermelo optimum T* = %.4f s: PFTDSP T_sigma / T* = %.4f\n", c.optimum, target / c.optimum);
         if (!reference.solved)
         {
-            std::printf("   PFTDSP did not solve (%s): no equal-time comparison\n", reference.failureReason.c_str());
+            std::printf("   no equal-time comparison\n");
             return;
         }
         std::printf("   %-10s %-8s %-6s %-10s %-10s %-8s %-9s %-8s %-6s %-6s %-10s %-9s %-9s\n", "cells", "bucket_s",
@@ -150,7 +166,7 @@ namespace
             s.cellsY <<= level;
             s.timeStep /= 1 << level;
             s.moveRadius += level;
-            begin = now();
+            const double begin = now();
             const TimeExpandedResult result = planTimeExpanded(problem, 0.0, s);
             const double seconds = now() - begin;
             const Plan &plan = result.plan;
