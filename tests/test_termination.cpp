@@ -19,24 +19,54 @@ namespace
     {
         ompl::glider::SolveOptions options;
         options.timeLimit = limit;
-        options.params["threads"] = "2";
         const auto start = std::chrono::steady_clock::now();
         plan = ompl::glider::solveScenario(scenario, options);
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
 }  // namespace
 
+namespace
+{
+    /** \brief The glider scenario of the reliability tests with \a planner and \a params, in a strong shear that
+        makes shots expensive. */
+    std::string gliderScenario(const std::string &planner, const std::string &params)
+    {
+        return smallScenario("planner: {name: " + planner + ", time_limit_s: 10, seed: 1, params: {" + params + "}}\n",
+                             "flow: {type: linear_shear, rate: 0.002, y_range: [-50, 50]}\n");
+    }
+
+    /** \brief The same domain and shear for a surface vessel. */
+    std::string vesselScenario(const std::string &planner, const std::string &params)
+    {
+        return "name: small-asv\n"
+               "vehicle: {type: asv, speed_mps: 0.5}\n"
+               "flow: {type: linear_shear, rate: 0.002, y_range: [-50, 50]}\n"
+               "bounds: {x: [0, 600], y: [-50, 50]}\n"
+               "start: {x: 50, y: 0}\n"
+               "goal: {x: 550, y: 0, tolerance_m: 2}\n"
+               "objective: time\n"
+               "planner: {name: " +
+               planner + ", time_limit_s: 10, seed: 1, params: {" + params + "}}\n";
+    }
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
 {
-    // Per planner, problem sizes where one phase alone takes longer than the largest limit. TrimFMT: 80000 nodes
-    // and 6 million candidate pairs make sampling and edge building the long phase, then the search in a strong
-    // shear that makes shots expensive. The time-optimal planners: a PRM* roadmap and a fine state-line grid with
-    // many departure partitions (graph building), and many branches (synthesis).
+    // Per planner, problems where one phase alone takes longer than the largest limit. TrimFMT: 80000 nodes and 6
+    // million candidate pairs make sampling and edge building the long phase, then the search. The time-optimal
+    // planners: a PRM* roadmap and a fine state-line grid with many departure partitions (graph building), many
+    // branches (synthesis); the time-expanded baseline: a fine lattice with fine time buckets (the search).
     const std::map<std::string, std::vector<std::string>> sizes{
-        {"TrimFMT", {"num_positions: 2500, num_angle_pairs: 32", "num_positions: 3000, num_angle_pairs: 16"}},
+        {"TrimFMT",
+         {gliderScenario("TrimFMT", "num_positions: 2500, num_angle_pairs: 32, threads: 2"),
+          gliderScenario("TrimFMT", "num_positions: 3000, num_angle_pairs: 16, threads: 2")}},
         {"PFTDSP",
-         {"graph: prm, samples: 3000, partitions: 64", "graph: grid, cells: '60,10', partitions: 64",
-          "graph: grid, cells: '12,3', partitions: 8, branches: 400"}}};
+         {gliderScenario("PFTDSP", "graph: prm, samples: 3000, partitions: 64, threads: 2"),
+          gliderScenario("PFTDSP", "graph: grid, cells: '60,10', partitions: 64, threads: 2"),
+          gliderScenario("PFTDSP", "graph: grid, cells: '12,3', partitions: 8, branches: 400, threads: 2"),
+          vesselScenario("PFTDSP", "graph: grid, cells: '120,20', partitions: 64, threads: 2")}},
+        {"TimeExpandedDijkstra",
+         {vesselScenario("TimeExpandedDijkstra", "cells_x: 1200, cells_y: 200, move_radius: 3, time_step_s: 0.01")}}};
     for (const std::string &planner : ompl::glider::solvablePlanners())
     {
         const auto own = sizes.find(planner);
@@ -45,14 +75,13 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
             BOOST_ERROR("no termination problem sizes for planner " << planner);
             continue;
         }
-        for (const std::string &size : own->second)
+        for (const std::string &text : own->second)
             for (const double limit : {0.05, 0.2, 0.6})
             {
+                const std::size_t params = text.rfind("params: {");
+                const std::string size = text.substr(params + 9, text.rfind("}}") - params - 9);
                 BOOST_TEST_CONTEXT(planner << " with " << size << ", limit " << limit << " s")
                 {
-                    const std::string text = smallScenario(
-                        "planner: {name: " + planner + ", time_limit_s: 10, seed: 1, params: {" + size + "}}\n",
-                        "flow: {type: linear_shear, rate: 0.002, y_range: [-50, 50]}\n");
                     const auto scenario = ompl::glider::loadScenarioFromString(text, "termination.yaml", ".");
                     ompl::glider::Plan plan;
                     const double seconds = timedSolve(scenario, limit, plan);

@@ -84,7 +84,17 @@ namespace ompl
                     const auto it = plan.stats.find(key);
                     return it == plan.stats.end() ? 0.0 : it->second;
                 };
-                if (!plan.discrete)
+                if (plan.planner == "TimeExpandedDijkstra")
+                    out += "  lattice     " + fixed("%.0f x ", stat("te_cells_x")) +
+                           fixed("%.0f cells, ", stat("te_cells_y")) +
+                           fixed("%.3g s buckets, ", stat("te_time_step_s")) +
+                           fixed("%.0f labels settled; ", stat("te_settled")) +
+                           fixed("search estimate %.3f s, ", stat("te_travel_time_s")) +
+                           fixed("executed %.3f s ", stat("te_executed_time_s")) +
+                           fixed("(%.0f moves shot, ", stat("te_shots")) +
+                           fixed("%.0f open loop); ", stat("te_open_loop_moves")) +
+                           fixed("%.2f s\n", stat("solve_time_s"));
+                else if (!plan.discrete)
                     out += "  search      " + fixed("%.0f samples", stat("samples")) +
                            fixed(" at %.0f positions, ", stat("positions")) + fixed("%.0f shots", stat("shots")) +
                            fixed(" (%.0f feasible), ", stat("shots_feasible")) +

@@ -1,13 +1,16 @@
 #include "ompl_glider/io/PftdspSolve.hpp"
 
 #include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <optional>
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/base/GliderValidityChecker.hpp"
+#include "ompl_glider/planners/AsvQuery.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
+#include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Interrupt.hpp"
 
@@ -105,84 +108,93 @@ namespace ompl
             vehicle.asvSpeed = scenario.asvSpeed;
             vehicle.glider = scenario.gliderModel();
             vehicle.energy = scenario.energy;
+            const std::string &name = scenario.planner.name;
+            const bool baseline = name == "TimeExpandedDijkstra";
+            if (baseline && glider)
+                throw InputError(scenario.where("vehicle.type") +
+                                 "TimeExpandedDijkstra plans for a surface vessel (asv), not a glider");
+            if (baseline && scenario.departureWindow)
+                throw InputError(scenario.where("departure_window_s") +
+                                 "TimeExpandedDijkstra plans one departure; a window needs PFTDSP or HierarchicalRRT");
+
             ompl::base::SpaceInformationPtr si;
+            ompl::base::ProblemDefinitionPtr pdef;
             if (glider)
             {
                 auto space = std::make_shared<GliderTrimStateSpace>(vehicle.glider, env->lower(), env->upper());
                 si = std::make_shared<ompl::base::SpaceInformation>(space);
                 si->setStateValidityChecker(std::make_shared<GliderValidityChecker>(si, env));
+                si->setup();
+                VehicleState startState = scenario.start;
+                if (!vehicle.glider.admitsSteadyGlide(startState.attitude.glideAngle, startState.attitude.ballast))
+                {
+                    // The planner chooses the first trim itself; a node state only needs to be a valid trim.
+                    startState.attitude.glideAngle = -vehicle.glider.glideAngleMax();
+                    startState.attitude.ballast = vehicle.glider.params().mbMax;
+                }
+                ompl::base::ScopedState<> start(si), goalState(si);
+                space->fromVehicleState(startState, start.get());
+                space->fromVehicleState({scenario.goal.position, startState.attitude}, goalState.get());
+                pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+                pdef->addStartState(start);
+                auto goalRegion = std::make_shared<ompl::base::GoalState>(si);
+                goalRegion->setState(goalState);
+                goalRegion->setThreshold(scenario.goal.tolerance);
+                pdef->setGoal(goalRegion);
             }
             else
             {
-                auto space = std::make_shared<ompl::base::RealVectorStateSpace>(2);
-                ompl::base::RealVectorBounds bounds(2);
-                for (int i = 0; i < 2; ++i)
-                {
-                    bounds.setLow(i, env->lower()[i]);
-                    bounds.setHigh(i, env->upper()[i]);
-                }
-                space->setBounds(bounds);
-                si = std::make_shared<ompl::base::SpaceInformation>(space);
-                const double z = scenario.start.position.z();
-                si->setStateValidityChecker(
-                    [env, z](const ompl::base::State *state)
-                    {
-                        const auto *v = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                        return env->isValid(Eigen::Vector3d(v[0], v[1], z));
-                    });
+                const AsvQuery query = makeAsvQuery(env->lower().head<2>(), env->upper().head<2>(),
+                                                    scenario.start.position.head<2>(), scenario.goal.position.head<2>(),
+                                                    scenario.goal.tolerance, env, scenario.start.position.z());
+                si = query.si;
+                pdef = query.pdef;
             }
-            si->setup();
-            auto planner = std::make_shared<PFTDSP>(si, planningField, env, vehicle);
+
+            std::shared_ptr<ompl::base::Planner> planner;
+            std::function<Plan()> result;
+            if (baseline)
+            {
+                auto dijkstra = std::make_shared<TimeExpandedDijkstra>(si, planningField, env, scenario.asvSpeed);
+                dijkstra->setDeparture(scenario.departureTime);
+                planner = dijkstra;
+                result = [dijkstra] { return dijkstra->result().plan; };
+            }
+            else
+            {
+                auto pftdsp = std::make_shared<PFTDSP>(si, planningField, env, vehicle);
+                pftdsp->setDeparture(scenario.departureTime);
+                if (scenario.departureWindow)
+                    pftdsp->setDepartureWindow(scenario.departureWindow);
+                pftdsp->setGoalAnyDepth(scenario.goal.anyDepth);
+                planner = pftdsp;
+                result = [pftdsp] { return pftdsp->plan(); };
+            }
             for (const auto &[key, value] : params)
             {
                 if (!planner->params().hasParam(key))
-                    throw InputError(scenario.path + ": key 'planner.params." + key +
-                                     "': PFTDSP has no such parameter");
-                if (!planner->params().setParam(key, value))
-                    throw InputError(scenario.path + ": key 'planner.params." + key + "': cannot use '" + value + "'");
-            }
-            planner->setDeparture(scenario.departureTime);
-            if (scenario.departureWindow)
-                planner->setDepartureWindow(scenario.departureWindow);
-            planner->setGoalAnyDepth(scenario.goal.anyDepth);
-
-            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            auto toState = [&](const VehicleState &v, ompl::base::State *state)
-            {
-                if (glider)
-                    si->getStateSpace()->as<GliderTrimStateSpace>()->fromVehicleState(v, state);
-                else
                 {
-                    auto *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-                    values[0] = v.position.x();
-                    values[1] = v.position.y();
+                    std::vector<std::string> names;
+                    planner->params().getParamNames(names);
+                    std::string known;
+                    for (const auto &n : names)
+                        known += (known.empty() ? "" : ", ") + n;
+                    throw InputError(scenario.where("planner.params." + key) + name + " has no parameter '" + key +
+                                     "' (known: " + known + ")");
                 }
-            };
-            ompl::base::ScopedState<> start(si), goalState(si);
-            VehicleState startState = scenario.start;
-            if (glider &&
-                !vehicle.glider.admitsSteadyGlide(startState.attitude.glideAngle, startState.attitude.ballast))
-            {
-                // The planner chooses the first trim itself; a node state only needs to be a valid trim.
-                startState.attitude.glideAngle = -vehicle.glider.glideAngleMax();
-                startState.attitude.ballast = vehicle.glider.params().mbMax;
+                if (!planner->params().setParam(key, value))
+                    throw InputError(scenario.where("planner.params." + key) + "cannot use '" + value + "'");
             }
-            toState(startState, start.get());
-            VehicleState goal;
-            goal.position = scenario.goal.position;
-            goal.attitude = startState.attitude;
-            toState(goal, goalState.get());
-            pdef->addStartState(start);
-            auto goalRegion = std::make_shared<ompl::base::GoalState>(si);
-            goalRegion->setState(goalState);
-            goalRegion->setThreshold(scenario.goal.tolerance);
-            pdef->setGoal(goalRegion);
             planner->setProblemDefinition(pdef);
             planner->setup();
+            const auto started = std::chrono::steady_clock::now();
             planner->solve(ptc);
-            Plan plan = planner->plan();
+            Plan plan = result();
             plan.planner = planner->getName();
             plan.stats["time_limit_s"] = limit;
+            if (!plan.stats.count("solve_time_s"))
+                plan.stats["solve_time_s"] =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             if (!plan.solved && interruptRequested())
                 plan.failureReason = "interrupted (SIGINT): " + plan.failureReason;
             if (frozenAt && plan.waypoints.size() > 1)
