@@ -1,9 +1,8 @@
 #define BOOST_TEST_MODULE zermelo
 #include <boost/test/unit_test.hpp>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
+#include "ompl_glider/planners/AsvQuery.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 
 // Zermelo's navigation problem against its analytic optima, with PFTDSP at its default settings: a time-optimal
@@ -18,21 +17,11 @@ namespace
                  const Eigen::Vector2d &upper, const Eigen::Vector2d &start, const Eigen::Vector2d &goal,
                  double tolerance)
     {
-        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-        ob::RealVectorBounds bounds(2);
-        for (int i = 0; i < 2; ++i)
-        {
-            bounds.setLow(i, lower[i]);
-            bounds.setHigh(i, upper[i]);
-        }
-        space->setBounds(bounds);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker([](const ob::State *) { return true; });
-        si->setup();
+        const AsvQuery query = makeAsvQuery(lower, upper, start, goal, tolerance);
         FlowGraphVehicle vehicle;
         vehicle.asvSpeed = speed;
-        auto planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
-        auto pdef = testsupport::asvProblem(si, start, goal, tolerance);
+        auto planner = std::make_shared<PFTDSP>(query.si, flow, nullptr, vehicle);
+        const auto &pdef = query.pdef;
         planner->setProblemDefinition(pdef);
         planner->setup();
         planner->solve(ob::timedPlannerTerminationCondition(120.0));
