@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE benchmark_cli
 #include <boost/test/unit_test.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -179,4 +180,26 @@ BOOST_AUTO_TEST_CASE(bad_input_is_one_line_and_exit_code_one)
     const Result p = run(benchmarkCommand(param, work / "none"));
     BOOST_CHECK_EQUAL(p.status, 1);
     BOOST_CHECK_NE(p.output.find("'num_sample'"), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(memory_limit_refuses_a_graph_up_front)
+{
+    // benchmark.memory_limit_mb reaches the planners' own estimates: 20000 positions of 4 attitudes need about
+    // 15 MB, over a limit of 8 MB, so the run is refused before sampling, with the estimate, and recorded as failed.
+    std::string text = scenarioText;
+    auto change = [&text](const std::string &from, const std::string &to)
+    { text.replace(text.find(from), from.size(), to); };
+    change("sampler: random, num_samples: 120", "num_positions: 20000");
+    change("planners: [TrimFMT, ompl::control::SST, ompl::geometric::RRTstar]", "planners: [TrimFMT]");
+    change("runs: 3", "runs: 1");
+    change("memory_limit_mb: 2048", "memory_limit_mb: 8");
+    const fs::path scenario = writeScenario("bench_memory.yaml", text);
+    const fs::path out = work / "memory";
+    fs::remove_all(out);
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = run(benchmarkCommand(scenario, out));
+    BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 5.0);
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK_NE(r.output.find("more than the memory limit of 8 MB (benchmark.memory_limit_mb)"), std::string::npos);
+    BOOST_CHECK(fs::exists(out / "bench_cli.geometric.log"));
 }

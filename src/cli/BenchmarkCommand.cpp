@@ -20,6 +20,7 @@
 #include "ompl_glider/planners/PlannerRegistry.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Memory.hpp"
 
 namespace ompl
 {
@@ -169,6 +170,9 @@ namespace ompl
                                                                ompl::tools::Benchmark::RunProperties &run)
                                           { recordPlan(registry, inputs, planner, run); });
 
+                // OMPL's monitor stops a run that grows past the limit; the planners' own estimates refuse a graph
+                // that could not fit before allocating it.
+                setMemoryLimitMb(scenario.benchmark.memoryLimitMb);
                 ompl::tools::Benchmark::Request request(options.timeLimit.value_or(scenario.benchmark.timeLimit),
                                                         scenario.benchmark.memoryLimitMb, runs);
                 request.displayProgress = false;
