@@ -32,9 +32,7 @@ endforeach()
 # known_failure` and then prints this list, so CI measures everything else without hiding that these fail.
 #  - test_termination: TrimFMT overshoots a 0.6 s limit by 0.2-0.4 s with ~80,000 nodes (sample generation and
 #    plan assembly do not poll the termination condition yet). Issue 10.
-#  - test_hierarchical_rrt: after the policy-driven PFTDSP synthesis landed, the open-loop chain replay through the
-#    vortex sequence ends 1.9 m from the goal (allowed 0.55 m). Issue 7.
-set(OMPL_GLIDER_KNOWN_FAILURES test_termination test_hierarchical_rrt)
+set(OMPL_GLIDER_KNOWN_FAILURES test_termination)
 foreach(name ${OMPL_GLIDER_KNOWN_FAILURES})
     if(TEST ${name})
         set_tests_properties(${name} PROPERTIES LABELS known_failure)

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <random>
-#include <sstream>
-#include "AsvProblem.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl
@@ -15,6 +15,7 @@ namespace ompl
     {
         namespace
         {
+            constexpr double kPi = 3.14159265358979323846;
             // Crossings this close to a grid vertex (as a fraction of the line) belong to no line, as in FlowGraph.
             constexpr double kVertexMargin = 1e-3;
 
@@ -29,12 +30,13 @@ namespace ompl
                 FlowVehicleState state;
                 int parent{-1};
                 int root{-1};
-                FlowLeg leg;
+                std::vector<FlowLeg> legs;
                 bool arrived{false};
             };
 
-            /** The water velocity that carries the vehicle straight towards \a target in the local current \a w,
-                or straight at it when the current is too strong to compensate; with the ground speed along it. */
+            /** The heading that carries the vehicle (horizontal water speed \a speed) straight towards \a target
+                in the local current \a w, or straight at it when the current is too strong to compensate; with the
+                ground speed along it. */
             std::pair<double, double> steer(const Eigen::Vector2d &from, const Eigen::Vector2d &target,
                                             const Eigen::Vector2d &w, double speed)
             {
@@ -52,10 +54,12 @@ namespace ompl
                 return {std::atan2(water.y(), water.x()), forward + w.dot(along)};
             }
 
+            /** The region union a stage grows in, its target (a state line or the goal region) and its sampler. */
             class Stage
             {
             public:
-                Stage(const FlowGraph &graph, int fromNode, int target, const EnvironmentPtr &environment)
+                Stage(const FlowGraph &graph, int fromNode, int target, const EnvironmentPtr &environment,
+                      const Eigen::Vector3d &reference)
                     : graph_(graph), target_(target), environment_(environment)
                 {
                     const auto &nodes = graph.nodes();
@@ -68,34 +72,37 @@ namespace ompl
                         const auto &r = graph.regions()[static_cast<std::size_t>(region)];
                         area_.push_back((r.upper - r.lower).prod() + (area_.empty() ? 0.0 : area_.back()));
                     }
-                }
-
-                /** Signed distance to the target: the state line (positive on the side of \a reference) or the goal
-                    disc (positive outside). */
-                std::function<double(const Eigen::Vector3d &)> distance(const Eigen::Vector3d &reference) const
-                {
-                    const auto &node = graph_.nodes()[static_cast<std::size_t>(target_)];
-                    if (target_ == graph_.goalNode())
+                    const auto &node = nodes[static_cast<std::size_t>(target)];
+                    if (target == graph.goalNode())
                     {
-                        const Eigen::Vector2d goal = graph_.problem().goal.head<2>();
                         // The crossing is located to within the integrator's tolerance: aim that much inside, so
                         // that it lands within the goal's radius rather than on it.
-                        const double tolerance =
-                            std::max(0.0, graph_.problem().goalTolerance - 10.0 * graph_.settings().integrator.absTol);
-                        return [goal, tolerance](const Eigen::Vector3d &p)
-                        { return (p.head<2>() - goal).norm() - tolerance; };
+                        const auto &problem = graph.problem();
+                        goal_ = problem.goal;
+                        flat_ = problem.goalAnyDepth || !problem.vehicle.isGlider();
+                        radius_ = std::max(0.0, problem.goalTolerance - 10.0 * graph.settings().integrator.absTol);
                     }
-                    const Eigen::Vector2d a = node.lineA, along = (node.lineB - node.lineA).normalized();
-                    auto side = [a, along](const Eigen::Vector3d &p)
+                    else
                     {
-                        const Eigen::Vector2d r = p.head<2>() - a;
-                        return along.x() * r.y() - along.y() * r.x();
-                    };
-                    const double sign = side(reference) < 0.0 ? -1.0 : 1.0;
-                    return [side, sign](const Eigen::Vector3d &p) { return sign * side(p); };
+                        lineA_ = node.lineA;
+                        along_ = (node.lineB - node.lineA).normalized();
+                        sign_ = side(reference) < 0.0 ? -1.0 : 1.0;
+                    }
                 }
 
-                /** True if a crossing of the target's line (or disc) at \a p counts as arriving there. */
+                /** Signed distance to the target, positive on the side the stage starts from: the state line (a
+                    vertical plane for a glider) or the goal region (a disc, or a ball at a goal depth). */
+                double toTarget(const Eigen::Vector3d &p) const
+                {
+                    if (target_ != graph_.goalNode())
+                        return sign_ * side(p);
+                    Eigen::Vector3d d = p - goal_;
+                    if (flat_)
+                        d.z() = 0.0;
+                    return d.norm() - radius_;
+                }
+
+                /** True if reaching the target at \a p counts as arriving there (not through a grid vertex). */
                 bool arrives(const Eigen::Vector3d &p) const
                 {
                     if (target_ == graph_.goalNode())
@@ -106,10 +113,10 @@ namespace ompl
                     return u >= kVertexMargin && u <= 1.0 - kVertexMargin;
                 }
 
-                /** Cut the trajectory before its first sample outside the stage's regions (an edge that leaves
-                    them ends at their border, as the RRT's extend step would); true if something of it is left and
-                    that is free of obstacles. */
-                bool clip(Trajectory &trajectory) const
+                /** Cut the legs before their first sample outside the stage's regions (an edge that leaves them
+                    ends at their border, as the RRT's extend step would). Returns nothing if no motion is left or
+                    what is left hits an obstacle, else whether it was cut. */
+                std::optional<bool> clip(std::vector<FlowLeg> &legs) const
                 {
                     constexpr double slack = 1e-6;
                     auto inside = [&](const Eigen::Vector3d &p)
@@ -122,19 +129,34 @@ namespace ompl
                                                       p.y() >= r.lower.y() - slack && p.y() <= r.upper.y() + slack;
                                            });
                     };
-                    const auto out = std::find_if(trajectory.begin(), trajectory.end(),
-                                                  [&](const TrajectoryPoint &sample) { return !inside(sample.p); });
-                    trajectory.erase(out, trajectory.end());
-                    if (trajectory.size() < 2)
-                        return false;
-                    std::vector<Eigen::Vector3d> polyline;
-                    polyline.reserve(trajectory.size());
-                    for (const auto &sample : trajectory)
-                        polyline.push_back(sample.p);
-                    return !environment_ || environment_->isPathValid(polyline);
+                    bool cut = false;
+                    for (std::size_t i = 0; i < legs.size() && !cut; ++i)
+                    {
+                        auto &trajectory = legs[i].trajectory;
+                        const auto out = std::find_if(trajectory.begin(), trajectory.end(),
+                                                      [&](const TrajectoryPoint &sample) { return !inside(sample.p); });
+                        if (out == trajectory.end())
+                            continue;
+                        cut = true;
+                        trajectory.erase(out, trajectory.end());
+                        legs.resize(trajectory.size() < 2 ? i : i + 1);
+                    }
+                    if (legs.empty())
+                        return std::nullopt;
+                    for (auto &leg : legs)
+                    {
+                        leg.duration = leg.trajectory.back().t - leg.startTime;
+                        std::vector<Eigen::Vector3d> polyline;
+                        polyline.reserve(leg.trajectory.size());
+                        for (const auto &sample : leg.trajectory)
+                            polyline.push_back(sample.p);
+                        if (environment_ && !environment_->isPathValid(polyline))
+                            return std::nullopt;
+                    }
+                    return cut;
                 }
 
-                /** A sample: on the target with probability \a bias, else uniform over the regions by area. */
+                /** A sample (x, y): on the target with probability \a bias, else uniform over the regions by area. */
                 Eigen::Vector2d sample(std::mt19937_64 &rng, double bias) const
                 {
                     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -158,25 +180,208 @@ namespace ompl
                 }
 
             private:
+                double side(const Eigen::Vector3d &p) const
+                {
+                    const Eigen::Vector2d r = p.head<2>() - lineA_;
+                    return along_.x() * r.y() - along_.y() * r.x();
+                }
+
                 const FlowGraph &graph_;
                 int target_;
                 EnvironmentPtr environment_;
                 std::vector<int> regions_;
                 std::vector<double> area_;
+                Eigen::Vector2d lineA_{Eigen::Vector2d::Zero()}, along_{Eigen::Vector2d::UnitX()};
+                double sign_{1.0};
+                Eigen::Vector3d goal_{Eigen::Vector3d::Zero()};
+                bool flat_{true};
+                double radius_{0.0};
             };
 
-            SynthesisBranch branchOf(const std::vector<Vertex> &forest, int vertex,
-                                     const std::vector<SynthesisBranch> &roots)
+            /** A branch on a node's state line (or at the start or the goal) with its ranking score. */
+            struct Ranked
             {
-                std::vector<const FlowLeg *> legs;
-                int v = vertex;
-                for (; forest[static_cast<std::size_t>(v)].parent >= 0; v = forest[static_cast<std::size_t>(v)].parent)
-                    legs.push_back(&forest[static_cast<std::size_t>(v)].leg);
-                SynthesisBranch branch = roots[static_cast<std::size_t>(forest[static_cast<std::size_t>(v)].root)];
-                for (auto it = legs.rbegin(); it != legs.rend(); ++it)
-                    branch.legs.push_back(**it);
-                branch.state = forest[static_cast<std::size_t>(vertex)].state;
-                return branch;
+                SynthesisBranch branch;
+                int node{-1};
+                double score{0.0};
+            };
+
+            /** The solved policy's move from \a node at \a t: the out-edge minimising C(t) + T_to(t + C(t)), or -1. */
+            int policyNext(const FlowGraph &graph, const DiscreteSolution &discrete, int node, double t)
+            {
+                int next = -1;
+                double best = std::numeric_limits<double>::infinity();
+                for (const auto &edge : graph.edges())
+                {
+                    if (edge.from != node)
+                        continue;
+                    const auto travel = profileAt(edge.travelTime, t);
+                    if (!travel)
+                        continue;
+                    const auto rest = profileAt(discrete.travelTimes[static_cast<std::size_t>(edge.to)], t + *travel);
+                    if (rest && *travel + *rest < best)
+                    {
+                        best = *travel + *rest;
+                        next = edge.to;
+                    }
+                }
+                return next;
+            }
+
+            /** The sawtooth phase a branch ends in: that of its last leg (an ASV always "dives"). */
+            bool divingAfter(const FlowGraph &graph, const FlowLeg &leg)
+            {
+                return !graph.problem().vehicle.isGlider() || leg.trim.glideAngle < 0.0;
+            }
+
+            /** Grow one stage's forest from \a roots towards \a target with \a settings.samplesPerStage samples;
+                returns the branches that arrived. Sets \a stopped if \a stop cut it short. */
+            std::vector<SynthesisBranch> growStage(const FlowGraph &graph, const std::vector<SynthesisBranch> &roots,
+                                                   int fromNode, int target, const RrtSynthesisSettings &settings,
+                                                   const EnvironmentPtr &environment, unsigned long seed,
+                                                   const StopRequest &stop, std::size_t &integrations, bool &stopped)
+            {
+                const auto &vehicle = graph.problem().vehicle;
+                const FlowField &flow = *graph.problem().flow;
+                const Stage stage(graph, fromNode, target, environment, roots.front().state.p);
+                const auto toTarget = [&stage](const Eigen::Vector3d &p) { return stage.toTarget(p); };
+                // The |gamma| values of the glider's control set (0 for an ASV) with their horizontal speeds.
+                std::vector<std::pair<double, double>> glides;
+                for (const auto &control : graph.controls())
+                    if (std::none_of(glides.begin(), glides.end(),
+                                     [&](const auto &g) { return g.first == control.glideAngle; }))
+                    {
+                        Attitude trim;
+                        trim.glideAngle = -control.glideAngle;
+                        trim.ballast = vehicle.glider.ballastFor(trim.glideAngle);
+                        glides.emplace_back(control.glideAngle,
+                                            vehicle.isGlider() ? vehicle.glider.waterVelocity(trim).head<2>().norm()
+                                                               : vehicle.asvSpeed);
+                    }
+                std::vector<Vertex> forest;
+                for (std::size_t r = 0; r < roots.size(); ++r)
+                    forest.push_back({roots[r].state, -1, static_cast<int>(r), {}, false});
+                std::vector<int> arrivals;
+                std::mt19937_64 rng(seed);
+                const int extra = std::max(0, settings.extendHeadings);
+                const double onTarget = graph.settings().integrator.absTol;
+                for (int s = 0; s < settings.samplesPerStage; ++s)
+                {
+                    if (stop && stop())
+                    {
+                        stopped = true;
+                        break;
+                    }
+                    const Eigen::Vector2d q = stage.sample(rng, settings.goalBias);
+                    std::size_t nearest = 0;
+                    double best = std::numeric_limits<double>::infinity();
+                    for (std::size_t v = 0; v < forest.size(); ++v)
+                    {
+                        const double d2 = (forest[v].state.p.head<2>() - q).squaredNorm();
+                        if (!forest[v].arrived && d2 < best)
+                        {
+                            best = d2;
+                            nearest = v;
+                        }
+                    }
+                    if (!std::isfinite(best))
+                        break;
+                    const FlowVehicleState from = forest[nearest].state;
+                    Eigen::Vector2d current = Eigen::Vector2d::Zero();
+                    try
+                    {
+                        current = flow.velocity(from.p, from.t).head<2>();
+                    }
+                    catch (const OutOfDomainError &)
+                    {
+                        continue;
+                    }
+                    // Candidates: the steered heading for every |gamma|, then evenly spaced headings from it
+                    // cycling through the |gamma| values; the one ending closest to the sample extends the tree.
+                    std::optional<Vertex> chosen;
+                    double chosenMiss = std::numeric_limits<double>::infinity();
+                    const std::size_t candidates = glides.size() + static_cast<std::size_t>(extra);
+                    double steered0 = 0.0;
+                    for (std::size_t c = 0; c < candidates; ++c)
+                    {
+                        const auto &[glide, speed] = glides[c % glides.size()];
+                        const auto [steered, ground] = steer(from.p.head<2>(), q, current, speed);
+                        if (c == 0)
+                            steered0 = steered;
+                        const double heading =
+                            c < glides.size()
+                                ? steered
+                                : steered0 + 2.0 * kPi * static_cast<double>(c - glides.size() + 1) / (extra + 1);
+                        const double length = std::sqrt(best);
+                        const double duration = ground > 0.0 ? std::min(settings.maxEdgeDuration, length / ground)
+                                                             : settings.maxEdgeDuration;
+                        if (!(duration > 0.0))
+                            continue;
+                        ++integrations;
+                        FlowHold held = graph.hold(from, {heading, glide}, duration, toTarget);
+                        if (held.failed || held.legs.empty())
+                            continue;
+                        const auto cut = stage.clip(held.legs);
+                        if (!cut)
+                            continue;
+                        const TrajectoryPoint &end = held.legs.back().trajectory.back();
+                        // An edge cut or timed out exactly on the target has arrived there too.
+                        const bool arrived = (held.stopped && !*cut) || stage.toTarget(end.p) <= onTarget;
+                        if ((arrived && !stage.arrives(end.p)) || !(end.t > from.t))
+                            continue;
+                        const double miss = (end.p.head<2>() - q).norm();
+                        if (miss < chosenMiss)
+                        {
+                            chosenMiss = miss;
+                            const bool diving = divingAfter(graph, held.legs.back());
+                            chosen = Vertex{{end.p, end.t, diving},
+                                            static_cast<int>(nearest),
+                                            forest[nearest].root,
+                                            std::move(held.legs),
+                                            arrived};
+                        }
+                    }
+                    if (!chosen)
+                        continue;
+                    forest.push_back(std::move(*chosen));
+                    if (forest.back().arrived)
+                        arrivals.push_back(static_cast<int>(forest.size()) - 1);
+                }
+                std::vector<SynthesisBranch> arrived;
+                for (int vertex : arrivals)
+                {
+                    std::vector<const Vertex *> chain;
+                    int v = vertex;
+                    for (; forest[static_cast<std::size_t>(v)].parent >= 0;
+                         v = forest[static_cast<std::size_t>(v)].parent)
+                        chain.push_back(&forest[static_cast<std::size_t>(v)]);
+                    SynthesisBranch branch = roots[static_cast<std::size_t>(forest[static_cast<std::size_t>(v)].root)];
+                    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+                        branch.legs.insert(branch.legs.end(), (*it)->legs.begin(), (*it)->legs.end());
+                    branch.state = forest[static_cast<std::size_t>(vertex)].state;
+                    arrived.push_back(std::move(branch));
+                }
+                return arrived;
+            }
+
+            /** The final shot of the thesis: from a branch on a line feeding the goal, one shot into its region,
+                checked against the synthesis environment. */
+            std::optional<SynthesisBranch> shootGoal(const FlowGraph &graph, const SynthesisBranch &branch,
+                                                     const EnvironmentPtr &environment, std::size_t &integrations)
+            {
+                ++integrations;
+                const auto leg = graph.shoot(branch.state, graph.goalNode());
+                if (!leg || !graph.atGoal(leg->trajectory.back().p))
+                    return std::nullopt;
+                std::vector<Eigen::Vector3d> polyline;
+                for (const auto &sample : leg->trajectory)
+                    polyline.push_back(sample.p);
+                if (environment && !environment->isPathValid(polyline))
+                    return std::nullopt;
+                SynthesisBranch done = branch;
+                done.legs.push_back(*leg);
+                done.state = {leg->trajectory.back().p, leg->startTime + leg->duration, divingAfter(graph, *leg)};
+                return done;
             }
         }  // namespace
 
@@ -191,298 +396,204 @@ namespace ompl
                 result.failure = "the goal cannot be reached on the graph from this departure";
                 return result;
             }
-            if (graph.kind() != "grid" || graph.problem().vehicle.isGlider())
-                throw InputError("HierarchicalRRT: RRT synthesis needs a state-line grid and an ASV");
-            const double speed = graph.problem().vehicle.asvSpeed;
-            const FlowField &flow = *graph.problem().flow;
-            const IntegratorSettings &integrator = graph.settings().integrator;
+            if (graph.kind() != "grid")
+                throw InputError("HierarchicalRRT: RRT synthesis needs a state-line grid (graph: grid)");
+            if (settings.mode != "policy" && settings.mode != "schedule")
+                throw InputError("HierarchicalRRT: synthesis mode '" + settings.mode + "' is not policy or schedule");
+            const bool policy = settings.mode == "policy";
             const auto count = static_cast<std::size_t>(std::max(1, settings.branches));
-            std::vector<SynthesisBranch> beam{{{graph.problem().start, discrete.departure, true}, {}}};
+            const std::size_t scheduled = discrete.nodes.size() - 1;
+            // The policy may loop more or less often than Lambda does; this only bounds a branch that never ends.
+            const std::size_t maxStages = policy ? 4 * scheduled + 8 : scheduled;
+            std::vector<Ranked> beam;
+            const Eigen::Vector3d start = graph.problem().start;
+            beam.push_back({{{start, discrete.departure, true}, {}}, graph.startNode(), 0.0});
+            if (graph.problem().vehicle.isGlider())
+                beam.push_back({{{start, discrete.departure, false}, {}}, graph.startNode(), 0.0});
+            std::optional<SynthesisBranch> fastest;
             std::size_t integrations = 0;
-            for (std::size_t k = 0; k + 1 < discrete.nodes.size(); ++k)
+            bool stopped = false;
+            for (std::size_t k = 0; k < maxStages && !beam.empty() && !stopped; ++k)
             {
-                const int target = discrete.nodes[k + 1];
-                const bool last = target == graph.goalNode();
-                const double scheduled = discrete.times[k + 1];
-                const Stage stage(graph, discrete.nodes[k], target, environment);
-                const auto distance = stage.distance(beam.front().state.p);
-                std::vector<Vertex> forest;
-                for (std::size_t r = 0; r < beam.size(); ++r)
-                    forest.push_back({beam[r].state, -1, static_cast<int>(r), {}});
-                std::vector<int> arrivals;
-                std::mt19937_64 rng(settings.seed * 1000003ULL + k);
-                for (int s = 0; s < settings.samplesPerStage; ++s)
+                // Branches that share their line and their next one grow one forest (schedule: all of them).
+                std::map<std::pair<int, int>, std::vector<SynthesisBranch>> groups;
+                for (const auto &ranked : beam)
                 {
-                    if (stop && stop())
-                    {
-                        result.failure = "stopped by the termination condition during synthesis";
+                    const int target = policy ? policyNext(graph, discrete, ranked.node, ranked.branch.state.t)
+                                              : discrete.nodes[k + 1];
+                    if (target >= 0)
+                        groups[{ranked.node, target}].push_back(ranked.branch);
+                }
+                std::vector<Ranked> next;
+                std::string blocked;
+                for (const auto &[key, roots] : groups)
+                {
+                    const auto [fromNode, target] = key;
+                    const unsigned long seed = settings.seed * 1000003ULL + k * 7919ULL +
+                                               static_cast<unsigned long>(fromNode) * 131ULL +
+                                               static_cast<unsigned long>(target);
+                    auto arrived = growStage(graph, roots, fromNode, target, settings, environment, seed, stop,
+                                             integrations, stopped);
+                    if (stopped)
                         break;
-                    }
-                    const Eigen::Vector2d q = stage.sample(rng, settings.goalBias);
-                    std::size_t nearest = 0;
-                    double best = std::numeric_limits<double>::infinity();
-                    for (std::size_t v = 0; v < forest.size(); ++v)
+                    if (target == graph.goalNode())
+                        for (const auto &root : roots)
+                            if (auto done = shootGoal(graph, root, environment, integrations))
+                                arrived.push_back(std::move(*done));
+                    if (arrived.empty() && blocked.empty())
+                        blocked = graph.nodes()[static_cast<std::size_t>(fromNode)].name + " to " +
+                                  graph.nodes()[static_cast<std::size_t>(target)].name;
+                    for (auto &branch : arrived)
                     {
-                        if (forest[v].arrived)
-                            continue;
-                        const double d2 = (forest[v].state.p.head<2>() - q).squaredNorm();
-                        if (d2 < best)
+                        const double t = branch.state.t;
+                        if (target == graph.goalNode() || graph.atGoal(branch.state.p))
                         {
-                            best = d2;
-                            nearest = v;
+                            if (!fastest || t < fastest->state.t)
+                                fastest = std::move(branch);
+                            continue;
                         }
+                        double score = std::abs(t - discrete.times[std::min(k + 1, scheduled)]);
+                        if (policy)
+                        {
+                            const auto rest = profileAt(discrete.travelTimes[static_cast<std::size_t>(target)], t);
+                            if (!rest)
+                                continue;
+                            score = t + *rest;
+                        }
+                        next.push_back({std::move(branch), target, score});
                     }
-                    const FlowVehicleState from = forest[nearest].state;
-                    Eigen::Vector2d current = Eigen::Vector2d::Zero();
-                    try
-                    {
-                        current = flow.velocity(from.p, from.t).head<2>();
-                    }
-                    catch (const OutOfDomainError &)
-                    {
-                        continue;
-                    }
-                    const auto [heading, ground] = steer(from.p.head<2>(), q, current, speed);
-                    const double length = std::sqrt(best);
-                    const double duration =
-                        ground > 0.0 ? std::min(settings.maxEdgeDuration, length / ground) : settings.maxEdgeDuration;
-                    if (!(duration > 0.0))
-                        continue;
-                    FlowLeg leg;
-                    leg.startTime = from.t;
-                    leg.trim.heading = heading;
-                    bool crossed = false;
-                    ++integrations;
-                    try
-                    {
-                        crossed = integrateUntil(flow, AsvModel(speed).waterVelocity(heading), from.p, from.t, duration,
-                                                 distance, leg.trajectory, integrator);
-                    }
-                    catch (const OutOfDomainError &)
-                    {
-                        continue;
-                    }
-                    const std::size_t integrated = leg.trajectory.size();
-                    if (!stage.clip(leg.trajectory))
-                        continue;
-                    crossed = crossed && leg.trajectory.size() == integrated;
-                    const Eigen::Vector3d end = leg.trajectory.back().p;
-                    if (crossed && !stage.arrives(end))
-                        continue;
-                    leg.duration = leg.trajectory.back().t - leg.startTime;
-                    forest.push_back({{end, leg.trajectory.back().t, true},
-                                      static_cast<int>(nearest),
-                                      forest[nearest].root,
-                                      std::move(leg),
-                                      crossed});
-                    if (crossed)
-                        arrivals.push_back(static_cast<int>(forest.size()) - 1);
                 }
-                if (arrivals.empty())
-                {
-                    if (result.failure.empty())
-                        result.failure = "the RRT found no path from " +
-                                         graph.nodes()[static_cast<std::size_t>(discrete.nodes[k])].name + " to " +
-                                         graph.nodes()[static_cast<std::size_t>(target)].name + " (stage " +
-                                         std::to_string(k + 1) + " of " + std::to_string(discrete.nodes.size() - 1) +
-                                         ") in " + std::to_string(settings.samplesPerStage) + " samples";
+                if (stopped)
                     break;
-                }
-                // Thesis 7.3: keep the arrivals closest to the schedule; at the goal the fastest wins.
-                auto score = [&](int v)
-                {
-                    const double t = forest[static_cast<std::size_t>(v)].state.t;
-                    return last ? t : std::abs(t - scheduled);
-                };
-                std::stable_sort(arrivals.begin(), arrivals.end(), [&](int a, int b) { return score(a) < score(b); });
-                if (arrivals.size() > count)
-                    arrivals.resize(count);
-                std::vector<SynthesisBranch> next;
-                for (int v : arrivals)
-                    next.push_back(branchOf(forest, v, beam));
-                beam = std::move(next);
                 result.stages = k + 1;
-                if (!result.failure.empty())
+                std::stable_sort(next.begin(), next.end(),
+                                 [](const Ranked &a, const Ranked &b) { return a.score < b.score; });
+                // Policy: a branch whose predicted arrival is no earlier than a complete one's cannot win.
+                if (policy && fastest)
+                    next.erase(std::find_if(next.begin(), next.end(),
+                                            [&](const Ranked &r) { return r.score >= fastest->state.t; }),
+                               next.end());
+                if (next.size() > count)
+                    next.resize(count);
+                if (next.empty() && !fastest && !blocked.empty())
+                    result.failure = "the RRT found no path from " + blocked + " (stage " + std::to_string(k + 1) +
+                                     ") in " + std::to_string(settings.samplesPerStage) + " samples";
+                if (!next.empty())
+                    beam = std::move(next);
+                else
                     break;
             }
-            result.reached = result.stages + 1 == discrete.nodes.size() && result.failure.empty();
-            result.best = beam.front();
+            if (stopped)
+                result.failure = "stopped by the termination condition during synthesis";
+            else if (fastest)
+            {
+                result.reached = true;
+                result.best = std::move(*fastest);
+            }
+            if (!result.reached)
+            {
+                result.best = beam.front().branch;
+                if (result.failure.empty())
+                    result.failure = "no branch reaches the goal within its tolerance";
+            }
             result.integrations = integrations;
             result.seconds = secondsSince(begin);
+            result.stats["branches"] = settings.branches;
+            result.stats["rrt_samples"] = settings.samplesPerStage;
             return result;
         }
 
         HierarchicalRRT::HierarchicalRRT(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow,
                                          EnvironmentPtr environment, const FlowGraphVehicle &vehicle)
-            : ompl::base::Planner(si, "HierarchicalRRT"),
-              flow_(std::move(flow)),
-              environment_(std::move(environment)),
-              vehicle_(vehicle)
+            : PFTDSP(si, std::move(flow), std::move(environment), vehicle, "HierarchicalRRT")
         {
             if (!flow_)
                 throw InputError("HierarchicalRRT: no flow field given");
-            specs_.approximateSolutions = true;
             specs_.optimizingPaths = false;
             graphSettings_.kind = "grid";
             auto &p = params();
-            p.declareParam<std::string>(
-                "cells",
-                [this](const std::string &v)
-                {
-                    int nx = 0, ny = 0;
-                    char comma = 0;
-                    std::istringstream in(v);
-                    if (v == "auto")
-                        nx = ny = 0;
-                    else if (!(in >> nx >> comma >> ny) || comma != ',' || nx < 1 || ny < 1 || !in.eof())
-                        throw InputError("HierarchicalRRT: parameter 'cells': '" + v +
-                                         "' is not two positive integers nx,ny");
-                    graphSettings_.cellsX = nx;
-                    graphSettings_.cellsY = ny;
-                },
-                [this]
-                {
-                    return graphSettings_.cellsX == 0
-                               ? std::string("auto")
-                               : std::to_string(graphSettings_.cellsX) + "," + std::to_string(graphSettings_.cellsY);
-                });
-            p.declareParam<int>(
-                "partitions", [this](int v) { graphSettings_.partitions = v; },
-                [this] { return graphSettings_.partitions; });
-            p.declareParam<double>(
-                "horizon_s", [this](double v) { graphSettings_.horizon = v; },
-                [this] { return graphSettings_.horizon; });
-            p.declareParam<int>(
-                "headings", [this](int v) { vehicle_.headings = v; }, [this] { return vehicle_.headings; });
-            p.declareParam<double>(
-                "max_edge_duration_s", [this](double v) { graphSettings_.maxEdgeDuration = v; },
-                [this] { return graphSettings_.maxEdgeDuration; });
-            p.declareParam<double>(
-                "merge_tolerance_s", [this](double v) { graphSettings_.mergeTolerance = v; },
-                [this] { return graphSettings_.mergeTolerance; });
-            p.declareParam<unsigned>(
-                "threads", [this](unsigned v) { graphSettings_.threads = v; },
-                [this] { return graphSettings_.threads; });
+            // PFTDSP's roadmap and branching parameters do not apply; the RRT's take their names.
+            for (const char *name : {"graph", "samples", "radius", "beta", "heuristic_weight"})
+                p.remove(name);
             p.declareParam<int>(
                 "branches",
                 [this](int v)
                 {
                     if (v < 1)
                         throw InputError("HierarchicalRRT: parameter 'branches': must be at least 1");
-                    synthesisSettings_.branches = v;
+                    rrtSettings_.branches = v;
                 },
-                [this] { return synthesisSettings_.branches; });
+                [this] { return rrtSettings_.branches; });
+            p.declareParam<std::string>(
+                "synthesis",
+                [this](const std::string &v)
+                {
+                    if (v != "schedule" && v != "policy")
+                        throw InputError("HierarchicalRRT: parameter 'synthesis': '" + v +
+                                         "' is not policy or schedule");
+                    rrtSettings_.mode = v;
+                },
+                [this] { return rrtSettings_.mode; });
             p.declareParam<int>(
                 "rrt_samples",
                 [this](int v)
                 {
                     if (v < 1)
                         throw InputError("HierarchicalRRT: parameter 'rrt_samples': must be at least 1");
-                    synthesisSettings_.samplesPerStage = v;
+                    rrtSettings_.samplesPerStage = v;
                 },
-                [this] { return synthesisSettings_.samplesPerStage; });
+                [this] { return rrtSettings_.samplesPerStage; });
             p.declareParam<double>(
                 "rrt_edge_duration_s",
                 [this](double v)
                 {
                     if (!(v > 0.0) || !std::isfinite(v))
                         throw InputError("HierarchicalRRT: parameter 'rrt_edge_duration_s': must be positive");
-                    synthesisSettings_.maxEdgeDuration = v;
+                    rrtSettings_.maxEdgeDuration = v;
                 },
-                [this] { return synthesisSettings_.maxEdgeDuration; });
+                [this] { return rrtSettings_.maxEdgeDuration; });
             p.declareParam<double>(
                 "rrt_goal_bias",
                 [this](double v)
                 {
                     if (!(v >= 0.0 && v <= 1.0))
                         throw InputError("HierarchicalRRT: parameter 'rrt_goal_bias': must lie in [0, 1]");
-                    synthesisSettings_.goalBias = v;
+                    rrtSettings_.goalBias = v;
                 },
-                [this] { return synthesisSettings_.goalBias; });
+                [this] { return rrtSettings_.goalBias; });
+            p.declareParam<int>(
+                "rrt_extend_headings",
+                [this](int v)
+                {
+                    if (v < 0)
+                        throw InputError("HierarchicalRRT: parameter 'rrt_extend_headings': must not be negative");
+                    rrtSettings_.extendHeadings = v;
+                },
+                [this] { return rrtSettings_.extendHeadings; });
             p.declareParam<unsigned long>(
-                "seed", [this](unsigned long v) { synthesisSettings_.seed = v; },
-                [this] { return synthesisSettings_.seed; });
-            p.declareParam<double>(
-                "departure_s", [this](double v) { departure_ = v; }, [this] { return departure_; });
+                "seed", [this](unsigned long v) { rrtSettings_.seed = v; }, [this] { return rrtSettings_.seed; });
             p.declareParam<bool>(
                 "obstacles_in_graph", [this](bool v) { obstaclesInGraph_ = v; }, [this] { return obstaclesInGraph_; });
         }
 
         HierarchicalRRT::~HierarchicalRRT() = default;
 
-        void HierarchicalRRT::clear()
+        SynthesisResult HierarchicalRRT::synthesise(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                                    const StopRequest &stop)
         {
-            ompl::base::Planner::clear();
-            graph_.reset();
-            discrete_ = DiscreteSolution();
-            plan_ = Plan();
+            return synthesiseRrt(graph, discrete, rrtSettings_, environment_, stop);
         }
 
-        ompl::base::PlannerStatus HierarchicalRRT::solve(const ompl::base::PlannerTerminationCondition &ptc)
+        EnvironmentPtr HierarchicalRRT::graphEnvironment() const
         {
-            checkValidity();
-            const auto begin = std::chrono::steady_clock::now();
-            plan_ = Plan();
-            plan_.planner = getName();
-            auto query = detail::asvProblem(si_, pis_.nextStart(), pdef_->getGoal());
-            if (!query || vehicle_.isGlider())
-            {
-                OMPL_ERROR("%s: needs an ASV on a RealVectorStateSpace, a start and a sampleable goal region",
-                           getName().c_str());
-                plan_.failureReason = "HierarchicalRRT needs an ASV on a RealVectorStateSpace, a start and a goal";
-                return ompl::base::PlannerStatus::INVALID_GOAL;
-            }
-            FlowGraphProblem problem = *query;
-            problem.flow = flow_;
-            problem.environment = obstaclesInGraph_ ? environment_ : nullptr;
-            problem.vehicle = vehicle_;
+            return obstaclesInGraph_ ? environment_ : nullptr;
+        }
 
-            FlowGraphSettings settings = graphSettings_;
-            settings.kind = "grid";
-            settings.t0 = departure_;
-            if (!flow_->isTimeVarying())
-                settings.partitions = 1;
-            const StopRequest stop = [&ptc] { return ptc.eval(); };
-            try
-            {
-                graph_ = std::make_shared<const FlowGraph>(buildFlowGraph(problem, settings, stop));
-            }
-            catch (const InputError &e)
-            {
-                OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-                plan_.failureReason = e.what();
-                return ompl::base::PlannerStatus::INVALID_START;
-            }
-            plan_.stats["build_time_s"] = graph_->stats().buildSeconds;
-            if (!graph_->stats().complete)
-            {
-                plan_.failureReason = "stopped by the termination condition while building the graph";
-                return ompl::base::PlannerStatus::TIMEOUT;
-            }
-            discrete_ = solveDiscrete(*graph_, departure_, std::nullopt, stop);
-            if (!discrete_.reachable)
-            {
-                plan_.failureReason = ptc.eval() ? "stopped by the termination condition before solving"
-                                                 : "the goal cannot be reached on the graph from this departure";
-                return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
-            }
-            const SynthesisResult synthesis = synthesiseRrt(*graph_, discrete_, synthesisSettings_, environment_, stop);
-            const double buildSeconds = graph_->stats().buildSeconds;
-            plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());
-            plan_.failureReason = synthesis.failure;
-            plan_.stats["build_time_s"] = buildSeconds;
-            plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
-            plan_.stats["synthesis_time_s"] = synthesis.seconds;
-            plan_.stats["synthesis_integrations"] = static_cast<double>(synthesis.integrations);
-            plan_.stats["synthesis_stages"] = static_cast<double>(synthesis.stages);
-            plan_.stats["branches"] = synthesisSettings_.branches;
-            plan_.stats["rrt_samples"] = synthesisSettings_.samplesPerStage;
-            plan_.stats["solve_time_s"] = secondsSince(begin);
-            if (plan_.waypoints.size() < 2)
-                return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
-            detail::addPlanPath(si_, pdef_, plan_, problem.goal, synthesis.reached, getName());
-            return synthesis.reached ? ompl::base::PlannerStatus::EXACT_SOLUTION
-                                     : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+        void HierarchicalRRT::checkGraphSettings(const FlowGraphSettings &settings) const
+        {
+            if (settings.kind != "grid")
+                throw InputError("HierarchicalRRT: RRT synthesis needs a state-line grid, not graph '" + settings.kind +
+                                 "'");
         }
     }  // namespace glider
 }  // namespace ompl

@@ -89,12 +89,23 @@ namespace ompl
             DiscreteSolution solution;
             solution.departure = departure;
             if (stop && stop())
+            {
+                solution.stopped = true;
                 return solution;
+            }
             const auto begin = std::chrono::steady_clock::now();
             const TimeDependentGraph tdg = toTimeDependentGraph(graph);
             PfTdspSolver solver(tdg);
-            solver.solve();
+            PfTdspSolver::Options options;
+            options.stop = stop;
+            solver.solve(options);
             solution.converged = solver.converged();
+            if (solver.status() == PfTdspSolver::Status::Stopped)
+            {
+                solution.stopped = true;
+                solution.solveSeconds = secondsSince(begin);
+                return solution;
+            }
             solution.iterations = solver.iterations();
             solution.breakpoints = solver.totalBreakpoints();
             for (std::size_t node = 0; node < tdg.numNodes(); ++node)
@@ -495,6 +506,12 @@ namespace ompl
                                                      return std::nullopt;
                                                  return std::abs(c.branch.state.t - scheduled);
                                              });
+                    // A stage cut short may have lost its best arrivals: report the stop rather than a worse path.
+                    if (stop && stop())
+                    {
+                        result.failure = "stopped by the termination condition during synthesis";
+                        break;
+                    }
                     if (candidates.empty())
                     {
                         result.failure = "no control carries the vehicle from " +
@@ -596,7 +613,13 @@ namespace ompl
 
         PFTDSP::PFTDSP(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
                        const FlowGraphVehicle &vehicle)
-            : ompl::base::Planner(si, "PFTDSP"),
+            : PFTDSP(si, std::move(flow), std::move(environment), vehicle, "PFTDSP")
+        {
+        }
+
+        PFTDSP::PFTDSP(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
+                       const FlowGraphVehicle &vehicle, const std::string &name)
+            : ompl::base::Planner(si, name),
               flow_(std::move(flow)),
               environment_(std::move(environment)),
               vehicle_(vehicle)
@@ -761,6 +784,16 @@ namespace ompl
 
         PFTDSP::~PFTDSP() = default;
 
+        SynthesisResult PFTDSP::synthesise(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                           const StopRequest &stop)
+        {
+            SynthesisResult result = synthesiseBranching(graph, discrete, synthesisSettings_, stop);
+            result.stats["branches"] = synthesisSettings_.branches;
+            return result;
+        }
+
+        void PFTDSP::checkGraphSettings(const FlowGraphSettings &) const {}
+
         void PFTDSP::clear()
         {
             ompl::base::Planner::clear();
@@ -798,7 +831,7 @@ namespace ompl
             }
             FlowGraphProblem problem;
             problem.flow = flow_;
-            problem.environment = environment_;
+            problem.environment = graphEnvironment();
             problem.vehicle = vehicle_;
             if (gliderSpace)
             {
@@ -838,6 +871,7 @@ namespace ompl
             plan_.planner = getName();
             try
             {
+                checkGraphSettings(settings);
                 graph_ = std::make_shared<const FlowGraph>(buildFlowGraph(problem, settings, stop));
             }
             catch (const InputError &e)
@@ -856,13 +890,14 @@ namespace ompl
             discrete_ = solveDiscrete(*graph_, departure_, window_, stop);
             if (!discrete_.reachable)
             {
-                plan_.failureReason = ptc.eval() ? "stopped by the termination condition before solving"
-                                                 : "the goal cannot be reached on the graph from this departure";
+                plan_.failureReason = discrete_.stopped
+                                          ? "stopped by the termination condition while solving the policy"
+                                          : "the goal cannot be reached on the graph from this departure";
                 plan_.stats["build_time_s"] = buildSeconds;
                 plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
-                return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
+                return discrete_.stopped ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
             }
-            const SynthesisResult synthesis = synthesiseBranching(*graph_, discrete_, synthesisSettings_, stop);
+            const SynthesisResult synthesis = synthesise(*graph_, discrete_, stop);
             plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());
             plan_.failureReason = synthesis.failure;
             plan_.stats["build_time_s"] = buildSeconds;
@@ -870,7 +905,8 @@ namespace ompl
             plan_.stats["synthesis_time_s"] = synthesis.seconds;
             plan_.stats["synthesis_integrations"] = static_cast<double>(synthesis.integrations);
             plan_.stats["synthesis_stages"] = static_cast<double>(synthesis.stages);
-            plan_.stats["branches"] = synthesisSettings_.branches;
+            for (const auto &[key, value] : synthesis.stats)
+                plan_.stats[key] = value;
             plan_.stats["solve_time_s"] = secondsSince(begin);
             if (window_)
                 plan_.stats["best_departure_s"] = discrete_.departure;

@@ -161,14 +161,14 @@ namespace ompl
             return d.norm() <= problem_.goalTolerance;
         }
 
-        FlowCrossing FlowGraph::propagate(int node, const FlowVehicleState &from, const FlowControl &control,
-                                          double maxDuration) const
+        FlowHold FlowGraph::hold(const FlowVehicleState &from, const FlowControl &control, double maxDuration,
+                                 const std::function<double(const Eigen::Vector3d &)> &stopAt) const
         {
-            FlowCrossing crossing;
-            const auto [lower, upper] = box(node);
+            FlowHold held;
+            held.end = from;
             const auto &vehicle = problem_.vehicle;
             const auto &flow = *problem_.flow;
-            FlowVehicleState state = from;
+            FlowVehicleState &state = held.end;
             const double tEnd = from.t + maxDuration;
             // A glider that starts at a depth limit inverts at once rather than stalling there.
             if (vehicle.isGlider())
@@ -184,7 +184,7 @@ namespace ompl
                 Attitude trim;
                 trim.heading = control.heading;
                 Eigen::Vector3d water;
-                std::function<double(const Eigen::Vector3d &)> distance;
+                std::function<double(const Eigen::Vector3d &)> distance = stopAt;
                 if (vehicle.isGlider())
                 {
                     trim.glideAngle = state.diving ? -control.glideAngle : control.glideAngle;
@@ -192,15 +192,11 @@ namespace ompl
                     water = vehicle.glider.waterVelocity(trim);
                     const bool diving = state.diving;
                     const double zMin = vehicle.depthMin, zMax = vehicle.depthMax;
-                    distance = [lower = lower, upper = upper, diving, zMin, zMax](const Eigen::Vector3d &p)
-                    { return std::min(boxDistance(lower, upper, p), diving ? zMax - p.z() : p.z() - zMin); };
+                    distance = [&stopAt, diving, zMin, zMax](const Eigen::Vector3d &p)
+                    { return std::min(stopAt(p), diving ? zMax - p.z() : p.z() - zMin); };
                 }
                 else
-                {
                     water = AsvModel(vehicle.asvSpeed).waterVelocity(control.heading);
-                    distance = [lower = lower, upper = upper](const Eigen::Vector3d &p)
-                    { return boxDistance(lower, upper, p); };
-                }
                 FlowLeg piece;
                 piece.startTime = state.t;
                 piece.trim = trim;
@@ -212,65 +208,88 @@ namespace ompl
                 }
                 catch (const OutOfDomainError &)
                 {
-                    return crossing;
+                    held.failed = true;
+                    return held;
                 }
                 if (piece.trajectory.empty())
-                    return crossing;
-                if (problem_.environment && !problem_.environment->isPathValid(polyline(piece.trajectory)))
-                    return crossing;
+                {
+                    held.failed = true;
+                    return held;
+                }
                 piece.duration = piece.trajectory.back().t - piece.startTime;
                 state.p = piece.trajectory.back().p;
                 state.t = piece.trajectory.back().t;
-                crossing.legs.push_back(std::move(piece));
+                held.legs.push_back(std::move(piece));
                 if (!stopped)
-                    return crossing;
-                const double toBox = boxDistance(lower, upper, state.p);
+                    return held;
                 const double toLimit = vehicle.isGlider() ? (state.diving ? vehicle.depthMax - state.p.z()
                                                                           : state.p.z() - vehicle.depthMin)
                                                           : std::numeric_limits<double>::infinity();
-                if (toLimit < toBox)
+                if (toLimit < stopAt(state.p))
                 {
                     state.diving = !state.diving;
                     continue;
                 }
-                // Left the box: the side nearest to the exit point is the one crossed.
-                const double distances[4] = {state.p.x() - lower.x(), upper.x() - state.p.x(), state.p.y() - lower.y(),
-                                             upper.y() - state.p.y()};
-                const int side = static_cast<int>(std::min_element(distances, distances + 4) - distances);
-                const double gx = problem_.lower.x(), gy = problem_.lower.y();
-                const double dx = (problem_.upper.x() - gx) / settings_.cellsX;
-                const double dy = (problem_.upper.y() - gy) / settings_.cellsY;
-                int target = -1;
-                if (side < 2)
-                {
-                    const int i = static_cast<int>(std::lround(((side == 0 ? lower.x() : upper.x()) - gx) / dx));
-                    const int j =
-                        std::clamp(static_cast<int>(std::floor((state.p.y() - gy) / dy)), 0, settings_.cellsY - 1);
-                    if (i > 0 && i < settings_.cellsX)
-                        target = verticalLines_[static_cast<std::size_t>(j * (settings_.cellsX - 1) + (i - 1))];
-                }
-                else
-                {
-                    const int j = static_cast<int>(std::lround(((side == 2 ? lower.y() : upper.y()) - gy) / dy));
-                    const int i =
-                        std::clamp(static_cast<int>(std::floor((state.p.x() - gx) / dx)), 0, settings_.cellsX - 1);
-                    if (j > 0 && j < settings_.cellsY)
-                        target = horizontalLines_[static_cast<std::size_t>((j - 1) * settings_.cellsX + i)];
-                }
-                if (target < 0)
-                    return crossing;
-                // An exit through a grid vertex belongs to no line (and a path running along a line exits only
-                // through vertices), so it is not a crossing; neither is one that takes no time.
-                const auto &line = nodes_[static_cast<std::size_t>(target)];
-                const Eigen::Vector2d along = line.lineB - line.lineA;
-                const double u = (state.p.head<2>() - line.lineA).dot(along) / along.squaredNorm();
-                if (u < kVertexMargin || u > 1.0 - kVertexMargin || !(state.t > from.t))
-                    return crossing;
-                crossing.crossed = true;
-                crossing.node = target;
-                crossing.arrival = state;
-                return crossing;
+                held.stopped = true;
+                return held;
             }
+            return held;
+        }
+
+        FlowCrossing FlowGraph::propagate(int node, const FlowVehicleState &from, const FlowControl &control,
+                                          double maxDuration) const
+        {
+            FlowCrossing crossing;
+            const auto [lower, upper] = box(node);
+            FlowHold held =
+                hold(from, control, maxDuration,
+                     [lower = lower, upper = upper](const Eigen::Vector3d &p) { return boxDistance(lower, upper, p); });
+            if (held.failed)
+                return crossing;
+            if (problem_.environment)
+                for (const auto &leg : held.legs)
+                    if (!problem_.environment->isPathValid(polyline(leg.trajectory)))
+                        return crossing;
+            crossing.legs = std::move(held.legs);
+            if (!held.stopped)
+                return crossing;
+            const FlowVehicleState &state = held.end;
+            // Left the box: the side nearest to the exit point is the one crossed.
+            const double distances[4] = {state.p.x() - lower.x(), upper.x() - state.p.x(), state.p.y() - lower.y(),
+                                         upper.y() - state.p.y()};
+            const int side = static_cast<int>(std::min_element(distances, distances + 4) - distances);
+            const double gx = problem_.lower.x(), gy = problem_.lower.y();
+            const double dx = (problem_.upper.x() - gx) / settings_.cellsX;
+            const double dy = (problem_.upper.y() - gy) / settings_.cellsY;
+            int target = -1;
+            if (side < 2)
+            {
+                const int i = static_cast<int>(std::lround(((side == 0 ? lower.x() : upper.x()) - gx) / dx));
+                const int j =
+                    std::clamp(static_cast<int>(std::floor((state.p.y() - gy) / dy)), 0, settings_.cellsY - 1);
+                if (i > 0 && i < settings_.cellsX)
+                    target = verticalLines_[static_cast<std::size_t>(j * (settings_.cellsX - 1) + (i - 1))];
+            }
+            else
+            {
+                const int j = static_cast<int>(std::lround(((side == 2 ? lower.y() : upper.y()) - gy) / dy));
+                const int i =
+                    std::clamp(static_cast<int>(std::floor((state.p.x() - gx) / dx)), 0, settings_.cellsX - 1);
+                if (j > 0 && j < settings_.cellsY)
+                    target = horizontalLines_[static_cast<std::size_t>((j - 1) * settings_.cellsX + i)];
+            }
+            if (target < 0)
+                return crossing;
+            // An exit through a grid vertex belongs to no line (and a path running along a line exits only
+            // through vertices), so it is not a crossing; neither is one that takes no time.
+            const auto &line = nodes_[static_cast<std::size_t>(target)];
+            const Eigen::Vector2d along = line.lineB - line.lineA;
+            const double u = (state.p.head<2>() - line.lineA).dot(along) / along.squaredNorm();
+            if (u < kVertexMargin || u > 1.0 - kVertexMargin || !(state.t > from.t))
+                return crossing;
+            crossing.crossed = true;
+            crossing.node = target;
+            crossing.arrival = state;
             return crossing;
         }
 
@@ -337,6 +356,15 @@ namespace ompl
             FlowGraph &graph;
             const StopRequest &stop;
             std::atomic<std::size_t> integrations{0};
+            std::atomic<bool> interrupted{false};
+
+            /** Polled inside the tasks, between propagations, so that one long task cannot hold up a stop. */
+            bool halted()
+            {
+                if (!interrupted && stop && stop())
+                    interrupted = true;
+                return interrupted;
+            }
 
             const FlowGraphProblem &problem() const { return graph.problem_; }
             const FlowGraphSettings &settings() const { return graph.settings_; }
@@ -498,7 +526,8 @@ namespace ompl
                 std::uniform_real_distribution<double> unit(0.0, 1.0);
                 std::size_t drawn = 0;
                 const std::size_t maxDraws = 1000u * static_cast<std::size_t>(s.samples);
-                while (graph.nodes_.size() < static_cast<std::size_t>(s.samples) + 2 && drawn < maxDraws)
+                while (graph.nodes_.size() < static_cast<std::size_t>(s.samples) + 2 && drawn < maxDraws &&
+                       !(drawn % 256 == 0 && halted()))
                 {
                     ++drawn;
                     Eigen::Vector3d q(lower.x() + unit(rng) * (upper.x() - lower.x()),
@@ -572,6 +601,8 @@ namespace ompl
                             FlowVehicleState from{graph.nodes_[node].position, t, phase == 0};
                             for (const auto &control : controls)
                             {
+                                if (halted())
+                                    return;
                                 const auto crossing = graph.propagate(node, from, control, s.maxEdgeDuration);
                                 if (!crossing.crossed)
                                     continue;
@@ -586,6 +617,8 @@ namespace ompl
                         {
                             for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
                             {
+                                if (halted())
+                                    return;
                                 const auto leg = graph.shoot({graph.nodes_[node].position, t, phase == 0}, graph.goal_);
                                 ++integrations;
                                 if (leg && leg->duration > 0.0)
@@ -599,7 +632,7 @@ namespace ompl
                         slots[task].arrivals.assign(best.begin(), best.end());
                     },
                     stop);
-                graph.stats_.complete = finished;
+                graph.stats_.complete = finished && !interrupted;
                 for (std::size_t task = 0; task < slots.size(); ++task)
                     for (const auto &[to, duration] : slots[task].arrivals)
                     {
@@ -641,6 +674,8 @@ namespace ompl
                         std::optional<double> best;
                         for (int phase = 0; phase < (threeD ? 2 : 1); ++phase)
                         {
+                            if (halted())
+                                return;
                             const auto leg = graph.shoot({graph.nodes_[from].position, t, phase == 0}, to);
                             ++integrations;
                             if (leg && leg->duration > 0.0 && (!best || leg->duration < *best))
@@ -649,7 +684,7 @@ namespace ompl
                         durations[task] = best;
                     },
                     stop);
-                graph.stats_.complete = finished;
+                graph.stats_.complete = finished && !interrupted;
                 for (std::size_t k = 0; k < pairs.size(); ++k)
                 {
                     std::vector<std::optional<double>> values(durations.begin() + static_cast<long>(k * q),

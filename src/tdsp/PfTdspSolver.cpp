@@ -145,7 +145,8 @@ namespace ompl
                 markPredecessors(s);
             };
             bool overBudget = false;
-            while (!overBudget && iterations_ < options.maxIterations &&
+            bool stopped = false;
+            while (!overBudget && !stopped && iterations_ < options.maxIterations &&
                    std::find(dirty.begin(), dirty.end(), 1) != dirty.end())
             {
                 ++iterations_;
@@ -157,6 +158,11 @@ namespace ompl
                     if (totalBreakpoints_ > options.maxBreakpoints)
                     {
                         overBudget = true;
+                        break;
+                    }
+                    if (options.stop && options.stop())
+                    {
+                        stopped = true;
                         break;
                     }
                     dirty[s] = 0;
@@ -184,7 +190,9 @@ namespace ompl
                 for (std::size_t s : changed)
                     accept(s);
             }
-            if (overBudget)
+            if (stopped)
+                status_ = Status::Stopped;
+            else if (overBudget)
                 status_ = Status::BreakpointCap;
             else if (std::find(dirty.begin(), dirty.end(), 1) != dirty.end())
                 status_ = Status::IterationCap;

@@ -3,6 +3,7 @@
 
 #include <ompl/base/Planner.h>
 #include <memory>
+#include <string>
 #include "ompl_glider/planners/PFTDSP.hpp"
 
 namespace ompl
@@ -12,72 +13,70 @@ namespace ompl
         /** \brief Settings of RRT synthesis along a discrete solution (thesis 7.3). */
         struct RrtSynthesisSettings
         {
-            /** \brief N: trajectories kept after each stage, those arriving closest to the schedule T_Lambda_k. */
+            /** \brief N: trajectories kept after each stage, those ranked best (see mode). */
             int branches{8};
             /** \brief M: samples drawn per stage. */
             int samplesPerStage{500};
-            /** \brief Longest time (s) one constant-heading edge of the tree is held. */
+            /** \brief Longest time (s) one constant-control edge of the tree is held. */
             double maxEdgeDuration{4.0};
             /** \brief Probability that a sample lies on the stage's target (the next state line, or the goal). */
             double goalBias{0.25};
             /** \brief Seed of the stage samplers (each stage seeds its own from it, so results are reproducible). */
             unsigned long seed{1};
+            /** \brief "policy" (default): each kept branch's next state line is the solved policy's move from where
+                and when it actually crossed, and arrivals are ranked by their predicted arrival t' + T_s'(t'), so a
+                branch that falls behind the schedule is routed as the policy would route it (a late branch skips a
+                loop it no longer needs). "schedule": the thesis's 7.3 exactly: follow Lambda stage by stage and keep
+                the N arrivals closest to the schedule T_Lambda_k. */
+            std::string mode{"policy"};
+            /** \brief Headings tried per extension besides the one steered at the sample (evenly spaced from it);
+                the one ending closest to the sample is kept. Steering alone fails where the current is stronger
+                than the vehicle. */
+            int extendHeadings{8};
         };
 
-        /** \brief RRT synthesis on a state-line grid: for every stage k the N branches on l_sk root a forest that
-            grows inside the union of the regions adjoining l_sk and l_sk+1 by constant-heading edges of bounded
-            duration integrated through the (time-varying) flow, each edge checked against the environment; the N
-            arrivals on l_sk+1 closest to the schedule go on, and the fastest branch reaching the goal wins. Edges are
-            checked against \a environment (may be null), which need not be the one the graph was built with. ASV
-            only (heading control); the graph must be a grid. */
+        /** \brief RRT synthesis on a state-line grid: each stage's kept branches, on one state line, root a forest
+            that grows inside the union of the regions adjoining that line and the next one by constant-control
+            edges of bounded duration (a heading for an ASV; a heading and |gamma| for a glider, sawing between its
+            depth limits in 3-D) integrated through the (time-varying) flow, each edge checked against
+            \a environment (may be null; it need not be the one the graph was built with). The N best arrivals go
+            on (see RrtSynthesisSettings::mode); the goal is reached by an edge into its region or by a final shot,
+            and the fastest branch reaching it wins. The graph must be a grid. */
         SynthesisResult synthesiseRrt(const FlowGraph &graph, const DiscreteSolution &discrete,
                                       const RrtSynthesisSettings &settings, const EnvironmentPtr &environment,
                                       const StopRequest &stop = StopRequest());
 
-        /** \brief Hierarchical planning with RRT synthesis (thesis 7.3): the PF-TDSP state-line graph and schedule
-            of PFTDSP, with each stage's continuous path grown by an RRT instead of branching, so that it can route
-            around obstacles that block the discrete path (Fig. 7.5b). By default the graph ignores the
-            environment's obstacles, as in the thesis, where the discrete solution is the obstacle-free one; the
-            synthesis always avoids them. Works on a RealVectorStateSpace of dimension 2 or 3 (ASV). */
-        class HierarchicalRRT : public ompl::base::Planner
+        /** \brief Hierarchical planning with RRT synthesis (thesis 7.3): PFTDSP's pipeline (state-line graph,
+            policy, departure window, plan assembly and stats) with each stage's continuous path grown by an RRT
+            instead of branching, so that it can route around obstacles that block the discrete path (Fig. 7.5b).
+            By default the graph ignores the environment's obstacles, as in the thesis, where the discrete solution
+            is the obstacle-free one; the synthesis always avoids them. Works for an ASV on a RealVectorStateSpace of
+            dimension 2 or 3 and for a glider on a GliderTrimStateSpace. */
+        class HierarchicalRRT : public PFTDSP
         {
         public:
-            /** \brief Build for an ASV space, a flow, an environment (may be null) and the vehicle. */
+            /** \brief Build for a space, a flow, an environment (may be null) and the vehicle. */
             HierarchicalRRT(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
                             const FlowGraphVehicle &vehicle);
             ~HierarchicalRRT() override;
 
-            /** \brief Build the graph, solve its policy, synthesise by RRT; honours \a ptc in each phase. */
-            ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-            /** \brief Forget the graph and the plan. */
-            void clear() override;
-
-            /** \brief The last plan (empty before solve()). */
-            const Plan &plan() const { return plan_; }
-            /** \brief The last graph (null before solve()). */
-            const std::shared_ptr<const FlowGraph> &graph() const { return graph_; }
-            /** \brief The last discrete solution. */
-            const DiscreteSolution &discrete() const { return discrete_; }
-            /** \brief Graph builder settings (kind is always "grid"). */
-            FlowGraphSettings &graphSettings() { return graphSettings_; }
             /** \brief RRT synthesis settings. */
-            RrtSynthesisSettings &synthesisSettings() { return synthesisSettings_; }
-            /** \brief Departure time t0 (s). */
-            void setDeparture(double t) { departure_ = t; }
+            RrtSynthesisSettings &synthesisSettings() { return rrtSettings_; }
             /** \brief If true the graph's edges are checked against the environment too (default false). */
             void setObstaclesInGraph(bool inGraph) { obstaclesInGraph_ = inGraph; }
 
+        protected:
+            /** \brief RRT synthesis along the solved graph. */
+            SynthesisResult synthesise(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                       const StopRequest &stop) override;
+            /** \brief The environment when obstacles are in the graph, else none. */
+            EnvironmentPtr graphEnvironment() const override;
+            /** \brief RRT synthesis needs a state-line grid. */
+            void checkGraphSettings(const FlowGraphSettings &settings) const override;
+
         private:
-            FlowFieldPtr flow_;
-            EnvironmentPtr environment_;
-            FlowGraphVehicle vehicle_;
-            FlowGraphSettings graphSettings_;
-            RrtSynthesisSettings synthesisSettings_;
-            double departure_{0.0};
+            RrtSynthesisSettings rrtSettings_;
             bool obstaclesInGraph_{false};
-            std::shared_ptr<const FlowGraph> graph_;
-            DiscreteSolution discrete_;
-            Plan plan_;
         };
     }  // namespace glider
 }  // namespace ompl

@@ -2,6 +2,7 @@
 #define OMPL_GLIDER_PLANNERS_PFTDSP_
 
 #include <ompl/base/Planner.h>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,8 @@ namespace ompl
             std::size_t iterations{0};
             /** \brief True if the solver reached its fixed point. */
             bool converged{false};
+            /** \brief True if the stop request ended the solve (then nothing is reachable). */
+            bool stopped{false};
             /** \brief Total breakpoints of the travel-time functions. */
             std::size_t breakpoints{0};
             /** \brief Solve wall time (s). */
@@ -93,6 +96,8 @@ namespace ompl
             std::string failure;
             /** \brief Wall time (s). */
             double seconds{0.0};
+            /** \brief Method-specific figures the plan's stats report (e.g. samples per stage). */
+            std::map<std::string, double> stats;
         };
 
         /** \brief A profile's value at t: nothing before its first breakpoint or in an unreachable piece. */
@@ -153,7 +158,23 @@ namespace ompl
             /** \brief If true a glider reaches the goal at any depth. */
             void setGoalAnyDepth(bool anyDepth) { goalAnyDepth_ = anyDepth; }
 
-        private:
+        protected:
+            /** \brief For planners that share this pipeline (graph, policy, departure window, plan assembly) and
+                differ in their synthesis: the same as the public constructor, under another name. */
+            PFTDSP(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
+                   const FlowGraphVehicle &vehicle, const std::string &name);
+
+            /** \brief The continuous-path synthesis over the solved graph; here branching (thesis 6.1.2). It must
+                poll \a stop and, cut short, report the path as not reaching the goal. */
+            virtual SynthesisResult synthesise(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                               const StopRequest &stop);
+
+            /** \brief The environment the graph's edges are checked against (the planner's by default). */
+            virtual EnvironmentPtr graphEnvironment() const { return environment_; }
+
+            /** \brief Check the graph settings before building (here nothing); throws InputError. */
+            virtual void checkGraphSettings(const FlowGraphSettings &settings) const;
+
             FlowFieldPtr flow_;
             EnvironmentPtr environment_;
             FlowGraphVehicle vehicle_;

@@ -99,6 +99,19 @@ namespace ompl
             std::vector<FlowLeg> legs;
         };
 
+        /** \brief The result of holding one control until a stopping surface, a time limit or a failure. */
+        struct FlowHold
+        {
+            /** \brief True if the vehicle reached the stopping surface (not a depth limit) within the time limit. */
+            bool stopped{false};
+            /** \brief True if the flow's domain or forecast ended the integration. */
+            bool failed{false};
+            /** \brief Where and when it ended, with the sawtooth phase then. */
+            FlowVehicleState end;
+            /** \brief The legs held (a glider's split at the depth limits), not checked against any environment. */
+            std::vector<FlowLeg> legs;
+        };
+
         /** \brief A rectangular region of the state-line grid (section 6.1.1). */
         struct FlowGraphRegion
         {
@@ -276,6 +289,12 @@ namespace ompl
                 leaves the domain, runs aground, exceeds \a maxDuration or the forecast). */
             FlowCrossing propagate(int node, const FlowVehicleState &from, const FlowControl &control,
                                    double maxDuration) const;
+
+            /** \brief Hold a control from state \a from for at most \a maxDuration until \a stopAt (a signed
+                distance, positive on the starting side) changes sign; a glider inverts at the depth limits. The
+                primitive under propagate() and RRT synthesis, with this graph's integrator settings. */
+            FlowHold hold(const FlowVehicleState &from, const FlowControl &control, double maxDuration,
+                          const std::function<double(const Eigen::Vector3d &)> &stopAt) const;
 
             /** \brief Steer from a state to node \a target with one shot: a heading (ASV) or a trim (glider). For
                 the goal node with any depth allowed, a glider aims along its current glide phase. Returns the leg, or

@@ -2,6 +2,7 @@
 #define OMPL_GLIDER_TDSP_PF_TDSP_SOLVER_
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 #include "ompl_glider/tdsp/PiecewiseConstant.hpp"
 #include "ompl_glider/tdsp/TimeDependentGraph.hpp"
@@ -78,7 +79,9 @@ namespace ompl
                 /** \brief Stopped at the iteration cap. */
                 IterationCap,
                 /** \brief Stopped because the functions outgrew the breakpoint budget. */
-                BreakpointCap
+                BreakpointCap,
+                /** \brief Stopped because Options::stop asked for it. */
+                Stopped
             };
 
             /** \brief Limits and schedule of solve(). */
@@ -92,6 +95,9 @@ namespace ompl
                     real-valued edge times the exact functions can grow combinatorially with the graph's diameter;
                     TimeDependentGraph::quantized() bounds them. */
                 std::size_t maxBreakpoints{20000000};
+                /** \brief Polled before every node relaxation (may be empty); when it returns true, solve() ends
+                    with Status::Stopped and the functions are the upper bounds of an unfinished iteration. */
+                std::function<bool()> stop;
             };
 
             /** \brief Solve on \a graph, which must outlive the solver. */
