@@ -1,11 +1,15 @@
 // PfTdspSolver on the thesis's worked examples (Fig. 5.2, examples 5.1 and 5.2) and on the edge cases of the
-// solver's contract: convergence and the iteration cap, unreachable nodes, goals, null pieces, ties, determinism.
+// solver's contract: convergence and the iteration cap, unreachable nodes, goals, null pieces, ties, determinism,
+// and the stop callback.
 #define BOOST_TEST_MODULE pf_tdsp_solver
 #include <boost/test/unit_test.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 #include "ompl_glider/tdsp/PfTdspSolver.hpp"
 
@@ -293,4 +297,60 @@ BOOST_AUTO_TEST_CASE(quantized_graph_rounds_to_a_power_of_two_lattice)
     BOOST_REQUIRE(solver.solve());
     for (double t : solver.travelTime(fig.s0).times())
         BOOST_TEST(std::fmod(t, 0.25) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(stop_callback_ends_the_solve_within_its_limit)
+{
+    // A 100 x 100 lattice of two-way edges with 50 random pieces each: Jacobi needs about 200 iterations and a
+    // second of this machine to converge, longer than every limit below.
+    constexpr int n = 100;
+    constexpr int pieces = 50;
+    TimeDependentGraph graph;
+    for (int i = 0; i < n * n; ++i)
+        graph.addNode("s" + std::to_string(i));
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> value(1.0, 3.0);
+    auto edge = [&](int a, int b)
+    {
+        std::vector<double> times, values;
+        for (int k = 0; k < pieces; ++k)
+        {
+            times.push_back(100.0 * k / pieces);
+            // On a quarter-second lattice the functions stay bounded (no combinatorial breakpoint growth).
+            values.push_back(std::ceil(value(rng) * 4.0) / 4.0);
+        }
+        graph.addEdge(static_cast<std::size_t>(a), static_cast<std::size_t>(b), PiecewiseConstant(times, values));
+    };
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+        {
+            const int i = y * n + x;
+            if (x + 1 < n)
+            {
+                edge(i, i + 1);
+                edge(i + 1, i);
+            }
+            if (y + 1 < n)
+            {
+                edge(i, i + n);
+                edge(i + n, i);
+            }
+        }
+    graph.addGoal(static_cast<std::size_t>(n * n - 1));
+    for (double limit : {0.05, 0.2, 0.6})
+    {
+        PfTdspSolver solver(graph);
+        PfTdspSolver::Options options;
+        options.schedule = PfTdspSolver::Schedule::Jacobi;
+        const auto begin = std::chrono::steady_clock::now();
+        auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
+        options.stop = [&] { return elapsed() > limit; };
+        BOOST_TEST(!solver.solve(options));
+        const double wall = elapsed();
+        BOOST_TEST_MESSAGE("limit " << limit << " s: stopped after " << wall << " s, " << solver.iterations()
+                                    << " iterations");
+        // Stopped, not converged: the solve alone takes longer than the limit.
+        BOOST_CHECK(solver.status() == PfTdspSolver::Status::Stopped);
+        BOOST_TEST(wall <= 1.05 * limit + 0.1);
+    }
 }

@@ -2,10 +2,12 @@
 #include <boost/test/unit_test.hpp>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <chrono>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 
 using namespace ompl::glider;
@@ -239,4 +241,61 @@ BOOST_AUTO_TEST_CASE(termination_and_determinism)
         BOOST_CHECK_EQUAL(one.segments[i].duration, two.segments[i].duration);
         BOOST_CHECK_EQUAL(one.segments[i].trim.heading, two.segments[i].trim.heading);
     }
+}
+
+BOOST_AUTO_TEST_CASE(every_phase_keeps_tight_time_limits)
+{
+    // Issue 10: return within limit * 1.05 + 0.1 s whichever phase the limit falls in. Each problem makes one phase
+    // alone far longer than every limit: a 60 x 20 grid with 40 partitions and 72 headings takes over a minute to
+    // build; on a 9 x 3 grid in a steady current the graph takes milliseconds but 2000 schedule branches of 72
+    // headings (PFTDSP) or 200,000 RRT samples per stage (HierarchicalRRT) take seconds to synthesise. (The policy
+    // solve's own stop is tested in test_pf_tdsp_solver.)
+    struct Phase
+    {
+        std::string phase;
+        std::shared_ptr<const FlowField> flow;
+        std::vector<std::pair<std::string, std::string>> params;
+        std::string reason;
+    };
+    const std::vector<std::pair<std::string, std::string>> bigGrid{
+        {"cells", "60,20"}, {"partitions", "40"}, {"horizon_s", "60"}, {"headings", "72"}};
+    const std::vector<Phase> phases{
+        {"build PFTDSP", std::make_shared<testsupport::TurningFlow>(0.3, 0.2), bigGrid, "building the graph"},
+        {"build HierarchicalRRT", std::make_shared<testsupport::TurningFlow>(0.3, 0.2), bigGrid, "building the graph"},
+        {"synthesis PFTDSP",
+         std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0)),
+         {{"cells", "9,3"}, {"headings", "72"}, {"synthesis", "schedule"}, {"branches", "2000"}},
+         "synthesis"},
+        {"synthesis HierarchicalRRT",
+         std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0)),
+         {{"cells", "9,3"}, {"rrt_samples", "200000"}},
+         "synthesis"}};
+    for (const auto &phase : phases)
+        for (double limit : {0.05, 0.2, 0.6})
+        {
+            AsvCase c(phase.flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+            if (phase.phase.find("HierarchicalRRT") != std::string::npos)
+            {
+                FlowGraphVehicle vehicle;
+                vehicle.asvSpeed = 0.5;
+                c.planner = std::make_shared<HierarchicalRRT>(c.si, phase.flow, nullptr, vehicle);
+                c.planner->setProblemDefinition(testsupport::asvProblem(c.si, {0.5, 1.0}, {8.5, 2.0}, 0.5));
+            }
+            for (const auto &[key, value] : phase.params)
+                BOOST_REQUIRE(c.planner->params().setParam(key, value));
+            c.planner->setup();
+            const auto begin = std::chrono::steady_clock::now();
+            const auto status = c.planner->solve(ob::timedPlannerTerminationCondition(limit));
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            const Plan &plan = c.planner->plan();
+            BOOST_TEST_MESSAGE(phase.phase << ", limit " << limit << " s: returned after " << wall << " s ("
+                                           << status.asString() << ": " << plan.failureReason << ")");
+            BOOST_CHECK_LE(wall, 1.05 * limit + 0.1);
+            BOOST_CHECK(status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+            BOOST_CHECK(!plan.solved);
+            BOOST_CHECK(!c.planner->getProblemDefinition()->hasExactSolution());
+            // The limit fell in the phase under test, and the plan says so.
+            BOOST_CHECK_MESSAGE(plan.failureReason.find(phase.reason) != std::string::npos,
+                                phase.phase << ": '" << plan.failureReason << "'");
+        }
 }
