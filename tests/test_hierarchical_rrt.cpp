@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
+#include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
@@ -129,8 +130,9 @@ BOOST_AUTO_TEST_CASE(uniform_flow_never_below_the_analytic_optimum)
         BOOST_TEST_MESSAGE("w = " << w.transpose() << ": T_sigma " << plan.duration() << " T*(disc) " << optimum
                                   << " T_Lambda " << plan.discrete->travelTimeS);
         BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
-        // RRT paths are jagged (thesis 7.3.2); they still stay near the optimum in a uniform current.
-        BOOST_CHECK_LE(plan.duration(), 1.3 * optimum);
+        // RRT paths are jagged (thesis 7.3.2); straight connections from every root keep them near the optimum in
+        // a uniform current (measured: 0.8-3.1% above it).
+        BOOST_CHECK_LE(plan.duration(), 1.05 * optimum);
         checkConsistent(plan, *flow, {8.3, 2.4}, 0.1);
     }
 }
@@ -214,4 +216,104 @@ BOOST_AUTO_TEST_CASE(scenario_7_3_loads_and_its_parameters_are_the_planners)
     // The zone lies on the straight segment between the first two state-line midpoints of the 6.3.1 path.
     const ZoneSpec &zone = scenario.environment->zones().front();
     BOOST_CHECK_LT(segmentDistance(zone.center, {1.0, 0.5}, {1.5, 1.0}), zone.radius);
+}
+
+namespace
+{
+    /** A glider in a 9 x 3 m basin, sawing between 0 and 1 m, from (0.5, 1, 0) to (8.5, 2) at any depth. */
+    struct GliderCase
+    {
+        GliderModel model;
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<HierarchicalRRT> planner;
+        Eigen::Vector3d goal{8.5, 2.0, 0.5};
+
+        explicit GliderCase(const std::shared_ptr<const FlowField> &flow)
+        {
+            auto space =
+                std::make_shared<GliderTrimStateSpace>(model, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 3, 1));
+            si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker([](const ob::State *) { return true; });
+            si->setup();
+            FlowGraphVehicle vehicle;
+            vehicle.type = "glider";
+            vehicle.glider = model;
+            vehicle.headings = 24;
+            planner = std::make_shared<HierarchicalRRT>(si, flow, nullptr, vehicle);
+            planner->setGoalAnyDepth(true);
+            planner->params().setParam("cells", "9,3");
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            VehicleState start, end;
+            start.position = {0.5, 1.0, 0.0};
+            start.attitude = {-0.4, 0.0, model.params().mbMax};
+            end.position = goal;
+            end.attitude = start.attitude;
+            ob::ScopedState<> s(si), g(si);
+            space->fromVehicleState(start, s.get());
+            space->fromVehicleState(end, g.get());
+            pdef->addStartState(s);
+            auto goalState = std::make_shared<ob::GoalState>(si);
+            goalState->setState(g);
+            goalState->setThreshold(0.5);
+            pdef->setGoal(goalState);
+            planner->setProblemDefinition(pdef);
+        }
+
+        /** Solve; then the plan is a 3-D sawtooth of admissible trims that re-integrates segment by segment and,
+            open loop, ends at the goal (any depth), and pays for its inversions. */
+        const Plan &solveConsistent(const FlowField &flow)
+        {
+            planner->setup();
+            BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(60.0)),
+                                ob::PlannerStatus::EXACT_SOLUTION);
+            const Plan &plan = planner->plan();
+            BOOST_TEST_MESSAGE("build " << plan.stats.at("build_time_s") << " s, synthesis "
+                                        << plan.stats.at("synthesis_time_s") << " s");
+            BOOST_CHECK_EQUAL(plan.vehicle, "glider");
+            BOOST_CHECK_EQUAL(plan.planner, "HierarchicalRRT");
+            BOOST_REQUIRE(plan.solved);
+            BOOST_CHECK_LE(testsupport::replayError(plan, flow, 0.0, model, 1e-3), 1e-3);
+            const Eigen::Vector3d end = testsupport::replayChain(plan, flow, 0.0, model, 1e-3);
+            BOOST_CHECK_LE((end - goal).head<2>().norm(), 0.5 + 1e-2);
+            BOOST_CHECK_GE(plan.inversions(), 2);
+            BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
+            BOOST_CHECK_GT(plan.energy.hotel, 0.0);
+            for (const auto &segment : plan.segments)
+            {
+                BOOST_CHECK(model.admitsSteadyGlide(segment.trim.glideAngle, segment.trim.ballast));
+                BOOST_CHECK_GE(std::min(segment.from.z(), segment.to.z()), -1e-3);
+                BOOST_CHECK_LE(std::max(segment.from.z(), segment.to.z()), 1.0 + 1e-3);
+            }
+            return plan;
+        }
+    };
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(glider_in_uniform_flow_saws_near_the_horizontal_optimum)
+{
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
+    GliderCase c(flow);
+    const Plan &plan = c.solveConsistent(*flow);
+    // No glide is faster over the ground than the model's best horizontal speed plus the current, so the
+    // analytic time at that speed to the goal disc bounds every plan from below.
+    const double optimum =
+        uniformTimeToDisc(Eigen::Vector2d(8.0, 1.0), 0.5, Eigen::Vector2d(0.1, 0.0), c.model.maxHorizontalSpeed());
+    BOOST_TEST_MESSAGE("glider, uniform: T_sigma " << plan.duration() << " T* " << optimum << " T_Lambda "
+                                                   << plan.discrete->travelTimeS << ", " << plan.inversions()
+                                                   << " inversions");
+    BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
+    BOOST_CHECK_LE(plan.duration(), 1.05 * optimum);
+}
+
+BOOST_AUTO_TEST_CASE(glider_in_the_vortex_sequence_stays_consistent)
+{
+    std::shared_ptr<const FlowField> flow = makeAnalyticFlow("vortex_sequence", {});
+    GliderCase c(flow);
+    // One |gamma| (near the best horizontal speed) and 20 partitions keep the 3-D graph quick to build.
+    c.planner->params().setParam("glide_angles_deg", "32");
+    c.planner->params().setParam("partitions", "20");
+    c.planner->params().setParam("horizon_s", "60");
+    const Plan &plan = c.solveConsistent(*flow);
+    BOOST_TEST_MESSAGE("glider, vortex sequence: T_sigma " << plan.duration() << " T_Lambda "
+                                                           << plan.discrete->travelTimeS);
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl
@@ -156,6 +157,15 @@ namespace ompl
                     return cut;
                 }
 
+                /** The point at fraction \a u along the target line (the goal's centre for the goal). */
+                Eigen::Vector2d along(double u) const
+                {
+                    const auto &node = graph_.nodes()[static_cast<std::size_t>(target_)];
+                    if (target_ == graph_.goalNode() || !node.hasLine)
+                        return node.position.head<2>();
+                    return node.lineA + u * (node.lineB - node.lineA);
+                }
+
                 /** A sample (x, y): on the target with probability \a bias, else uniform over the regions by area. */
                 Eigen::Vector2d sample(std::mt19937_64 &rng, double bias) const
                 {
@@ -164,11 +174,7 @@ namespace ompl
                     const double u = unit(rng), v = unit(rng);
                     const auto &node = graph_.nodes()[static_cast<std::size_t>(target_)];
                     if (pick < bias)
-                    {
-                        if (target_ == graph_.goalNode() || !node.hasLine)
-                            return node.position.head<2>();
-                        return node.lineA + u * (node.lineB - node.lineA);
-                    }
+                        return along(u);
                     const double at = v * area_.back();
                     const std::size_t i = static_cast<std::size_t>(
                         std::min<long>(std::upper_bound(area_.begin(), area_.end(), at) - area_.begin(),
@@ -205,6 +211,42 @@ namespace ompl
                 int node{-1};
                 double score{0.0};
             };
+
+            /** The \a count best-ranked branches (\a ranked is sorted by score), first the best one of every
+                stretch (one of \a count per state line) so that branches crossing at different places survive:
+                the line's T_s' ranks every crossing of it alike, and only where a branch crosses decides how
+                straight it can go on. */
+            std::vector<Ranked> keepSpread(std::vector<Ranked> ranked, const FlowGraph &graph, std::size_t count)
+            {
+                if (ranked.size() <= count)
+                    return ranked;
+                std::vector<bool> taken(ranked.size(), false);
+                std::set<std::pair<int, long>> stretches;
+                for (std::size_t i = 0; i < ranked.size() && stretches.size() < count; ++i)
+                {
+                    const auto &node = graph.nodes()[static_cast<std::size_t>(ranked[i].node)];
+                    long stretch = 0;
+                    if (node.hasLine)
+                    {
+                        const Eigen::Vector2d along = node.lineB - node.lineA;
+                        const double u =
+                            (ranked[i].branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+                        stretch = std::clamp(static_cast<long>(std::floor(u * static_cast<double>(count))), 0L,
+                                             static_cast<long>(count) - 1);
+                    }
+                    taken[i] = stretches.insert({ranked[i].node, stretch}).second;
+                }
+                std::vector<Ranked> kept;
+                for (std::size_t i = 0; i < ranked.size(); ++i)
+                    if (taken[i])
+                        kept.push_back(std::move(ranked[i]));
+                for (std::size_t i = 0; i < ranked.size() && kept.size() < count; ++i)
+                    if (!taken[i])
+                        kept.push_back(std::move(ranked[i]));
+                std::stable_sort(kept.begin(), kept.end(),
+                                 [](const Ranked &a, const Ranked &b) { return a.score < b.score; });
+                return kept;
+            }
 
             /** The solved policy's move from \a node at \a t: the out-edge minimising C(t) + T_to(t + C(t)), or -1. */
             int policyNext(const FlowGraph &graph, const DiscreteSolution &discrete, int node, double t)
@@ -264,7 +306,80 @@ namespace ompl
                 std::vector<int> arrivals;
                 std::mt19937_64 rng(seed);
                 const int extra = std::max(0, settings.extendHeadings);
+                IntegratorSettings integrator = graph.settings().integrator;
+                integrator.absTol = integrator.relTol = settings.integratorTolerance;
                 const double onTarget = graph.settings().integrator.absTol;
+                // Extend vertex \a from towards \a q: the steered heading for every |gamma| and, unless \a straight,
+                // evenly spaced headings from it cycling through the |gamma| values; the candidate ending closest to
+                // q joins the forest. A straight connection is held until it crosses (or for the longest edge).
+                auto extend = [&](std::size_t index, const Eigen::Vector2d &q, bool straight)
+                {
+                    const FlowVehicleState from = forest[index].state;
+                    Eigen::Vector2d current = Eigen::Vector2d::Zero();
+                    try
+                    {
+                        current = flow.velocity(from.p, from.t).head<2>();
+                    }
+                    catch (const OutOfDomainError &)
+                    {
+                        return;
+                    }
+                    const double length = (from.p.head<2>() - q).norm();
+                    std::optional<Vertex> chosen;
+                    double chosenMiss = std::numeric_limits<double>::infinity();
+                    const std::size_t candidates = glides.size() + (straight ? 0 : static_cast<std::size_t>(extra));
+                    double steered0 = 0.0;
+                    for (std::size_t c = 0; c < candidates; ++c)
+                    {
+                        const auto &[glide, speed] = glides[c % glides.size()];
+                        const auto [steered, ground] = steer(from.p.head<2>(), q, current, speed);
+                        if (c == 0)
+                            steered0 = steered;
+                        const double heading =
+                            c < glides.size()
+                                ? steered
+                                : steered0 + 2.0 * kPi * static_cast<double>(c - glides.size() + 1) / (extra + 1);
+                        const double duration = ground > 0.0 && !straight
+                                                    ? std::min(settings.maxEdgeDuration, length / ground)
+                                                    : settings.maxEdgeDuration;
+                        if (!(duration > 0.0))
+                            continue;
+                        ++integrations;
+                        FlowHold held = graph.hold(from, {heading, glide}, duration, toTarget, &integrator);
+                        if (held.failed || held.legs.empty())
+                            continue;
+                        const auto cut = stage.clip(held.legs);
+                        if (!cut)
+                            continue;
+                        const TrajectoryPoint &end = held.legs.back().trajectory.back();
+                        // An edge cut or timed out exactly on the target has arrived there too.
+                        const bool arrived = (held.stopped && !*cut) || stage.toTarget(end.p) <= onTarget;
+                        if ((arrived && !stage.arrives(end.p)) || !(end.t > from.t))
+                            continue;
+                        const double miss = (end.p.head<2>() - q).norm();
+                        if (miss < chosenMiss)
+                        {
+                            chosenMiss = miss;
+                            const bool diving = divingAfter(graph, held.legs.back());
+                            chosen = Vertex{{end.p, end.t, diving},
+                                            static_cast<int>(index),
+                                            forest[index].root,
+                                            std::move(held.legs),
+                                            arrived};
+                        }
+                    }
+                    if (!chosen)
+                        return;
+                    forest.push_back(std::move(*chosen));
+                    if (forest.back().arrived)
+                        arrivals.push_back(static_cast<int>(forest.size()) - 1);
+                };
+                // First every root tries straight connections to points spread along the target (in a steady
+                // current the fastest way across a stage is straight, which random extensions rarely find).
+                const std::size_t spread = static_cast<std::size_t>(std::max(1, settings.branches));
+                for (std::size_t r = 0; r < roots.size() && !(stop && stop()); ++r)
+                    for (std::size_t i = 0; i < spread; ++i)
+                        extend(r, stage.along((static_cast<double>(i) + 0.5) / static_cast<double>(spread)), true);
                 for (int s = 0; s < settings.samplesPerStage; ++s)
                 {
                     if (stop && stop())
@@ -286,66 +401,7 @@ namespace ompl
                     }
                     if (!std::isfinite(best))
                         break;
-                    const FlowVehicleState from = forest[nearest].state;
-                    Eigen::Vector2d current = Eigen::Vector2d::Zero();
-                    try
-                    {
-                        current = flow.velocity(from.p, from.t).head<2>();
-                    }
-                    catch (const OutOfDomainError &)
-                    {
-                        continue;
-                    }
-                    // Candidates: the steered heading for every |gamma|, then evenly spaced headings from it
-                    // cycling through the |gamma| values; the one ending closest to the sample extends the tree.
-                    std::optional<Vertex> chosen;
-                    double chosenMiss = std::numeric_limits<double>::infinity();
-                    const std::size_t candidates = glides.size() + static_cast<std::size_t>(extra);
-                    double steered0 = 0.0;
-                    for (std::size_t c = 0; c < candidates; ++c)
-                    {
-                        const auto &[glide, speed] = glides[c % glides.size()];
-                        const auto [steered, ground] = steer(from.p.head<2>(), q, current, speed);
-                        if (c == 0)
-                            steered0 = steered;
-                        const double heading =
-                            c < glides.size()
-                                ? steered
-                                : steered0 + 2.0 * kPi * static_cast<double>(c - glides.size() + 1) / (extra + 1);
-                        const double length = std::sqrt(best);
-                        const double duration = ground > 0.0 ? std::min(settings.maxEdgeDuration, length / ground)
-                                                             : settings.maxEdgeDuration;
-                        if (!(duration > 0.0))
-                            continue;
-                        ++integrations;
-                        FlowHold held = graph.hold(from, {heading, glide}, duration, toTarget);
-                        if (held.failed || held.legs.empty())
-                            continue;
-                        const auto cut = stage.clip(held.legs);
-                        if (!cut)
-                            continue;
-                        const TrajectoryPoint &end = held.legs.back().trajectory.back();
-                        // An edge cut or timed out exactly on the target has arrived there too.
-                        const bool arrived = (held.stopped && !*cut) || stage.toTarget(end.p) <= onTarget;
-                        if ((arrived && !stage.arrives(end.p)) || !(end.t > from.t))
-                            continue;
-                        const double miss = (end.p.head<2>() - q).norm();
-                        if (miss < chosenMiss)
-                        {
-                            chosenMiss = miss;
-                            const bool diving = divingAfter(graph, held.legs.back());
-                            chosen = Vertex{{end.p, end.t, diving},
-                                            static_cast<int>(nearest),
-                                            forest[nearest].root,
-                                            std::move(held.legs),
-                                            arrived};
-                        }
-                    }
-                    if (!chosen)
-                        continue;
-                    forest.push_back(std::move(*chosen));
-                    if (forest.back().arrived)
-                        arrivals.push_back(static_cast<int>(forest.size()) - 1);
+                    extend(nearest, q, false);
                 }
                 std::vector<SynthesisBranch> arrived;
                 for (int vertex : arrivals)
@@ -473,8 +529,7 @@ namespace ompl
                     next.erase(std::find_if(next.begin(), next.end(),
                                             [&](const Ranked &r) { return r.score >= fastest->state.t; }),
                                next.end());
-                if (next.size() > count)
-                    next.resize(count);
+                next = keepSpread(std::move(next), graph, count);
                 if (next.empty() && !fastest && !blocked.empty())
                     result.failure = "the RRT found no path from " + blocked + " (stage " + std::to_string(k + 1) +
                                      ") in " + std::to_string(settings.samplesPerStage) + " samples";
@@ -570,6 +625,15 @@ namespace ompl
                     rrtSettings_.extendHeadings = v;
                 },
                 [this] { return rrtSettings_.extendHeadings; });
+            p.declareParam<double>(
+                "rrt_integrator_tolerance",
+                [this](double v)
+                {
+                    if (!(v > 0.0) || !std::isfinite(v))
+                        throw InputError("HierarchicalRRT: parameter 'rrt_integrator_tolerance': must be positive");
+                    rrtSettings_.integratorTolerance = v;
+                },
+                [this] { return rrtSettings_.integratorTolerance; });
             p.declareParam<unsigned long>(
                 "seed", [this](unsigned long v) { rrtSettings_.seed = v; }, [this] { return rrtSettings_.seed; });
             p.declareParam<bool>(

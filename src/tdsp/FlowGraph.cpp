@@ -162,7 +162,8 @@ namespace ompl
         }
 
         FlowHold FlowGraph::hold(const FlowVehicleState &from, const FlowControl &control, double maxDuration,
-                                 const std::function<double(const Eigen::Vector3d &)> &stopAt) const
+                                 const std::function<double(const Eigen::Vector3d &)> &stopAt,
+                                 const IntegratorSettings *integrator) const
         {
             FlowHold held;
             held.end = from;
@@ -204,7 +205,7 @@ namespace ompl
                 try
                 {
                     stopped = integrateUntil(flow, water, state.p, state.t, tEnd - state.t, distance, piece.trajectory,
-                                             settings_.integrator);
+                                             integrator ? *integrator : settings_.integrator);
                 }
                 catch (const OutOfDomainError &)
                 {

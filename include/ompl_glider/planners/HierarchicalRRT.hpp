@@ -33,6 +33,10 @@ namespace ompl
                 the one ending closest to the sample is kept. Steering alone fails where the current is stronger
                 than the vehicle. */
             int extendHeadings{8};
+            /** \brief Absolute and relative tolerance of the tree edges' integration, tighter than the graph's:
+                the plan is executed open loop, and a saddle of the flow can amplify a micrometre of integration
+                error ten-thousandfold before the goal. */
+            double integratorTolerance{1e-9};
         };
 
         /** \brief RRT synthesis on a state-line grid: each stage's kept branches, on one state line, root a forest

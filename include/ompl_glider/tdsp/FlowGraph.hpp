@@ -292,9 +292,11 @@ namespace ompl
 
             /** \brief Hold a control from state \a from for at most \a maxDuration until \a stopAt (a signed
                 distance, positive on the starting side) changes sign; a glider inverts at the depth limits. The
-                primitive under propagate() and RRT synthesis, with this graph's integrator settings. */
+                primitive under propagate() and RRT synthesis, with this graph's integrator settings or \a integrator
+                when given. */
             FlowHold hold(const FlowVehicleState &from, const FlowControl &control, double maxDuration,
-                          const std::function<double(const Eigen::Vector3d &)> &stopAt) const;
+                          const std::function<double(const Eigen::Vector3d &)> &stopAt,
+                          const IntegratorSettings *integrator = nullptr) const;
 
             /** \brief Steer from a state to node \a target with one shot: a heading (ASV) or a trim (glider). For
                 the goal node with any depth allowed, a glider aims along its current glide phase. Returns the leg, or
