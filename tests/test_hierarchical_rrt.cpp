@@ -4,7 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
-#include "ompl_glider/base/GliderTrimStateSpace.hpp"
+#include "GliderBasin.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
@@ -220,42 +220,16 @@ BOOST_AUTO_TEST_CASE(scenario_7_3_loads_and_its_parameters_are_the_planners)
 
 namespace
 {
-    /** A glider in a 9 x 3 m basin, sawing between 0 and 1 m, from (0.5, 1, 0) to (8.5, 2) at any depth. */
-    struct GliderCase
+    /** A glider in the basin, sawing between 0 and 1 m, reaching the goal at any depth. */
+    struct GliderCase : testsupport::GliderBasin
     {
-        GliderModel model;
-        ob::SpaceInformationPtr si;
         std::shared_ptr<HierarchicalRRT> planner;
-        Eigen::Vector3d goal{8.5, 2.0, 0.5};
 
         explicit GliderCase(const std::shared_ptr<const FlowField> &flow)
         {
-            auto space =
-                std::make_shared<GliderTrimStateSpace>(model, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 3, 1));
-            si = std::make_shared<ob::SpaceInformation>(space);
-            si->setStateValidityChecker([](const ob::State *) { return true; });
-            si->setup();
-            FlowGraphVehicle vehicle;
-            vehicle.type = "glider";
-            vehicle.glider = model;
-            vehicle.headings = 24;
-            planner = std::make_shared<HierarchicalRRT>(si, flow, nullptr, vehicle);
+            planner = std::make_shared<HierarchicalRRT>(si, flow, nullptr, vehicle());
             planner->setGoalAnyDepth(true);
             planner->params().setParam("cells", "9,3");
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            VehicleState start, end;
-            start.position = {0.5, 1.0, 0.0};
-            start.attitude = {-0.4, 0.0, model.params().mbMax};
-            end.position = goal;
-            end.attitude = start.attitude;
-            ob::ScopedState<> s(si), g(si);
-            space->fromVehicleState(start, s.get());
-            space->fromVehicleState(end, g.get());
-            pdef->addStartState(s);
-            auto goalState = std::make_shared<ob::GoalState>(si);
-            goalState->setState(g);
-            goalState->setThreshold(0.5);
-            pdef->setGoal(goalState);
             planner->setProblemDefinition(pdef);
         }
 
@@ -274,7 +248,7 @@ namespace
             BOOST_REQUIRE(plan.solved);
             BOOST_CHECK_LE(testsupport::replayError(plan, flow, 0.0, model, 1e-3), 1e-3);
             const Eigen::Vector3d end = testsupport::replayChain(plan, flow, 0.0, model, 1e-3);
-            BOOST_CHECK_LE((end - goal).head<2>().norm(), 0.5 + 1e-2);
+            BOOST_CHECK_LE((end - goal).head<2>().norm(), tolerance + 1e-2);
             BOOST_CHECK_GE(plan.inversions(), 2);
             BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
             BOOST_CHECK_GT(plan.energy.hotel, 0.0);

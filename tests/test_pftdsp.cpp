@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
+#include "GliderBasin.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
@@ -169,38 +170,17 @@ BOOST_AUTO_TEST_CASE(vortex_sequence_loiters_and_stays_consistent)
 BOOST_AUTO_TEST_CASE(glider_saws_in_three_d_and_pays_for_inversions)
 {
     auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
-    const GliderModel model;
-    auto space = std::make_shared<GliderTrimStateSpace>(model, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 3, 1));
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ob::State *) { return true; });
-    si->setup();
-    FlowGraphVehicle vehicle;
-    vehicle.type = "glider";
-    vehicle.glider = model;
-    vehicle.headings = 24;
-    auto planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
+    const testsupport::GliderBasin basin;
+    const GliderModel &model = basin.model;
+    auto planner = std::make_shared<PFTDSP>(basin.si, flow, nullptr, basin.vehicle());
     planner->setGoalAnyDepth(true);
     planner->params().setParam("cells", "9,3");
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    VehicleState start, goal;
-    start.position = {0.5, 1.0, 0.0};
-    start.attitude = {-0.4, 0.0, model.params().mbMax};
-    goal.position = {8.5, 2.0, 0.5};
-    goal.attitude = start.attitude;
-    ob::ScopedState<> s(si), g(si);
-    space->fromVehicleState(start, s.get());
-    space->fromVehicleState(goal, g.get());
-    pdef->addStartState(s);
-    auto goalState = std::make_shared<ob::GoalState>(si);
-    goalState->setState(g);
-    goalState->setThreshold(0.5);
-    pdef->setGoal(goalState);
-    planner->setProblemDefinition(pdef);
+    planner->setProblemDefinition(basin.pdef);
     planner->setup();
     BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan &plan = planner->plan();
     BOOST_CHECK_EQUAL(plan.vehicle, "glider");
-    checkConsistent(plan, *flow, 0.0, goal.position, 0.5, model);
+    checkConsistent(plan, *flow, 0.0, basin.goal, basin.tolerance, model);
     BOOST_CHECK_GE(plan.inversions(), 2);
     BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
     BOOST_CHECK_GT(plan.energy.hotel, 0.0);
