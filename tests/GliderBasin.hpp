@@ -3,11 +3,14 @@
 #ifndef OMPL_GLIDER_TESTS_GLIDER_BASIN_
 #define OMPL_GLIDER_TESTS_GLIDER_BASIN_
 
+#include <boost/test/unit_test.hpp>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include <algorithm>
 #include <memory>
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
+#include "ompl_glider/steer/Plan.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
 
 namespace testsupport
@@ -49,6 +52,21 @@ namespace testsupport
             goalState->setState(g);
             goalState->setThreshold(tolerance);
             pdef->setGoal(goalState);
+        }
+
+        /** The plan saws within the basin's depth with admissible trims and pays for its inversions. */
+        void checkSawtooth(const ompl::glider::Plan &plan) const
+        {
+            BOOST_CHECK_EQUAL(plan.vehicle, "glider");
+            BOOST_CHECK_GE(plan.inversions(), 2);
+            BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
+            BOOST_CHECK_GT(plan.energy.hotel, 0.0);
+            for (const auto &segment : plan.segments)
+            {
+                BOOST_CHECK(model.admitsSteadyGlide(segment.trim.glideAngle, segment.trim.ballast));
+                BOOST_CHECK_GE(std::min(segment.from.z(), segment.to.z()), -1e-3);
+                BOOST_CHECK_LE(std::max(segment.from.z(), segment.to.z()), 1.0 + 1e-3);
+            }
         }
 
         /** The vehicle with 24 headings and the model's default glide angles. */

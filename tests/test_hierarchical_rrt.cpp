@@ -243,21 +243,12 @@ namespace
             const Plan &plan = planner->plan();
             BOOST_TEST_MESSAGE("build " << plan.stats.at("build_time_s") << " s, synthesis "
                                         << plan.stats.at("synthesis_time_s") << " s");
-            BOOST_CHECK_EQUAL(plan.vehicle, "glider");
             BOOST_CHECK_EQUAL(plan.planner, "HierarchicalRRT");
             BOOST_REQUIRE(plan.solved);
             BOOST_CHECK_LE(testsupport::replayError(plan, flow, 0.0, model, 1e-3), 1e-3);
             const Eigen::Vector3d end = testsupport::replayChain(plan, flow, 0.0, model, 1e-3);
             BOOST_CHECK_LE((end - goal).head<2>().norm(), tolerance + 1e-2);
-            BOOST_CHECK_GE(plan.inversions(), 2);
-            BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
-            BOOST_CHECK_GT(plan.energy.hotel, 0.0);
-            for (const auto &segment : plan.segments)
-            {
-                BOOST_CHECK(model.admitsSteadyGlide(segment.trim.glideAngle, segment.trim.ballast));
-                BOOST_CHECK_GE(std::min(segment.from.z(), segment.to.z()), -1e-3);
-                BOOST_CHECK_LE(std::max(segment.from.z(), segment.to.z()), 1.0 + 1e-3);
-            }
+            checkSawtooth(plan);
             return plan;
         }
     };

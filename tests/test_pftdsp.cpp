@@ -179,17 +179,8 @@ BOOST_AUTO_TEST_CASE(glider_saws_in_three_d_and_pays_for_inversions)
     planner->setup();
     BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan &plan = planner->plan();
-    BOOST_CHECK_EQUAL(plan.vehicle, "glider");
     checkConsistent(plan, *flow, 0.0, basin.goal, basin.tolerance, model);
-    BOOST_CHECK_GE(plan.inversions(), 2);
-    BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
-    BOOST_CHECK_GT(plan.energy.hotel, 0.0);
-    for (const auto &segment : plan.segments)
-    {
-        BOOST_CHECK(model.admitsSteadyGlide(segment.trim.glideAngle, segment.trim.ballast));
-        BOOST_CHECK_GE(std::min(segment.from.z(), segment.to.z()), -1e-3);
-        BOOST_CHECK_LE(std::max(segment.from.z(), segment.to.z()), 1.0 + 1e-3);
-    }
+    basin.checkSawtooth(plan);
 }
 
 BOOST_AUTO_TEST_CASE(termination_and_determinism)
