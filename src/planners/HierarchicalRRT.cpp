@@ -172,7 +172,6 @@ namespace ompl
                     std::uniform_real_distribution<double> unit(0.0, 1.0);
                     const double pick = unit(rng);
                     const double u = unit(rng), v = unit(rng);
-                    const auto &node = graph_.nodes()[static_cast<std::size_t>(target_)];
                     if (pick < bias)
                         return along(u);
                     const double at = v * area_.back();
@@ -224,16 +223,8 @@ namespace ompl
                 std::set<std::pair<int, long>> stretches;
                 for (std::size_t i = 0; i < ranked.size() && stretches.size() < count; ++i)
                 {
-                    const auto &node = graph.nodes()[static_cast<std::size_t>(ranked[i].node)];
-                    long stretch = 0;
-                    if (node.hasLine)
-                    {
-                        const Eigen::Vector2d along = node.lineB - node.lineA;
-                        const double u =
-                            (ranked[i].branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
-                        stretch = std::clamp(static_cast<long>(std::floor(u * static_cast<double>(count))), 0L,
-                                             static_cast<long>(count) - 1);
-                    }
+                    const long stretch = lineStretch(graph.nodes()[static_cast<std::size_t>(ranked[i].node)],
+                                                     ranked[i].branch.state.p, static_cast<long>(count));
                     taken[i] = stretches.insert({ranked[i].node, stretch}).second;
                 }
                 std::vector<Ranked> kept;

@@ -144,47 +144,15 @@ namespace ompl
                 double score{0.0};
             };
 
-            /** Keep the \a count best-scored candidates; with \a bins > 0 first the best of every stretch (one of
-                \a bins per state line) so that branches crossing at different places survive, then the best of the
-                rest. Stable: ties keep generation order, so the result does not depend on the thread count. */
-            std::vector<Candidate> selectCandidates(std::vector<Candidate> candidates, const FlowGraph &graph,
-                                                    std::size_t count, int bins)
+            /** Keep the \a count best-scored candidates. Stable: ties keep generation order, so the result does not
+                depend on the thread count. */
+            std::vector<Candidate> selectCandidates(std::vector<Candidate> candidates, std::size_t count)
             {
                 std::stable_sort(candidates.begin(), candidates.end(),
                                  [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
-                if (candidates.size() <= count)
-                    return candidates;
-                std::vector<Candidate> kept;
-                if (bins > 0)
-                {
-                    std::vector<bool> taken(candidates.size(), false);
-                    std::set<std::pair<int, long>> used;
-                    for (std::size_t i = 0; i < candidates.size() && used.size() < count; ++i)
-                    {
-                        const auto &node = graph.nodes()[static_cast<std::size_t>(candidates[i].node)];
-                        long bin = 0;
-                        if (node.hasLine)
-                        {
-                            const Eigen::Vector2d along = node.lineB - node.lineA;
-                            const double u =
-                                (candidates[i].branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
-                            bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
-                        }
-                        if (used.insert({candidates[i].node, bin}).second)
-                            taken[i] = true;
-                    }
-                    for (std::size_t i = 0; i < candidates.size(); ++i)
-                        if (taken[i])
-                            kept.push_back(candidates[i]);
-                    for (std::size_t i = 0; i < candidates.size() && kept.size() < count; ++i)
-                        if (!taken[i])
-                            kept.push_back(candidates[i]);
-                    std::stable_sort(kept.begin(), kept.end(),
-                                     [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
-                }
-                else
-                    kept.assign(candidates.begin(), candidates.begin() + static_cast<long>(count));
-                return kept;
+                if (candidates.size() > count)
+                    candidates.resize(count);
+                return candidates;
             }
 
             /** Expand every branch by every control (or by one shot to \a shotTarget when it is >= 0) in parallel;
@@ -295,19 +263,12 @@ namespace ompl
                 };
                 for (const auto &start : starts)
                     push({-1, -1, start.node, start.branch.state, false}, 0.0);
-                const int bins = std::max(1, settings.branches);
+                const long bins = std::max(1, settings.branches);
                 const auto &times = graph.partitionTimes();
                 std::map<std::tuple<int, long, long>, double> earliest;
                 auto cell = [&](const Entry &e)
                 {
-                    const auto &node = graph.nodes()[static_cast<std::size_t>(e.node)];
-                    long bin = 0;
-                    if (node.hasLine)
-                    {
-                        const Eigen::Vector2d along = node.lineB - node.lineA;
-                        const double u = (e.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
-                        bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
-                    }
+                    const long bin = lineStretch(graph.nodes()[static_cast<std::size_t>(e.node)], e.state.p, bins);
                     const long partition =
                         static_cast<long>(std::upper_bound(times.begin(), times.end(), e.state.t) - times.begin());
                     return std::make_tuple(e.node, bin, partition);
@@ -446,6 +407,15 @@ namespace ompl
             }
         }  // namespace
 
+        long lineStretch(const FlowGraphNode &node, const Eigen::Vector3d &p, long stretches)
+        {
+            if (!node.hasLine || stretches < 1)
+                return 0;
+            const Eigen::Vector2d along = node.lineB - node.lineA;
+            const double u = (p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+            return std::clamp(static_cast<long>(std::floor(u * static_cast<double>(stretches))), 0L, stretches - 1);
+        }
+
         std::optional<double> profileAt(const EdgeProfile &profile, double t)
         {
             const auto it = std::upper_bound(profile.times.begin(), profile.times.end(), t);
@@ -521,7 +491,7 @@ namespace ompl
                                          ")";
                         break;
                     }
-                    beam = selectCandidates(std::move(candidates), graph, count, 0);
+                    beam = selectCandidates(std::move(candidates), count);
                     result.stages = k + 1;
                 }
                 if (result.stages + 1 == discrete.nodes.size())

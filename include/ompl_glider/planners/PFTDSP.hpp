@@ -100,6 +100,10 @@ namespace ompl
             std::map<std::string, double> stats;
         };
 
+        /** \brief Which of \a stretches equal stretches of \a node's state line the point \a p lies across (0 for
+            a node without a line): syntheses keep branches crossing at different places apart by it. */
+        long lineStretch(const FlowGraphNode &node, const Eigen::Vector3d &p, long stretches);
+
         /** \brief A profile's value at t: nothing before its first breakpoint or in an unreachable piece. */
         std::optional<double> profileAt(const EdgeProfile &profile, double t);
 
