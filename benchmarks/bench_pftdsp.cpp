@@ -4,16 +4,27 @@
 // of T_sigma against the default policy-guided synthesis).
 //
 //   bench_pftdsp [SCENARIO.yaml ...]     (default: the 5.5.2, 6.3.1 and 7.2 scenarios)
+//   bench_pftdsp --hrrt [--quick]       HierarchicalRRT against PFTDSP's branching on 6.3.1 (ASV) and 6.3.2
+//                                       (glider): times and T_sigma against PFTDSP's policy synthesis in the same
+//                                       run; then both planners' overshoot of tight time limits in each phase.
+//                                       --quick: Q = 20 instead of the scenarios' own.
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <map>
 #include <string>
 #include <thread>
 #include <vector>
+#include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/io/PftdspSolve.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/planners/HierarchicalRRT.hpp"
 
 using namespace ompl::glider;
+namespace ob = ompl::base;
 
 namespace
 {
@@ -28,10 +39,182 @@ namespace
         const char *what;
         double seconds;
     };
+    double seconds(std::chrono::steady_clock::time_point begin)
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    }
+
+    /** A scenario's query as the PFTDSP-family planners take it (every state valid: they check the environment
+        themselves), with the vehicle. */
+    struct Query
+    {
+        ob::SpaceInformationPtr si;
+        ob::ProblemDefinitionPtr pdef;
+        FlowGraphVehicle vehicle;
+    };
+
+    Query queryOf(const Scenario &scenario)
+    {
+        Query q;
+        q.vehicle.type = scenario.vehicleType;
+        q.vehicle.asvSpeed = scenario.asvSpeed;
+        q.vehicle.glider = scenario.gliderModel();
+        q.vehicle.energy = scenario.energy;
+        const auto &env = *scenario.environment;
+        std::shared_ptr<GliderTrimStateSpace> glider;
+        if (q.vehicle.isGlider())
+        {
+            glider = std::make_shared<GliderTrimStateSpace>(q.vehicle.glider, env.lower(), env.upper());
+            q.si = std::make_shared<ob::SpaceInformation>(glider);
+        }
+        else
+        {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+            ob::RealVectorBounds bounds(2);
+            for (int i = 0; i < 2; ++i)
+            {
+                bounds.setLow(i, env.lower()[i]);
+                bounds.setHigh(i, env.upper()[i]);
+            }
+            space->setBounds(bounds);
+            q.si = std::make_shared<ob::SpaceInformation>(space);
+        }
+        q.si->setStateValidityChecker([](const ob::State *) { return true; });
+        q.si->setup();
+        q.pdef = std::make_shared<ob::ProblemDefinition>(q.si);
+        ob::ScopedState<> s(q.si), g(q.si);
+        VehicleState goal = scenario.start;
+        goal.position = scenario.goal.position;
+        if (glider)
+        {
+            glider->fromVehicleState(scenario.start, s.get());
+            glider->fromVehicleState(goal, g.get());
+        }
+        else
+            for (int i = 0; i < 2; ++i)
+            {
+                s[i] = scenario.start.position[i];
+                g[i] = scenario.goal.position[i];
+            }
+        q.pdef->addStartState(s);
+        auto goalState = std::make_shared<ob::GoalState>(q.si);
+        goalState->setState(g);
+        goalState->setThreshold(scenario.goal.tolerance);
+        q.pdef->setGoal(goalState);
+        return q;
+    }
+
+    /** PFTDSP or HierarchicalRRT on \a query with the scenario's parameters (those the planner has), then
+        \a extra. */
+    std::shared_ptr<PFTDSP> makePlanner(bool rrt, const Scenario &scenario, const Query &query,
+                                        const std::map<std::string, std::string> &extra)
+    {
+        std::shared_ptr<PFTDSP> planner =
+            rrt ? std::make_shared<HierarchicalRRT>(query.si, scenario.flow, scenario.environment, query.vehicle)
+                : std::make_shared<PFTDSP>(query.si, scenario.flow, scenario.environment, query.vehicle);
+        planner->setGoalAnyDepth(scenario.goal.anyDepth);
+        planner->setDeparture(scenario.departureTime);
+        for (const auto *params : {&scenario.planner.params, &extra})
+            for (const auto &[key, value] : *params)
+                if (planner->params().hasParam(key))
+                    planner->params().setParam(key, value);
+        query.pdef->clearSolutionPaths();
+        planner->setProblemDefinition(query.pdef);
+        planner->setup();
+        return planner;
+    }
+
+    void compareSyntheses(bool quick)
+    {
+        std::printf(
+            "\n1. HierarchicalRRT against PFTDSP branching (same graph settings; ratios against PFTDSP policy)\n");
+        for (const char *name : {"thesis_6_3_1_asv_vortex", "thesis_6_3_2_glider_vortex"})
+        {
+            const Scenario scenario =
+                loadScenario(std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+            const Query query = queryOf(scenario);
+            std::map<std::string, std::string> extra;
+            if (quick)
+                extra["partitions"] = "20";
+            std::printf("\n%s (%s)\n   %-28s %-7s %-9s %-9s %-9s %-11s %-9s %-9s\n", scenario.name.c_str(),
+                        query.vehicle.type.c_str(), "planner", "solved", "build_s", "T_Lambda", "T_sigma",
+                        "synthesis_s", "T_sigma/", "synth/");
+            double baseSigma = 0.0, baseSynthesis = 0.0;
+            for (const auto &[rrt, mode] : std::vector<std::pair<bool, std::string>>{
+                     {false, "policy"}, {false, "schedule"}, {true, "policy"}, {true, "schedule"}})
+            {
+                extra["synthesis"] = mode;
+                auto planner = makePlanner(rrt, scenario, query, extra);
+                planner->solve(ob::timedPlannerTerminationCondition(scenario.planner.timeLimit));
+                const Plan &plan = planner->plan();
+                if (!rrt && mode == "policy")
+                {
+                    baseSigma = plan.duration();
+                    baseSynthesis = stat(plan, "synthesis_time_s");
+                }
+                std::printf("   %-28s %-7d %-9.2f %-9.3f %-9.3f %-11.3f %-9.3f %-9.2f%s%s\n",
+                            (std::string(rrt ? "HierarchicalRRT" : "PFTDSP") + " (" + mode + ")").c_str(),
+                            plan.solved ? 1 : 0, stat(plan, "build_time_s"),
+                            plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration(),
+                            stat(plan, "synthesis_time_s"), baseSigma > 0.0 ? plan.duration() / baseSigma : 0.0,
+                            baseSynthesis > 0.0 ? stat(plan, "synthesis_time_s") / baseSynthesis : 0.0,
+                            plan.solved ? "" : "  ", plan.solved ? "" : plan.failureReason.c_str());
+            }
+        }
+    }
+
+    void termination()
+    {
+        std::printf("\n2. Time limits kept (issue 10: wall <= limit * 1.05 + 0.1 s), wall - limit per phase\n");
+        const Scenario scenario =
+            loadScenario(std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/thesis_6_3_1_asv_vortex.yaml");
+        const Query query = queryOf(scenario);
+        // Graph building: a 60 x 20 grid with 72 headings (over a minute to build). Synthesis: the scenario's 9 x 3
+        // grid with Q = 2 and 12 headings builds in milliseconds, and 2000 schedule branches (PFTDSP) or 200,000
+        // RRT samples per stage (HierarchicalRRT) take seconds to synthesise.
+        const std::vector<std::pair<std::string, std::map<std::string, std::string>>> phases{
+            {"build", {{"cells", "60,20"}, {"partitions", "40"}, {"headings", "72"}}},
+            {"synthesis", {{"cells", "9,3"}, {"partitions", "2"}, {"headings", "12"}}}};
+        std::printf("   %-18s %-10s %-8s %-9s %-9s %-9s %s\n", "planner", "phase", "limit_s", "wall_s", "over_s",
+                    "bound_s", "reason");
+        double worst = -1.0;
+        for (bool rrt : {false, true})
+            for (const auto &[phase, params] : phases)
+                for (double limit : {0.05, 0.2, 0.6, 1.0})
+                {
+                    auto extra = params;
+                    if (phase == "synthesis")
+                    {
+                        extra[rrt ? "rrt_samples" : "branches"] = rrt ? "200000" : "2000";
+                        extra["synthesis"] = "schedule";
+                    }
+                    auto planner = makePlanner(rrt, scenario, query, extra);
+                    const auto begin = std::chrono::steady_clock::now();
+                    planner->solve(ob::timedPlannerTerminationCondition(limit));
+                    const double wall = seconds(begin);
+                    worst = std::max(worst, wall - limit);
+                    std::printf("   %-18s %-10s %-8.2f %-9.3f %-9.3f %-9.3f %s\n", rrt ? "HierarchicalRRT" : "PFTDSP",
+                                phase.c_str(), limit, wall, wall - limit, 1.05 * limit + 0.1,
+                                planner->plan().failureReason.c_str());
+                }
+        std::printf("   largest overshoot %.3f s\n", worst);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
+    if (argc > 1 && std::strcmp(argv[1], "--hrrt") == 0)
+    {
+        const bool quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+        const std::time_t t = std::time(nullptr);
+        char date[64];
+        std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
+        std::printf("bench_pftdsp --hrrt%s, %s, hardware threads %u\n", quick ? " --quick" : "", date,
+                    std::thread::hardware_concurrency());
+        compareSyntheses(quick);
+        termination();
+        return 0;
+    }
     std::vector<std::string> paths;
     for (int i = 1; i < argc; ++i)
         paths.push_back(argv[i]);
