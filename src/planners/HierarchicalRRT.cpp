@@ -395,6 +395,8 @@ namespace ompl
                     extend(nearest, q, false);
                 }
                 std::vector<SynthesisBranch> arrived;
+                if (stopped)
+                    return arrived;
                 for (int vertex : arrivals)
                 {
                     std::vector<const Vertex *> chain;
