@@ -201,6 +201,11 @@ BOOST_AUTO_TEST_CASE(deterministic_and_honours_termination)
     BOOST_CHECK(status != ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_CHECK(!stopped.planner->plan().solved);
     BOOST_CHECK_THROW(stopped.planner->params().setParam("rrt_goal_bias", "2"), InputError);
+    // PFTDSP's pipeline, RRT synthesis: only the state-line grid, and the RRT's own name.
+    BOOST_CHECK(stopped.planner->params().setParam("graph", "grid"));
+    BOOST_CHECK_THROW(stopped.planner->params().setParam("graph", "prm"), InputError);
+    BOOST_CHECK(!stopped.planner->params().hasParam("heuristic_weight"));
+    BOOST_CHECK_EQUAL(stopped.planner->getName(), "HierarchicalRRT");
 }
 
 BOOST_AUTO_TEST_CASE(scenario_7_3_loads_and_its_parameters_are_the_planners)

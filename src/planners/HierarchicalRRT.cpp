@@ -561,8 +561,18 @@ namespace ompl
             graphSettings_.kind = "grid";
             auto &p = params();
             // PFTDSP's roadmap and branching parameters do not apply; the RRT's take their names.
-            for (const char *name : {"graph", "samples", "radius", "beta", "heuristic_weight"})
+            for (const char *name : {"samples", "radius", "beta", "heuristic_weight"})
                 p.remove(name);
+            p.declareParam<std::string>(
+                "graph",
+                [this](const std::string &v)
+                {
+                    if (v != "grid")
+                        throw InputError("HierarchicalRRT: parameter 'graph': '" + v +
+                                         "': RRT synthesis needs the state-line grid");
+                    graphSettings_.kind = v;
+                },
+                [this] { return graphSettings_.kind; });
             p.declareParam<int>(
                 "branches",
                 [this](int v)
