@@ -4,9 +4,11 @@
 // of T_sigma against the default policy-guided synthesis).
 //
 //   bench_pftdsp [SCENARIO.yaml ...]     (default: the 5.5.2, 6.3.1 and 7.2 scenarios)
-//   bench_pftdsp --hrrt [--quick]       HierarchicalRRT against PFTDSP's branching on 6.3.1 (ASV) and 6.3.2
-//                                       (glider): times and T_sigma against PFTDSP's policy synthesis in the same
-//                                       run; then both planners' overshoot of tight time limits in each phase.
+//   bench_pftdsp --hrrt [--quick]       HierarchicalRRT against PFTDSP's branching on 6.3.1 (ASV), 6.3.2 (glider)
+//                                       and 7.3 (obstacles on the discrete path; PFTDSP's graph knows them, the
+//                                       RRT's does not, as in the thesis): times and T_sigma against PFTDSP's
+//                                       policy synthesis in the same run; then both planners' overshoot of tight
+//                                       time limits in each phase.
 //                                       --quick: Q = 20 instead of the scenarios' own.
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -128,7 +130,7 @@ namespace
     {
         std::printf(
             "\n1. HierarchicalRRT against PFTDSP branching (same graph settings; ratios against PFTDSP policy)\n");
-        for (const char *name : {"thesis_6_3_1_asv_vortex", "thesis_6_3_2_glider_vortex"})
+        for (const char *name : {"thesis_6_3_1_asv_vortex", "thesis_6_3_2_glider_vortex", "thesis_7_3_rrt_obstacles"})
         {
             const Scenario scenario =
                 loadScenario(std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/" + name + ".yaml");

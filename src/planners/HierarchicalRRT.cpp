@@ -531,19 +531,14 @@ namespace ompl
                 else
                     break;
             }
+            // Cut short, a complete branch found so far is still shown (as approximate: a later stage might have
+            // found a faster one), else the branch that got furthest.
             if (stopped)
                 result.failure = "stopped by the termination condition during synthesis";
-            else if (fastest)
-            {
-                result.reached = true;
-                result.best = std::move(*fastest);
-            }
-            if (!result.reached)
-            {
-                result.best = beam.front().branch;
-                if (result.failure.empty())
-                    result.failure = "no branch reaches the goal within its tolerance";
-            }
+            result.reached = fastest && !stopped;
+            result.best = fastest ? std::move(*fastest) : beam.front().branch;
+            if (!fastest && result.failure.empty())
+                result.failure = "no branch reaches the goal within its tolerance";
             result.integrations = integrations;
             result.seconds = secondsSince(begin);
             result.stats["branches"] = settings.branches;
