@@ -190,6 +190,11 @@ BOOST_AUTO_TEST_CASE(deterministic_and_honours_termination)
     BOOST_REQUIRE_EQUAL(b.solve(), ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_REQUIRE_EQUAL(a.planner->plan().segments.size(), b.planner->plan().segments.size());
     BOOST_CHECK_EQUAL(a.planner->plan().duration(), b.planner->plan().duration());
+    // The graph is built on every core; the plan does not depend on how many.
+    b.planner->params().setParam("threads", "1");
+    b.planner->clear();
+    BOOST_REQUIRE_EQUAL(b.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_CHECK_EQUAL(a.planner->plan().duration(), b.planner->plan().duration());
     b.planner->params().setParam("seed", "7");
     b.planner->clear();
     BOOST_REQUIRE_EQUAL(b.solve(), ob::PlannerStatus::EXACT_SOLUTION);
@@ -273,6 +278,23 @@ BOOST_AUTO_TEST_CASE(glider_in_uniform_flow_saws_near_the_horizontal_optimum)
                                                    << " inversions");
     BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
     BOOST_CHECK_LE(plan.duration(), 1.05 * optimum);
+}
+
+BOOST_AUTO_TEST_CASE(glider_reaches_a_goal_at_its_depth)
+{
+    // Without any_depth the goal is a ball: the last stage aims at it in 3-D (or shoots a trim into it).
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
+    GliderCase c(flow);
+    c.planner->setGoalAnyDepth(false);
+    c.planner->setup();
+    BOOST_REQUIRE_EQUAL(c.planner->solve(ob::timedPlannerTerminationCondition(60.0)),
+                        ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan &plan = c.planner->plan();
+    BOOST_CHECK_LE(testsupport::replayError(plan, *flow, 0.0, c.model, 1e-3), 1e-3);
+    const Eigen::Vector3d end = testsupport::replayChain(plan, *flow, 0.0, c.model, 1e-3);
+    BOOST_CHECK_LE((end - c.goal).norm(), c.tolerance + 1e-2);
+    c.checkSawtooth(plan);
+    BOOST_TEST_MESSAGE("glider, goal at 0.5 m: T_sigma " << plan.duration() << ", ends at depth " << end.z());
 }
 
 BOOST_AUTO_TEST_CASE(glider_in_the_vortex_sequence_stays_consistent)
