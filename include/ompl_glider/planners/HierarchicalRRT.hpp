@@ -64,7 +64,8 @@ namespace ompl
                             const FlowGraphVehicle &vehicle);
             ~HierarchicalRRT() override;
 
-            /** \brief RRT synthesis settings. */
+            /** \brief RRT synthesis settings (hides PFTDSP::synthesisSettings(), whose branching settings this
+                planner does not use). */
             RrtSynthesisSettings &synthesisSettings() { return rrtSettings_; }
             /** \brief If true the graph's edges are checked against the environment too (default false). */
             void setObstaclesInGraph(bool inGraph) { obstaclesInGraph_ = inGraph; }
