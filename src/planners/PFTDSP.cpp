@@ -11,7 +11,6 @@
 #include <limits>
 #include <map>
 #include <queue>
-#include <set>
 #include <tuple>
 #include <sstream>
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
