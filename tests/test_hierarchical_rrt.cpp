@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
+#include "GliderBasin.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
@@ -129,8 +130,9 @@ BOOST_AUTO_TEST_CASE(uniform_flow_never_below_the_analytic_optimum)
         BOOST_TEST_MESSAGE("w = " << w.transpose() << ": T_sigma " << plan.duration() << " T*(disc) " << optimum
                                   << " T_Lambda " << plan.discrete->travelTimeS);
         BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
-        // RRT paths are jagged (thesis 7.3.2); they still stay near the optimum in a uniform current.
-        BOOST_CHECK_LE(plan.duration(), 1.3 * optimum);
+        // RRT paths are jagged (thesis 7.3.2); straight connections from every root keep them near the optimum in
+        // a uniform current (measured: 0.8-3.1% above it).
+        BOOST_CHECK_LE(plan.duration(), 1.05 * optimum);
         checkConsistent(plan, *flow, {8.3, 2.4}, 0.1);
     }
 }
@@ -188,6 +190,11 @@ BOOST_AUTO_TEST_CASE(deterministic_and_honours_termination)
     BOOST_REQUIRE_EQUAL(b.solve(), ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_REQUIRE_EQUAL(a.planner->plan().segments.size(), b.planner->plan().segments.size());
     BOOST_CHECK_EQUAL(a.planner->plan().duration(), b.planner->plan().duration());
+    // The graph is built on every core; the plan does not depend on how many.
+    b.planner->params().setParam("threads", "1");
+    b.planner->clear();
+    BOOST_REQUIRE_EQUAL(b.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_CHECK_EQUAL(a.planner->plan().duration(), b.planner->plan().duration());
     b.planner->params().setParam("seed", "7");
     b.planner->clear();
     BOOST_REQUIRE_EQUAL(b.solve(), ob::PlannerStatus::EXACT_SOLUTION);
@@ -199,6 +206,11 @@ BOOST_AUTO_TEST_CASE(deterministic_and_honours_termination)
     BOOST_CHECK(status != ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_CHECK(!stopped.planner->plan().solved);
     BOOST_CHECK_THROW(stopped.planner->params().setParam("rrt_goal_bias", "2"), InputError);
+    // PFTDSP's pipeline, RRT synthesis: only the state-line grid, and the RRT's own name.
+    BOOST_CHECK(stopped.planner->params().setParam("graph", "grid"));
+    BOOST_CHECK_THROW(stopped.planner->params().setParam("graph", "prm"), InputError);
+    BOOST_CHECK(!stopped.planner->params().hasParam("heuristic_weight"));
+    BOOST_CHECK_EQUAL(stopped.planner->getName(), "HierarchicalRRT");
 }
 
 BOOST_AUTO_TEST_CASE(scenario_7_3_loads_and_its_parameters_are_the_planners)
@@ -214,4 +226,86 @@ BOOST_AUTO_TEST_CASE(scenario_7_3_loads_and_its_parameters_are_the_planners)
     // The zone lies on the straight segment between the first two state-line midpoints of the 6.3.1 path.
     const ZoneSpec &zone = scenario.environment->zones().front();
     BOOST_CHECK_LT(segmentDistance(zone.center, {1.0, 0.5}, {1.5, 1.0}), zone.radius);
+}
+
+namespace
+{
+    /** A glider in the basin, sawing between 0 and 1 m, reaching the goal at any depth. */
+    struct GliderCase : testsupport::GliderBasin
+    {
+        std::shared_ptr<HierarchicalRRT> planner;
+
+        explicit GliderCase(const std::shared_ptr<const FlowField> &flow)
+        {
+            planner = std::make_shared<HierarchicalRRT>(si, flow, nullptr, vehicle());
+            planner->setGoalAnyDepth(true);
+            planner->params().setParam("cells", "9,3");
+            planner->setProblemDefinition(pdef);
+        }
+
+        /** Solve; then the plan is a 3-D sawtooth of admissible trims that re-integrates segment by segment and,
+            open loop, ends at the goal (any depth), and pays for its inversions. */
+        const Plan &solveConsistent(const FlowField &flow)
+        {
+            planner->setup();
+            BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(60.0)),
+                                ob::PlannerStatus::EXACT_SOLUTION);
+            const Plan &plan = planner->plan();
+            BOOST_TEST_MESSAGE("build " << plan.stats.at("build_time_s") << " s, synthesis "
+                                        << plan.stats.at("synthesis_time_s") << " s");
+            BOOST_CHECK_EQUAL(plan.planner, "HierarchicalRRT");
+            BOOST_REQUIRE(plan.solved);
+            BOOST_CHECK_LE(testsupport::replayError(plan, flow, 0.0, model, 1e-3), 1e-3);
+            const Eigen::Vector3d end = testsupport::replayChain(plan, flow, 0.0, model, 1e-3);
+            BOOST_CHECK_LE((end - goal).head<2>().norm(), tolerance + 1e-2);
+            checkSawtooth(plan);
+            return plan;
+        }
+    };
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(glider_in_uniform_flow_saws_near_the_horizontal_optimum)
+{
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
+    GliderCase c(flow);
+    const Plan &plan = c.solveConsistent(*flow);
+    // No glide is faster over the ground than the model's best horizontal speed plus the current, so the
+    // analytic time at that speed to the goal disc bounds every plan from below.
+    const double optimum =
+        uniformTimeToDisc(Eigen::Vector2d(8.0, 1.0), 0.5, Eigen::Vector2d(0.1, 0.0), c.model.maxHorizontalSpeed());
+    BOOST_TEST_MESSAGE("glider, uniform: T_sigma " << plan.duration() << " T* " << optimum << " T_Lambda "
+                                                   << plan.discrete->travelTimeS << ", " << plan.inversions()
+                                                   << " inversions");
+    BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
+    BOOST_CHECK_LE(plan.duration(), 1.05 * optimum);
+}
+
+BOOST_AUTO_TEST_CASE(glider_reaches_a_goal_at_its_depth)
+{
+    // Without any_depth the goal is a ball: the last stage aims at it in 3-D (or shoots a trim into it).
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
+    GliderCase c(flow);
+    c.planner->setGoalAnyDepth(false);
+    c.planner->setup();
+    BOOST_REQUIRE_EQUAL(c.planner->solve(ob::timedPlannerTerminationCondition(60.0)),
+                        ob::PlannerStatus::EXACT_SOLUTION);
+    const Plan &plan = c.planner->plan();
+    BOOST_CHECK_LE(testsupport::replayError(plan, *flow, 0.0, c.model, 1e-3), 1e-3);
+    const Eigen::Vector3d end = testsupport::replayChain(plan, *flow, 0.0, c.model, 1e-3);
+    BOOST_CHECK_LE((end - c.goal).norm(), c.tolerance + 1e-2);
+    c.checkSawtooth(plan);
+    BOOST_TEST_MESSAGE("glider, goal at 0.5 m: T_sigma " << plan.duration() << ", ends at depth " << end.z());
+}
+
+BOOST_AUTO_TEST_CASE(glider_in_the_vortex_sequence_stays_consistent)
+{
+    std::shared_ptr<const FlowField> flow = makeAnalyticFlow("vortex_sequence", {});
+    GliderCase c(flow);
+    // One |gamma| (near the best horizontal speed) and 20 partitions keep the 3-D graph quick to build.
+    c.planner->params().setParam("glide_angles_deg", "32");
+    c.planner->params().setParam("partitions", "20");
+    c.planner->params().setParam("horizon_s", "60");
+    const Plan &plan = c.solveConsistent(*flow);
+    BOOST_TEST_MESSAGE("glider, vortex sequence: T_sigma " << plan.duration() << " T_Lambda "
+                                                           << plan.discrete->travelTimeS);
 }

@@ -2,10 +2,13 @@
 #include <boost/test/unit_test.hpp>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <chrono>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
+#include "GliderBasin.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 
 using namespace ompl::glider;
@@ -167,47 +170,17 @@ BOOST_AUTO_TEST_CASE(vortex_sequence_loiters_and_stays_consistent)
 BOOST_AUTO_TEST_CASE(glider_saws_in_three_d_and_pays_for_inversions)
 {
     auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
-    const GliderModel model;
-    auto space = std::make_shared<GliderTrimStateSpace>(model, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 3, 1));
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ob::State *) { return true; });
-    si->setup();
-    FlowGraphVehicle vehicle;
-    vehicle.type = "glider";
-    vehicle.glider = model;
-    vehicle.headings = 24;
-    auto planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
+    const testsupport::GliderBasin basin;
+    const GliderModel &model = basin.model;
+    auto planner = std::make_shared<PFTDSP>(basin.si, flow, nullptr, basin.vehicle());
     planner->setGoalAnyDepth(true);
     planner->params().setParam("cells", "9,3");
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    VehicleState start, goal;
-    start.position = {0.5, 1.0, 0.0};
-    start.attitude = {-0.4, 0.0, model.params().mbMax};
-    goal.position = {8.5, 2.0, 0.5};
-    goal.attitude = start.attitude;
-    ob::ScopedState<> s(si), g(si);
-    space->fromVehicleState(start, s.get());
-    space->fromVehicleState(goal, g.get());
-    pdef->addStartState(s);
-    auto goalState = std::make_shared<ob::GoalState>(si);
-    goalState->setState(g);
-    goalState->setThreshold(0.5);
-    pdef->setGoal(goalState);
-    planner->setProblemDefinition(pdef);
+    planner->setProblemDefinition(basin.pdef);
     planner->setup();
     BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(120.0)), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan &plan = planner->plan();
-    BOOST_CHECK_EQUAL(plan.vehicle, "glider");
-    checkConsistent(plan, *flow, 0.0, goal.position, 0.5, model);
-    BOOST_CHECK_GE(plan.inversions(), 2);
-    BOOST_CHECK_GT(plan.energy.buoyancy, 0.0);
-    BOOST_CHECK_GT(plan.energy.hotel, 0.0);
-    for (const auto &segment : plan.segments)
-    {
-        BOOST_CHECK(model.admitsSteadyGlide(segment.trim.glideAngle, segment.trim.ballast));
-        BOOST_CHECK_GE(std::min(segment.from.z(), segment.to.z()), -1e-3);
-        BOOST_CHECK_LE(std::max(segment.from.z(), segment.to.z()), 1.0 + 1e-3);
-    }
+    checkConsistent(plan, *flow, 0.0, basin.goal, basin.tolerance, model);
+    basin.checkSawtooth(plan);
 }
 
 BOOST_AUTO_TEST_CASE(termination_and_determinism)
@@ -239,4 +212,61 @@ BOOST_AUTO_TEST_CASE(termination_and_determinism)
         BOOST_CHECK_EQUAL(one.segments[i].duration, two.segments[i].duration);
         BOOST_CHECK_EQUAL(one.segments[i].trim.heading, two.segments[i].trim.heading);
     }
+}
+
+BOOST_AUTO_TEST_CASE(every_phase_keeps_tight_time_limits)
+{
+    // Issue 10: return within limit * 1.05 + 0.1 s whichever phase the limit falls in. Each problem makes one phase
+    // alone far longer than every limit: a 60 x 20 grid with 40 partitions and 72 headings takes over a minute to
+    // build; on a 9 x 3 grid in a steady current the graph takes milliseconds but 2000 schedule branches of 72
+    // headings (PFTDSP) or 200,000 RRT samples per stage (HierarchicalRRT) take seconds to synthesise. (The policy
+    // solve's own stop is tested in test_pf_tdsp_solver.)
+    struct Phase
+    {
+        std::string phase;
+        std::shared_ptr<const FlowField> flow;
+        std::vector<std::pair<std::string, std::string>> params;
+        std::string reason;
+    };
+    const std::vector<std::pair<std::string, std::string>> bigGrid{
+        {"cells", "60,20"}, {"partitions", "40"}, {"horizon_s", "60"}, {"headings", "72"}};
+    const std::vector<Phase> phases{
+        {"build PFTDSP", std::make_shared<testsupport::TurningFlow>(0.3, 0.2), bigGrid, "building the graph"},
+        {"build HierarchicalRRT", std::make_shared<testsupport::TurningFlow>(0.3, 0.2), bigGrid, "building the graph"},
+        {"synthesis PFTDSP",
+         std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0)),
+         {{"cells", "9,3"}, {"headings", "72"}, {"synthesis", "schedule"}, {"branches", "2000"}},
+         "synthesis"},
+        {"synthesis HierarchicalRRT",
+         std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0)),
+         {{"cells", "9,3"}, {"rrt_samples", "200000"}},
+         "synthesis"}};
+    for (const auto &phase : phases)
+        for (double limit : {0.05, 0.2, 0.6})
+        {
+            AsvCase c(phase.flow, 0.5, {9, 3}, {0.5, 1.0}, {8.5, 2.0}, 0.5);
+            if (phase.phase.find("HierarchicalRRT") != std::string::npos)
+            {
+                FlowGraphVehicle vehicle;
+                vehicle.asvSpeed = 0.5;
+                c.planner = std::make_shared<HierarchicalRRT>(c.si, phase.flow, nullptr, vehicle);
+                c.planner->setProblemDefinition(testsupport::asvProblem(c.si, {0.5, 1.0}, {8.5, 2.0}, 0.5));
+            }
+            for (const auto &[key, value] : phase.params)
+                BOOST_REQUIRE(c.planner->params().setParam(key, value));
+            c.planner->setup();
+            const auto begin = std::chrono::steady_clock::now();
+            const auto status = c.planner->solve(ob::timedPlannerTerminationCondition(limit));
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            const Plan &plan = c.planner->plan();
+            BOOST_TEST_MESSAGE(phase.phase << ", limit " << limit << " s: returned after " << wall << " s ("
+                                           << status.asString() << ": " << plan.failureReason << ")");
+            BOOST_CHECK_LE(wall, 1.05 * limit + 0.1);
+            BOOST_CHECK(status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+            BOOST_CHECK(!plan.solved);
+            BOOST_CHECK(!c.planner->getProblemDefinition()->hasExactSolution());
+            // The limit fell in the phase under test, and the plan says so.
+            BOOST_CHECK_MESSAGE(plan.failureReason.find(phase.reason) != std::string::npos,
+                                phase.phase << ": '" << plan.failureReason << "'");
+        }
 }

@@ -6,12 +6,12 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <queue>
-#include <set>
 #include <tuple>
 #include <sstream>
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
@@ -89,12 +89,23 @@ namespace ompl
             DiscreteSolution solution;
             solution.departure = departure;
             if (stop && stop())
+            {
+                solution.stopped = true;
                 return solution;
+            }
             const auto begin = std::chrono::steady_clock::now();
             const TimeDependentGraph tdg = toTimeDependentGraph(graph);
             PfTdspSolver solver(tdg);
-            solver.solve();
+            PfTdspSolver::Options options;
+            options.stop = stop;
+            solver.solve(options);
             solution.converged = solver.converged();
+            if (solver.status() == PfTdspSolver::Status::Stopped)
+            {
+                solution.stopped = true;
+                solution.solveSeconds = secondsSince(begin);
+                return solution;
+            }
             solution.iterations = solver.iterations();
             solution.breakpoints = solver.totalBreakpoints();
             for (std::size_t node = 0; node < tdg.numNodes(); ++node)
@@ -133,47 +144,15 @@ namespace ompl
                 double score{0.0};
             };
 
-            /** Keep the \a count best-scored candidates; with \a bins > 0 first the best of every stretch (one of
-                \a bins per state line) so that branches crossing at different places survive, then the best of the
-                rest. Stable: ties keep generation order, so the result does not depend on the thread count. */
-            std::vector<Candidate> selectCandidates(std::vector<Candidate> candidates, const FlowGraph &graph,
-                                                    std::size_t count, int bins)
+            /** Keep the \a count best-scored candidates. Stable: ties keep generation order, so the result does not
+                depend on the thread count. */
+            std::vector<Candidate> selectCandidates(std::vector<Candidate> candidates, std::size_t count)
             {
                 std::stable_sort(candidates.begin(), candidates.end(),
                                  [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
-                if (candidates.size() <= count)
-                    return candidates;
-                std::vector<Candidate> kept;
-                if (bins > 0)
-                {
-                    std::vector<bool> taken(candidates.size(), false);
-                    std::set<std::pair<int, long>> used;
-                    for (std::size_t i = 0; i < candidates.size() && used.size() < count; ++i)
-                    {
-                        const auto &node = graph.nodes()[static_cast<std::size_t>(candidates[i].node)];
-                        long bin = 0;
-                        if (node.hasLine)
-                        {
-                            const Eigen::Vector2d along = node.lineB - node.lineA;
-                            const double u =
-                                (candidates[i].branch.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
-                            bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
-                        }
-                        if (used.insert({candidates[i].node, bin}).second)
-                            taken[i] = true;
-                    }
-                    for (std::size_t i = 0; i < candidates.size(); ++i)
-                        if (taken[i])
-                            kept.push_back(candidates[i]);
-                    for (std::size_t i = 0; i < candidates.size() && kept.size() < count; ++i)
-                        if (!taken[i])
-                            kept.push_back(candidates[i]);
-                    std::stable_sort(kept.begin(), kept.end(),
-                                     [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
-                }
-                else
-                    kept.assign(candidates.begin(), candidates.begin() + static_cast<long>(count));
-                return kept;
+                if (candidates.size() > count)
+                    candidates.resize(count);
+                return candidates;
             }
 
             /** Expand every branch by every control (or by one shot to \a shotTarget when it is >= 0) in parallel;
@@ -284,19 +263,12 @@ namespace ompl
                 };
                 for (const auto &start : starts)
                     push({-1, -1, start.node, start.branch.state, false}, 0.0);
-                const int bins = std::max(1, settings.branches);
+                const long bins = std::max(1, settings.branches);
                 const auto &times = graph.partitionTimes();
                 std::map<std::tuple<int, long, long>, double> earliest;
                 auto cell = [&](const Entry &e)
                 {
-                    const auto &node = graph.nodes()[static_cast<std::size_t>(e.node)];
-                    long bin = 0;
-                    if (node.hasLine)
-                    {
-                        const Eigen::Vector2d along = node.lineB - node.lineA;
-                        const double u = (e.state.p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
-                        bin = std::clamp(static_cast<long>(std::floor(u * bins)), 0L, static_cast<long>(bins) - 1);
-                    }
+                    const long bin = lineStretch(graph.nodes()[static_cast<std::size_t>(e.node)], e.state.p, bins);
                     const long partition =
                         static_cast<long>(std::upper_bound(times.begin(), times.end(), e.state.t) - times.begin());
                     return std::make_tuple(e.node, bin, partition);
@@ -435,6 +407,15 @@ namespace ompl
             }
         }  // namespace
 
+        long lineStretch(const FlowGraphNode &node, const Eigen::Vector3d &p, long stretches)
+        {
+            if (!node.hasLine || stretches < 1)
+                return 0;
+            const Eigen::Vector2d along = node.lineB - node.lineA;
+            const double u = (p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+            return std::clamp(static_cast<long>(std::floor(u * static_cast<double>(stretches))), 0L, stretches - 1);
+        }
+
         std::optional<double> profileAt(const EdgeProfile &profile, double t)
         {
             const auto it = std::upper_bound(profile.times.begin(), profile.times.end(), t);
@@ -495,6 +476,12 @@ namespace ompl
                                                      return std::nullopt;
                                                  return std::abs(c.branch.state.t - scheduled);
                                              });
+                    // A stage cut short may have lost its best arrivals: report the stop rather than a worse path.
+                    if (stop && stop())
+                    {
+                        result.failure = "stopped by the termination condition during synthesis";
+                        break;
+                    }
                     if (candidates.empty())
                     {
                         result.failure = "no control carries the vehicle from " +
@@ -504,7 +491,7 @@ namespace ompl
                                          ")";
                         break;
                     }
-                    beam = selectCandidates(std::move(candidates), graph, count, 0);
+                    beam = selectCandidates(std::move(candidates), count);
                     result.stages = k + 1;
                 }
                 if (result.stages + 1 == discrete.nodes.size())
@@ -596,7 +583,13 @@ namespace ompl
 
         PFTDSP::PFTDSP(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
                        const FlowGraphVehicle &vehicle)
-            : ompl::base::Planner(si, "PFTDSP"),
+            : PFTDSP(si, std::move(flow), std::move(environment), vehicle, "PFTDSP")
+        {
+        }
+
+        PFTDSP::PFTDSP(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow, EnvironmentPtr environment,
+                       const FlowGraphVehicle &vehicle, const std::string &name)
+            : ompl::base::Planner(si, name),
               flow_(std::move(flow)),
               environment_(std::move(environment)),
               vehicle_(vehicle)
@@ -761,6 +754,16 @@ namespace ompl
 
         PFTDSP::~PFTDSP() = default;
 
+        SynthesisResult PFTDSP::synthesise(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                           const StopRequest &stop)
+        {
+            SynthesisResult result = synthesiseBranching(graph, discrete, synthesisSettings_, stop);
+            result.stats["branches"] = synthesisSettings_.branches;
+            return result;
+        }
+
+        void PFTDSP::checkGraphSettings(const FlowGraphSettings &) const {}
+
         void PFTDSP::clear()
         {
             ompl::base::Planner::clear();
@@ -798,7 +801,7 @@ namespace ompl
             }
             FlowGraphProblem problem;
             problem.flow = flow_;
-            problem.environment = environment_;
+            problem.environment = graphEnvironment();
             problem.vehicle = vehicle_;
             if (gliderSpace)
             {
@@ -838,6 +841,7 @@ namespace ompl
             plan_.planner = getName();
             try
             {
+                checkGraphSettings(settings);
                 graph_ = std::make_shared<const FlowGraph>(buildFlowGraph(problem, settings, stop));
             }
             catch (const InputError &e)
@@ -856,13 +860,14 @@ namespace ompl
             discrete_ = solveDiscrete(*graph_, departure_, window_, stop);
             if (!discrete_.reachable)
             {
-                plan_.failureReason = ptc.eval() ? "stopped by the termination condition before solving"
-                                                 : "the goal cannot be reached on the graph from this departure";
+                plan_.failureReason = discrete_.stopped
+                                          ? "stopped by the termination condition while solving the policy"
+                                          : "the goal cannot be reached on the graph from this departure";
                 plan_.stats["build_time_s"] = buildSeconds;
                 plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
-                return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
+                return discrete_.stopped ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
             }
-            const SynthesisResult synthesis = synthesiseBranching(*graph_, discrete_, synthesisSettings_, stop);
+            const SynthesisResult synthesis = synthesise(*graph_, discrete_, stop);
             plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());
             plan_.failureReason = synthesis.failure;
             plan_.stats["build_time_s"] = buildSeconds;
@@ -870,7 +875,8 @@ namespace ompl
             plan_.stats["synthesis_time_s"] = synthesis.seconds;
             plan_.stats["synthesis_integrations"] = static_cast<double>(synthesis.integrations);
             plan_.stats["synthesis_stages"] = static_cast<double>(synthesis.stages);
-            plan_.stats["branches"] = synthesisSettings_.branches;
+            for (const auto &[key, value] : synthesis.stats)
+                plan_.stats[key] = value;
             plan_.stats["solve_time_s"] = secondsSince(begin);
             if (window_)
                 plan_.stats["best_departure_s"] = discrete_.departure;
