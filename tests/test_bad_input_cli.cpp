@@ -62,6 +62,8 @@ BOOST_AUTO_TEST_CASE(scenarios)
     writeFile(
         dir / "truncated.nc",
         readFile(fs::path(OMPL_GLIDER_SOURCE_DIR) / "tests/fuzz/corpus/netcdf_flow/tiny_classic.nc").substr(0, 700));
+    fs::copy_file(fs::path(OMPL_GLIDER_SOURCE_DIR) / "tests/fuzz/corpus/netcdf_flow/regression_long_dimension_name.nc",
+                  dir / "long_name.nc");
     const std::vector<Case> cases{
         {"empty", "", "empty"},
         {"syntax", "name: [unclosed\n", "syntax error"},
@@ -87,6 +89,9 @@ BOOST_AUTO_TEST_CASE(scenarios)
         {"garbage_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: garbage.nc}"), "not a readable NetCDF"},
         {"truncated_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: truncated.nc}"),
          "not a readable NetCDF"},
+        // A fuzz finding: libnetcdf accepts a 4101-byte dimension name and then overflows NC_MAX_NAME buffers.
+        {"long_name_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: long_name.nc}"),
+         "malformed header: a dimension name of 4101 bytes"},
     };
     for (const Case &c : cases)
     {

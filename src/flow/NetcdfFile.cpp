@@ -32,7 +32,7 @@ namespace ompl
                 }
                 try
                 {
-                    checkClassicSize();
+                    checkClassicHeader();
                 }
                 catch (...)
                 {
@@ -43,35 +43,56 @@ namespace ompl
 
             namespace
             {
-                /** Reads the netCDF-3 header (big-endian, see the NetCDF classic format specification) far enough to
-                    know where the data ends: max(begin + vsize) over the variables, record variables repeated over
-                    numrecs. Returns 0 if the header cannot be walked (nc_open would have refused it anyway). */
-                std::uintmax_t classicDataEnd(const std::string &path)
+                /** What the netCDF-3 header says (big-endian, see the NetCDF classic format specification). */
+                struct ClassicHeader
+                {
+                    /** max(begin + vsize) over the variables, record variables repeated over numrecs; 0 if the
+                        header cannot be walked (nc_open would have refused it anyway). */
+                    std::uintmax_t dataEnd{0};
+                    /** A name longer than NC_MAX_NAME, described, or "". */
+                    std::string longName;
+                };
+
+                /** Walks the header, seeking over names and values so that only the header is read. Names are
+                    checked here because libnetcdf 4.9.0 accepts a header name longer than NC_MAX_NAME and then
+                    copies it into the caller's NC_MAX_NAME + 1 buffer in nc_inq_dimname / nc_inq_varname (a stack
+                    overflow found by fuzz_netcdf_flow; Debian's ncdump crashes on the same file). */
+                ClassicHeader walkClassicHeader(const std::string &path)
                 {
                     std::ifstream in(path, std::ios::binary);
-                    const std::vector<unsigned char> h((std::istreambuf_iterator<char>(in)),
-                                                       std::istreambuf_iterator<char>());
-                    std::size_t at = 3;
-                    bool bad = h.size() < 4;
+                    std::uint64_t at = 3;
+                    bool bad = !in;
+                    ClassicHeader header;
                     auto integer = [&](int bytes) -> std::uint64_t
                     {
-                        if (bad || at + static_cast<std::size_t>(bytes) > h.size())
+                        unsigned char raw[8];
+                        if (!bad)
                         {
-                            bad = true;
-                            return 0;
+                            in.seekg(static_cast<std::streamoff>(at));
+                            bad = !in.read(reinterpret_cast<char *>(raw), bytes);
                         }
+                        if (bad)
+                            return 0;
+                        at += static_cast<std::uint64_t>(bytes);
                         std::uint64_t v = 0;
                         for (int i = 0; i < bytes; ++i)
-                            v = (v << 8) | h[at++];
+                            v = (v << 8) | raw[i];
                         return v;
                     };
                     const int version = static_cast<int>(integer(1));
                     const int sizeBytes = version == 5 ? 8 : 4, offsetBytes = version == 1 ? 4 : 8;
                     const std::uint64_t numrecs = integer(sizeBytes);
-                    auto skipName = [&]
+                    auto skipName = [&](const char *what)
                     {
                         const std::uint64_t n = integer(sizeBytes);
-                        at += static_cast<std::size_t>((n + 3) / 4 * 4);
+                        if (!bad && n > NC_MAX_NAME)
+                        {
+                            header.longName = std::string("a ") + what + " name of " + std::to_string(n) +
+                                              " bytes at byte " + std::to_string(at - sizeBytes) + " (at most " +
+                                              std::to_string(NC_MAX_NAME) + ")";
+                            bad = true;  // nothing after it can be trusted
+                        }
+                        at += (n + 3) / 4 * 4;
                     };
                     auto typeSize = [](std::uint64_t type) -> std::uint64_t
                     {
@@ -84,10 +105,10 @@ namespace ompl
                         const std::uint64_t n = integer(sizeBytes);
                         for (std::uint64_t i = 0; i < n && !bad; ++i)
                         {
-                            skipName();
+                            skipName("attribute");
                             const std::uint64_t type = integer(4);
                             const std::uint64_t count = integer(sizeBytes);
-                            at += static_cast<std::size_t>((count * typeSize(type) + 3) / 4 * 4);
+                            at += (count * typeSize(type) + 3) / 4 * 4;
                         }
                     };
                     integer(4);
@@ -95,7 +116,7 @@ namespace ompl
                     std::vector<std::uint64_t> lengths;
                     for (std::uint64_t i = 0; i < ndims && !bad; ++i)
                     {
-                        skipName();
+                        skipName("dimension");
                         lengths.push_back(integer(sizeBytes));
                     }
                     skipAttributes();
@@ -105,10 +126,10 @@ namespace ompl
                     std::vector<std::pair<std::uint64_t, std::uint64_t>> records;  // (begin, vsize)
                     for (std::uint64_t i = 0; i < nvars && !bad; ++i)
                     {
-                        skipName();
+                        skipName("variable");
                         const std::uint64_t rank = integer(sizeBytes);
                         bool record = false;
-                        for (std::uint64_t d = 0; d < rank; ++d)
+                        for (std::uint64_t d = 0; d < rank && !bad; ++d)
                         {
                             const std::uint64_t id = integer(sizeBytes);
                             if (d == 0 && id < lengths.size() && lengths[id] == 0)
@@ -129,19 +150,24 @@ namespace ompl
                     for (const auto &[begin, vsize] : records)
                         if (numrecs > 0)
                             end = std::max(end, begin + (numrecs - 1) * recsize + vsize);
-                    return bad ? 0 : end;
+                    header.dataEnd = bad ? 0 : end;
+                    return header;
                 }
             }  // namespace
 
-            void File::checkClassicSize() const
+            void File::checkClassicHeader() const
             {
                 // netCDF-3 readers return fill values past the end of a cut file instead of failing, so compare the
-                // file's size with where its header says the data ends.
+                // file's size with where its header says the data ends; and refuse the over-long names libnetcdf
+                // would copy past our buffers.
                 int format;
                 check(nc_inq_format(id_, &format), "cannot read the file format");
                 if (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5)
                     return;
-                const std::uintmax_t size = std::filesystem::file_size(path_), needed = classicDataEnd(path_);
+                const ClassicHeader header = walkClassicHeader(path_);
+                if (!header.longName.empty())
+                    fail("malformed header: " + header.longName);
+                const std::uintmax_t size = std::filesystem::file_size(path_), needed = header.dataEnd;
                 if (size < needed)
                     fail("truncated: the file has " + std::to_string(size) + " bytes, its header describes " +
                          std::to_string(needed));

@@ -50,7 +50,7 @@ namespace ompl
                           double *out) const;
 
             private:
-                void checkClassicSize() const;
+                void checkClassicHeader() const;
 
                 std::string path_;
                 int id_{-1};
