@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Build the libFuzzer targets (tests/fuzz, clang + ASan + UBSan, only the sources each target needs) and run each
-# for SECONDS (default 300) from the seed corpus in tests/fuzz/corpus/<target>/.
-#   scripts/fuzz.sh [SECONDS] [--build-dir DIR] [--jobs N]
+# for SECONDS (default 300) from the seed corpus in tests/fuzz/corpus/<what it feeds>/ (netcdf_flow for
+# fuzz_netcdf_flow).
+#   scripts/fuzz.sh [SECONDS] [--build-dir DIR] [--jobs N] [--targets fuzz_netcdf_flow,fuzz_scenario_yaml]
 # The growing corpus lives in DIR/corpus/<target>/ (the seeds in git stay small); crashes, leaks and timeouts are
 # saved in DIR/findings/<target>/ and make the script fail. One summary line per target: runs, seconds, corpus.
 # Exit 77 (ctest's "skipped") when clang or libFuzzer is missing.
@@ -10,11 +11,13 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds=300
 build="$root/build-fuzz"
 jobs=2
+targets=(fuzz_scenario_yaml fuzz_tdsp_json fuzz_netcdf_flow fuzz_pf_algebra)
 while [ $# -gt 0 ]; do
     case "$1" in
         --build-dir) build="$2"; shift 2 ;;
         --jobs) jobs="$2"; shift 2 ;;
-        -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+        --targets) IFS=, read -r -a targets <<<"$2"; shift 2 ;;
+        -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
         *) seconds="$1"; shift ;;
     esac
 done
@@ -23,12 +26,12 @@ if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux
     echo "fuzz: clang++ or libclang-rt-dev (libFuzzer) missing; run scripts/install-deps.sh" >&2
     exit 77
 fi
-targets=(fuzz_scenario_yaml fuzz_tdsp_json fuzz_netcdf_flow fuzz_pf_algebra)
 start=$(date +%s)
-CC=clang CXX=clang++ cmake -S "$root/tests/fuzz" -B "$build" -DOMPL_GLIDER_FUZZ=ON >"$build.configure.log" 2>&1 ||
-    { cat "$build.configure.log" >&2; exit 1; }
-cmake --build "$build" -j"$jobs" --target "${targets[@]}" >"$build.build.log" 2>&1 ||
-    { tail -40 "$build.build.log" >&2; exit 1; }
+mkdir -p "$build"
+CC=clang CXX=clang++ cmake -S "$root/tests/fuzz" -B "$build" -DOMPL_GLIDER_FUZZ=ON >"$build/configure.log" 2>&1 ||
+    { cat "$build/configure.log" >&2; exit 1; }
+cmake --build "$build" -j"$jobs" --target "${targets[@]}" >"$build/build.log" 2>&1 ||
+    { tail -40 "$build/build.log" >&2; exit 1; }
 echo "fuzz: built ${#targets[@]} targets in $(($(date +%s) - start)) s"
 
 status=0
@@ -36,7 +39,10 @@ for t in "${targets[@]}"; do
     corpus="$build/corpus/$t"
     findings="$build/findings/$t"
     mkdir -p "$corpus" "$findings"
-    cp -n "$root/tests/fuzz/corpus/$t/"* "$corpus/" 2>/dev/null || true
+    # The seeds in git are named by what they feed (tests/fuzz/corpus/netcdf_flow/ for fuzz_netcdf_flow); a
+    # target without seeds (the PF algebra decodes any bytes) starts empty.
+    seeds="$root/tests/fuzz/corpus/${t#fuzz_}"
+    if [ -d "$seeds" ]; then cp -n "$seeds/"* "$corpus/" || true; fi
     max_len=4096
     malloc_limit=2048
     # libnetcdf's classic-header reader mallocs a mutated name length (seen: 3.5 GB) before refusing the file; the
