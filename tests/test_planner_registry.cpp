@@ -95,6 +95,7 @@ BOOST_AUTO_TEST_CASE(defaults_hold_ours_and_the_stock_planners_by_kind)
     const PlannerRegistry registry = PlannerRegistry::withDefaults();
     const std::vector<std::pair<std::string, SetupKind>> expected = {{"TrimFMT", SetupKind::Geometric},
                                                                      {"PFTDSP", SetupKind::Geometric},
+                                                                     {"HierarchicalRRT", SetupKind::Geometric},
                                                                      {"ompl::geometric::RRTstar", SetupKind::Geometric},
                                                                      {"ompl::geometric::PRMstar", SetupKind::Geometric},
                                                                      {"ompl::geometric::FMT", SetupKind::Geometric},
@@ -102,8 +103,7 @@ BOOST_AUTO_TEST_CASE(defaults_hold_ours_and_the_stock_planners_by_kind)
                                                                      {"ompl::control::SST", SetupKind::Control},
                                                                      {"ompl::control::RRT", SetupKind::Control},
                                                                      {"ompl::control::KPIECE1", SetupKind::Control}};
-    BOOST_CHECK_EQUAL(registry.names().size(), expected.size() + 1);
-    BOOST_CHECK(registry.contains("HierarchicalRRT"));  // ASV-only: make() explains instead of "unknown"
+    BOOST_CHECK_EQUAL(registry.names().size(), expected.size());
 
     const Scenario scenario = testScenario();
     const PlannerInputs inputs = makePlannerInputs(scenario);
@@ -160,9 +160,6 @@ BOOST_AUTO_TEST_CASE(unknown_names_and_parameters_are_errors_that_name_them)
     auto plain = registry.make("ompl::geometric::RRTstar", si, inputs);
     BOOST_CHECK_CLOSE(std::static_pointer_cast<og::RRTstar>(plain)->getRange(),
                       0.1 * Eigen::Vector3d(240, 80, 80).norm(), 1e-9);
-
-    const std::string asv = messageOf([&] { registry.make("HierarchicalRRT", si, inputs); });
-    BOOST_CHECK_NE(asv.find("ASV"), std::string::npos);
 
     // TrimFMT minimises energy only; asking it for time is an error at the scenario's objective line.
     const Scenario timed = testScenario("time");

@@ -65,6 +65,10 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
           gliderScenario("PFTDSP", "graph: grid, cells: '60,10', partitions: 64, threads: 2"),
           gliderScenario("PFTDSP", "graph: grid, cells: '12,3', partitions: 8, branches: 400, threads: 2"),
           vesselScenario("PFTDSP", "graph: grid, cells: '120,20', partitions: 64, threads: 2")}},
+        {"HierarchicalRRT",
+         {gliderScenario("HierarchicalRRT", "cells: '60,10', partitions: 64, threads: 2"),
+          vesselScenario("HierarchicalRRT", "cells: '12,3', partitions: 8, branches: 200, threads: 2"),
+          vesselScenario("HierarchicalRRT", "cells: '120,20', partitions: 64, threads: 2")}},
         {"TimeExpandedDijkstra",
          {vesselScenario("TimeExpandedDijkstra", "cells_x: 1200, cells_y: 200, move_radius: 3, time_step_s: 0.01")}}};
     for (const std::string &planner : ompl::glider::solvablePlanners())

@@ -9,6 +9,7 @@
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/base/GliderValidityChecker.hpp"
 #include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/util/Error.hpp"
@@ -162,7 +163,9 @@ namespace ompl
             }
             else
             {
-                auto pftdsp = std::make_shared<PFTDSP>(si, planningField, env, vehicle);
+                auto pftdsp = name == "HierarchicalRRT"
+                                  ? std::make_shared<HierarchicalRRT>(si, planningField, env, vehicle)
+                                  : std::make_shared<PFTDSP>(si, planningField, env, vehicle);
                 pftdsp->setDeparture(scenario.departureTime);
                 if (scenario.departureWindow)
                     pftdsp->setDepartureWindow(scenario.departureWindow);

@@ -65,7 +65,7 @@ namespace ompl
 
         std::vector<std::string> solvablePlanners()
         {
-            return {"TrimFMT", "PFTDSP", "TimeExpandedDijkstra"};
+            return {"TrimFMT", "PFTDSP", "HierarchicalRRT", "TimeExpandedDijkstra"};
         }
 
         bool isTimeOptimalPlanner(const std::string &name)

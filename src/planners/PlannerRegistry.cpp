@@ -15,6 +15,7 @@
 #include "ompl_glider/base/GliderControlSpace.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/Solve.hpp"
+#include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
@@ -104,7 +105,10 @@ namespace ompl
                 return planner;
             }
 
-            ompl::base::PlannerPtr makePftdsp(const ompl::base::SpaceInformationPtr &si, const PlannerInputs &inputs)
+            /** PFTDSP or its RRT-synthesis subclass HierarchicalRRT, built alike. */
+            template <typename Hierarchical>
+            ompl::base::PlannerPtr makeHierarchical(const ompl::base::SpaceInformationPtr &si,
+                                                    const PlannerInputs &inputs)
             {
                 const Scenario &scenario = *inputs.scenario;
                 FlowGraphVehicle vehicle;
@@ -113,7 +117,7 @@ namespace ompl
                 vehicle.glider = scenario.gliderModel();
                 vehicle.energy = scenario.energy;
                 // PFTDSP plans in time, so it gets the scenario's true flow, not the frozen one of the shots.
-                auto planner = std::make_shared<PFTDSP>(si, scenario.flow, scenario.environment, vehicle);
+                auto planner = std::make_shared<Hierarchical>(si, scenario.flow, scenario.environment, vehicle);
                 planner->setDeparture(scenario.departureTime);
                 planner->setDepartureWindow(scenario.departureWindow);
                 planner->setGoalAnyDepth(scenario.goal.anyDepth);
@@ -261,20 +265,12 @@ namespace ompl
             PlannerRegistry registry;
             registry.add({"TrimFMT", SetupKind::Geometric, makeTrimFmt, trimFmtPlan,
                           "trim-based FMT* (thesis ch. 4), energy-optimal in a static flow"});
-            registry.add({"PFTDSP", SetupKind::Geometric, makePftdsp, pftdspPlan,
+            registry.add({"PFTDSP", SetupKind::Geometric, makeHierarchical<PFTDSP>, pftdspPlan,
                           "PF-TDSP policy and branching synthesis (thesis ch. 5-6), time-optimal in a time-varying "
                           "flow"});
-            registry.add(
-                {"HierarchicalRRT", SetupKind::Geometric,
-                 [](const ompl::base::SpaceInformationPtr &, const PlannerInputs &inputs) -> ompl::base::PlannerPtr
-                 {
-                     // Known by name so that scenarios naming it get this reason, not "unknown planner".
-                     throw InputError(inputs.scenario->where("benchmark.planners") +
-                                      "HierarchicalRRT plans for an ASV on a RealVectorStateSpace; the "
-                                      "registry's setups are the glider's (planners/HierarchicalRRT.hpp "
-                                      "is used directly for ASV scenarios)");
-                 },
-                 PlanExtractor(), "PF-TDSP schedule with RRT synthesis (thesis 7.3), ASV only"});
+            registry.add({"HierarchicalRRT", SetupKind::Geometric, makeHierarchical<HierarchicalRRT>, pftdspPlan,
+                          "the PF-TDSP policy with RRT synthesis (thesis 7.3): routes round obstacles on the discrete "
+                          "path"});
             registry.add(stock(
                 "ompl::geometric::RRTstar", SetupKind::Geometric,
                 [](const ompl::base::SpaceInformationPtr &si, const PlannerInputs &inputs)
