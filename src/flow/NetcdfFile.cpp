@@ -24,20 +24,12 @@ namespace ompl
                     throw InputError(path + ": no such file");
                 if (std::filesystem::is_directory(path, ec))
                     throw InputError(path + ": is a directory, not a NetCDF file");
+                checkClassicHeader();
                 const int status = nc_open(path.c_str(), NC_NOWRITE, &id_);
                 if (status != NC_NOERR)
                 {
                     id_ = -1;
                     throw InputError(path + ": not a readable NetCDF file, or truncated (" + nc_strerror(status) + ")");
-                }
-                try
-                {
-                    checkClassicHeader();
-                }
-                catch (...)
-                {
-                    nc_close(id_);
-                    throw;
                 }
             }
 
@@ -49,20 +41,34 @@ namespace ompl
                     /** max(begin + vsize) over the variables, record variables repeated over numrecs; 0 if the
                         header cannot be walked (nc_open would have refused it anyway). */
                     std::uintmax_t dataEnd{0};
-                    /** A name longer than NC_MAX_NAME, described, or "". */
-                    std::string longName;
+                    /** Why the header cannot be handed to libnetcdf, or "". */
+                    std::string problem;
                 };
 
-                /** Walks the header, seeking over names and values so that only the header is read. Names are
-                    checked here because libnetcdf 4.9.0 accepts a header name longer than NC_MAX_NAME and then
-                    copies it into the caller's NC_MAX_NAME + 1 buffer in nc_inq_dimname / nc_inq_varname (a stack
-                    overflow found by fuzz_netcdf_flow; Debian's ncdump crashes on the same file). */
+                /** Walks the header, seeking over names and values so that only the header is read, before
+                    libnetcdf sees it. libnetcdf 4.9.0 trusts the header's sizes: it accepts a name longer than
+                    NC_MAX_NAME and then copies it into the caller's NC_MAX_NAME + 1 buffer in nc_inq_dimname (a
+                    stack overflow; Debian's ncdump crashes on the same file), and it mallocs counts and ranks as
+                    read (12.9 GB for one mutated rank). Both found by fuzz_netcdf_flow. So counts that the file
+                    cannot hold are refused here. */
                 ClassicHeader walkClassicHeader(const std::string &path)
                 {
                     std::ifstream in(path, std::ios::binary);
                     std::uint64_t at = 3;
                     bool bad = !in;
                     ClassicHeader header;
+                    std::error_code ec;
+                    const std::uint64_t fileSize = std::filesystem::file_size(path, ec);
+                    // Every element of a list takes at least 4 bytes of the file.
+                    auto plausible = [&](std::uint64_t count, const char *what, std::uint64_t bytesEach)
+                    {
+                        if (bad || count <= (fileSize - std::min(fileSize, at)) / bytesEach)
+                            return true;
+                        header.problem = std::string("a count of ") + std::to_string(count) + " " + what + " at byte " +
+                                         std::to_string(at) + " in a file of " + std::to_string(fileSize) + " bytes";
+                        bad = true;  // nothing after it can be trusted
+                        return false;
+                    };
                     auto integer = [&](int bytes) -> std::uint64_t
                     {
                         unsigned char raw[8];
@@ -87,10 +93,10 @@ namespace ompl
                         const std::uint64_t n = integer(sizeBytes);
                         if (!bad && n > NC_MAX_NAME)
                         {
-                            header.longName = std::string("a ") + what + " name of " + std::to_string(n) +
-                                              " bytes at byte " + std::to_string(at - sizeBytes) + " (at most " +
-                                              std::to_string(NC_MAX_NAME) + ")";
-                            bad = true;  // nothing after it can be trusted
+                            header.problem = std::string("a ") + what + " name of " + std::to_string(n) +
+                                             " bytes at byte " + std::to_string(at - sizeBytes) + " (at most " +
+                                             std::to_string(NC_MAX_NAME) + ")";
+                            bad = true;
                         }
                         at += (n + 3) / 4 * 4;
                     };
@@ -103,16 +109,19 @@ namespace ompl
                     {
                         integer(4);
                         const std::uint64_t n = integer(sizeBytes);
+                        plausible(n, "attributes", 4);
                         for (std::uint64_t i = 0; i < n && !bad; ++i)
                         {
                             skipName("attribute");
                             const std::uint64_t type = integer(4);
                             const std::uint64_t count = integer(sizeBytes);
-                            at += (count * typeSize(type) + 3) / 4 * 4;
+                            if (plausible(count, "attribute values", std::max<std::uint64_t>(1, typeSize(type))))
+                                at += (count * typeSize(type) + 3) / 4 * 4;
                         }
                     };
                     integer(4);
                     const std::uint64_t ndims = integer(sizeBytes);
+                    plausible(ndims, "dimensions", 4);
                     std::vector<std::uint64_t> lengths;
                     for (std::uint64_t i = 0; i < ndims && !bad; ++i)
                     {
@@ -122,12 +131,20 @@ namespace ompl
                     skipAttributes();
                     integer(4);
                     const std::uint64_t nvars = integer(sizeBytes);
+                    plausible(nvars, "variables", 4);
                     std::uint64_t recsize = 0, end = 0;
                     std::vector<std::pair<std::uint64_t, std::uint64_t>> records;  // (begin, vsize)
                     for (std::uint64_t i = 0; i < nvars && !bad; ++i)
                     {
                         skipName("variable");
                         const std::uint64_t rank = integer(sizeBytes);
+                        if (!bad && rank > NC_MAX_VAR_DIMS)
+                        {
+                            header.problem = "a variable of rank " + std::to_string(rank) + " at byte " +
+                                             std::to_string(at - sizeBytes) + " (at most " +
+                                             std::to_string(NC_MAX_VAR_DIMS) + ")";
+                            bad = true;
+                        }
                         bool record = false;
                         for (std::uint64_t d = 0; d < rank && !bad; ++d)
                         {
@@ -157,16 +174,16 @@ namespace ompl
 
             void File::checkClassicHeader() const
             {
-                // netCDF-3 readers return fill values past the end of a cut file instead of failing, so compare the
-                // file's size with where its header says the data ends; and refuse the over-long names libnetcdf
-                // would copy past our buffers.
-                int format;
-                check(nc_inq_format(id_, &format), "cannot read the file format");
-                if (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5)
+                // netCDF-3 (CDF-1, -2, -5; netCDF-4 files are HDF5) readers return fill values past the end of a cut
+                // file instead of failing, so compare the file's size with where its header says the data ends.
+                char magic[4] = {0, 0, 0, 0};
+                std::ifstream(path_, std::ios::binary).read(magic, 4);
+                if (magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F' ||
+                    (magic[3] != 1 && magic[3] != 2 && magic[3] != 5))
                     return;
                 const ClassicHeader header = walkClassicHeader(path_);
-                if (!header.longName.empty())
-                    fail("malformed header: " + header.longName);
+                if (!header.problem.empty())
+                    fail("malformed header: " + header.problem);
                 const std::uintmax_t size = std::filesystem::file_size(path_), needed = header.dataEnd;
                 if (size < needed)
                     fail("truncated: the file has " + std::to_string(size) + " bytes, its header describes " +
