@@ -20,13 +20,13 @@ namespace ompl
 {
     namespace glider
     {
-        namespace detail
+        namespace
         {
             /** Bounds, start, goal and goal radius of an ASV query (x y [z] on a RealVectorStateSpace), or nothing
                 when the space, the start or the goal does not fit. */
-            inline std::optional<FlowGraphProblem> asvProblem(const ompl::base::SpaceInformationPtr &si,
-                                                              const ompl::base::State *start,
-                                                              const ompl::base::GoalPtr &goalPtr)
+            std::optional<FlowGraphProblem> asvProblem(const ompl::base::SpaceInformationPtr &si,
+                                                       const ompl::base::State *start,
+                                                       const ompl::base::GoalPtr &goalPtr)
             {
                 const auto *space = dynamic_cast<const ompl::base::RealVectorStateSpace *>(si->getStateSpace().get());
                 auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(goalPtr.get());
@@ -58,9 +58,8 @@ namespace ompl
 
             /** Give the plan's waypoints to the problem definition as a path: exact when \a reached, else
                 approximate with the end's distance from the goal. */
-            inline void addPlanPath(const ompl::base::SpaceInformationPtr &si,
-                                    const ompl::base::ProblemDefinitionPtr &pdef, const Plan &plan,
-                                    const Eigen::Vector3d &goal, bool reached, const std::string &name)
+            void addPlanPath(const ompl::base::SpaceInformationPtr &si, const ompl::base::ProblemDefinitionPtr &pdef,
+                             const Plan &plan, const Eigen::Vector3d &goal, bool reached, const std::string &name)
             {
                 const unsigned dims =
                     std::min(3u, si->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getDimension());
@@ -78,7 +77,7 @@ namespace ompl
                 miss.z() = 0.0;
                 pdef->addSolutionPath(path, !reached, reached ? 0.0 : miss.norm(), name);
             }
-        }  // namespace detail
+        }  // namespace
 
         namespace
         {
@@ -496,7 +495,7 @@ namespace ompl
         {
             checkValidity();
             result_ = TimeExpandedResult();
-            auto query = detail::asvProblem(si_, pis_.nextStart(), pdef_->getGoal());
+            auto query = asvProblem(si_, pis_.nextStart(), pdef_->getGoal());
             if (!query)
             {
                 OMPL_ERROR("%s: needs a RealVectorStateSpace, a start and a sampleable goal region", getName().c_str());
@@ -508,7 +507,7 @@ namespace ompl
             result_ = planTimeExpanded(*query, departure_, settings_, [&ptc] { return ptc.eval(); });
             if (!result_.reached || result_.plan.waypoints.size() < 2)
                 return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
-            detail::addPlanPath(si_, pdef_, result_.plan, query->goal, result_.plan.solved, getName());
+            addPlanPath(si_, pdef_, result_.plan, query->goal, result_.plan.solved, getName());
             return result_.plan.solved ? ompl::base::PlannerStatus::EXACT_SOLUTION
                                        : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
         }
