@@ -24,6 +24,7 @@
 #include "ompl_glider/base/GliderControlSpace.hpp"
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/Objectives.hpp"
+#include "ompl_glider/planners/StockPlannerFixes.hpp"
 #include "ompl_glider/steer/Integrate.hpp"
 
 namespace ob = ompl::base;
@@ -115,7 +116,7 @@ BOOST_AUTO_TEST_CASE(control_sst_solves_with_trims_through_the_flow)
     settings.maxControlDuration = 30;
     auto si = makeControlSpaceInformation(context, settings);
     auto pdef = makeProblem(si, context);
-    auto planner = std::make_shared<oc::SST>(si);
+    auto planner = std::make_shared<ompl::glider::WitnessFreeingSST>(si);
     planner->setProblemDefinition(pdef);
     planner->setup();
     const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(60.0));

@@ -18,6 +18,7 @@
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/planners/StockPlannerFixes.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
 
@@ -130,20 +131,6 @@ namespace ompl
             {
                 return {name, kind, std::move(factory), PlanExtractor(), description};
             }
-
-            /** BIT* whose progress properties are only its best cost: in OMPL 1.5.2 the others read its implicit
-                graph without a lock, and ompl::tools::Benchmark's collector thread then segfaults
-                (BITstar::ImplicitGraph::numSamples) while solve() rebuilds the graph. */
-            class BenchmarkSafeBITstar : public ompl::geometric::BITstar
-            {
-            public:
-                explicit BenchmarkSafeBITstar(const ompl::base::SpaceInformationPtr &si) : BITstar(si)
-                {
-                    for (auto it = plannerProgressProperties_.begin(); it != plannerProgressProperties_.end();)
-                        it = it->first.rfind("best cost ", 0) == 0 ? std::next(it)
-                                                                   : plannerProgressProperties_.erase(it);
-                }
-            };
 
             template <typename P>
             PlannerFactory plain()
@@ -294,7 +281,8 @@ namespace ompl
                     return planner;
                 },
                 "OMPL BIT* (r-disc; progress: best cost only)"));
-            registry.add(stock("ompl::control::SST", SetupKind::Control, plainControl<oc::SST>(), "OMPL control SST"));
+            registry.add(
+                stock("ompl::control::SST", SetupKind::Control, plainControl<WitnessFreeingSST>(), "OMPL control SST"));
             registry.add(stock("ompl::control::RRT", SetupKind::Control, plainControl<oc::RRT>(), "OMPL control RRT"));
             registry.add(stock("ompl::control::KPIECE1", SetupKind::Control, plainControl<oc::KPIECE1>(),
                                "OMPL control KPIECE1"));
