@@ -59,7 +59,9 @@ for t in "${targets[@]}"; do
         status=1
     fi
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    # A run that stops at a finding prints no totals: its last status line counts the inputs so far.
+    [ -n "$runs" ] || runs=$(sed -n 's/^#\([0-9]*\)\t.*/\1/p' "$log" | tail -1)
     took=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
-    echo "fuzz: $t: ${runs:-?} inputs in ${took:-$seconds} s, corpus $(ls "$corpus" | wc -l) files: $verdict"
+    echo "fuzz: $t: ${runs:-?} inputs in ${took:-less than $seconds} s, corpus $(ls "$corpus" | wc -l) files: $verdict"
 done
 exit $status

@@ -2,6 +2,7 @@
 // (lon, lat) through the GeoFrame. Conventions handled are listed in docs/flows.md.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include "NetcdfFile.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
@@ -87,6 +88,24 @@ namespace ompl
                 return values;
             }
 
+            /** A latitude or longitude coordinate must hold positions on the globe: a mutated file with a latitude
+                of 1e180 would otherwise reach GeoFrame, whose error cannot name the file. */
+            void checkGeographic(const File &file, Role role, const std::string &dimName,
+                                 const std::vector<double> &values)
+            {
+                const bool latitude = role == Role::Latitude;
+                const double limit = latitude ? 90.0 : 720.0;
+                for (double v : values)
+                    if (!(std::abs(v) <= limit))
+                    {
+                        char text[64];
+                        std::snprintf(text, sizeof text, "%.6g", v);
+                        file.fail(std::string(latitude ? "latitude" : "longitude") + " coordinate '" + dimName +
+                                  "' has the value " + text + ", outside [" + (latitude ? "-90, 90" : "-720, 720") +
+                                  "] degrees");
+                    }
+            }
+
             void checkVelocityUnits(const File &file, int var)
             {
                 const auto units = file.text(var, "units");
@@ -146,6 +165,9 @@ namespace ompl
                                   "' and '" + dimName + "')");
                     axis->position = static_cast<int>(i);
                     axis->values = coordinateValues(file, *coordinate);
+                    if (axis == &layout.lat || axis == &layout.lon)
+                        checkGeographic(file, axis == &layout.lat ? Role::Latitude : Role::Longitude, dimName,
+                                        axis->values);
                     const std::string units = file.text(*coordinate, "units").value_or("");
                     if (axis == &layout.time)
                     {
@@ -319,6 +341,7 @@ namespace ompl
                 std::vector<double> values = coordinateValues(file, *var);
                 if (values.empty())
                     continue;
+                checkGeographic(file, role, file.dimensionName(dim), values);
                 if (role == Role::Longitude)
                     for (double &value : values)
                         value = values.front() + std::remainder(value - values.front(), 360.0);
