@@ -319,8 +319,20 @@ namespace ompl
             if (std::all_of(grid.land.begin(), grid.land.end(), [](std::uint8_t l) { return l != 0; }))
                 file.fail("every grid node is land or fill");
 
-            auto mapping = std::make_shared<GeographicMapping>(frame, grid.xs.front(), grid.xs.back(), grid.ys.front(),
-                                                               grid.ys.back());
+            std::shared_ptr<GeographicMapping> mapping;
+            try
+            {
+                mapping = std::make_shared<GeographicMapping>(frame, grid.xs.front(), grid.xs.back(), grid.ys.front(),
+                                                              grid.ys.back());
+            }
+            catch (const InputError &e)
+            {
+                char extent[160];
+                std::snprintf(extent, sizeof extent, "lon %.6g to %.6g, lat %.6g to %.6g deg", grid.xs.front(),
+                              grid.xs.back(), grid.ys.front(), grid.ys.back());
+                file.fail(std::string("the grid (") + extent +
+                          ") does not fit the scenario's local tangent-plane frame: " + e.what());
+            }
             return std::make_shared<GriddedFlow>(
                 grid, options.holdBeyondForecast ? GriddedFlow::BeyondWindow::Hold : GriddedFlow::BeyondWindow::Error,
                 options.path, mapping, "netcdf");
