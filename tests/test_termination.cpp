@@ -125,6 +125,18 @@ BOOST_AUTO_TEST_CASE(graphs_beyond_the_memory_limit_are_refused_up_front)
         BOOST_TEST(what.find("use fewer samples") != std::string::npos, what);
     }
     BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0);
+    // PFTDSP's edge profiles too: a 400 x 100 state-line grid (about 80 000 lines, up to 6 neighbours each) needs
+    // about 69 MB even with one partition (the flow is static).
+    const auto pftdsp = ompl::glider::loadScenarioFromString(
+        smallScenario("planner: {name: PFTDSP, time_limit_s: 10, seed: 1, params: {graph: grid, cells: '400,100', "
+                      "partitions: 4000}}\n"),
+        "memory_pftdsp.yaml", ".");
+    const auto pftdspStart = std::chrono::steady_clock::now();
+    const ompl::glider::Plan refused = ompl::glider::solveScenario(pftdsp);
+    BOOST_TEST(!refused.solved);
+    BOOST_TEST(refused.failureReason.find("needs about") != std::string::npos, refused.failureReason);
+    BOOST_TEST(refused.failureReason.find("the memory limit of 8 MB") != std::string::npos, refused.failureReason);
+    BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - pftdspStart).count() < 1.0);
     // A small graph under a generous limit still plans.
     ompl::glider::setMemoryLimitMb(512);
     const auto small = ompl::glider::loadScenarioFromString(smallScenario(), "small.yaml", ".");

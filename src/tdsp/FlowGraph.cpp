@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 #include "ompl_glider/util/Error.hpp"
+#include "ompl_glider/util/Memory.hpp"
 
 namespace ompl
 {
@@ -360,6 +361,17 @@ namespace ompl
             std::atomic<bool> interrupted{false};
 
             /** Polled inside the tasks, between propagations, so that one long task cannot hold up a stop. */
+            /** Refuse, before allocating them, travel-time profiles that cannot fit: per candidate edge, Q
+                optional durations, the profile built from them and its merged copy (about 56 bytes a partition)
+                plus the map node. */
+            void checkProfileMemory(std::size_t edges, std::size_t partitions, const std::string &what)
+            {
+                checkMemoryEstimate("the flow graph's " + std::to_string(edges) + " candidate edges (" + what + ") x " +
+                                        std::to_string(partitions) + " departure partitions",
+                                    static_cast<double>(edges) * (56.0 * static_cast<double>(partitions) + 96.0),
+                                    "use fewer cells or samples, fewer partitions, or a shorter horizon");
+            }
+
             bool halted()
             {
                 if (!interrupted && stop && stop())
@@ -589,6 +601,8 @@ namespace ompl
                     }
                 }
                 const bool glider = problem().vehicle.isGlider();
+                // A state line's neighbours are the other lines of the (at most two) regions it borders.
+                checkProfileMemory(sources.size() * 6, q, "at most 6 per state line");
                 std::vector<Slot> slots(sources.size() * q);
                 const bool finished = parallelFor(
                     slots.size(), s.threads,
@@ -649,7 +663,7 @@ namespace ompl
                 const double radius = graph.stats_.radius;
                 const bool threeD = problem().vehicle.isGlider();
                 std::vector<std::pair<int, int>> pairs;
-                for (std::size_t i = 0; i < graph.nodes_.size(); ++i)
+                for (std::size_t i = 0; i < graph.nodes_.size() && !halted(); ++i)
                 {
                     if (static_cast<int>(i) == graph.goal_)
                         continue;
@@ -665,6 +679,7 @@ namespace ompl
                     }
                 }
                 const std::size_t q = graph.partitionTimes_.size();
+                checkProfileMemory(pairs.size(), q, "roadmap pairs within r");
                 std::vector<std::optional<double>> durations(pairs.size() * q);
                 const bool finished = parallelFor(
                     durations.size(), s.threads,
