@@ -129,7 +129,7 @@ BOOST_AUTO_TEST_CASE(graphs_beyond_the_memory_limit_are_refused_up_front)
     // about 69 MB even with one partition (the flow is static).
     const auto pftdsp = ompl::glider::loadScenarioFromString(
         smallScenario("planner: {name: PFTDSP, time_limit_s: 10, seed: 1, params: {graph: grid, cells: '400,100', "
-                      "partitions: 4000}}\n"),
+                      "partitions: 4}}\n"),
         "memory_pftdsp.yaml", ".");
     const auto pftdspStart = std::chrono::steady_clock::now();
     const ompl::glider::Plan refused = ompl::glider::solveScenario(pftdsp);
