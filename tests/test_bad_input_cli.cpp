@@ -88,7 +88,7 @@ BOOST_AUTO_TEST_CASE(scenarios)
         {"missing_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: missing.nc}"), "no such file"},
         {"garbage_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: garbage.nc}"), "not a readable NetCDF"},
         {"truncated_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: truncated.nc}"),
-         "not a readable NetCDF"},
+         "malformed header: the header is cut short"},
         // A fuzz finding: libnetcdf accepts a 4101-byte dimension name and then overflows NC_MAX_NAME buffers.
         {"long_name_netcdf", replaced(base, uniform, "flow: {type: netcdf, path: long_name.nc}"),
          "malformed header: a dimension name of 4101 bytes"},

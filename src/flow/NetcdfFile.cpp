@@ -76,6 +76,12 @@ namespace ompl
                         {
                             in.seekg(static_cast<std::streamoff>(at));
                             bad = !in.read(reinterpret_cast<char *>(raw), bytes);
+                            // libnetcdf reads a cut header past the end of the file and mallocs whatever it finds
+                            // there (13.7 GB seen), so a header that does not fit is refused here.
+                            if (bad)
+                                header.problem = "the header is cut short: it continues past byte " +
+                                                 std::to_string(at) + " of a " + std::to_string(fileSize) +
+                                                 "-byte file";
                         }
                         if (bad)
                             return 0;
