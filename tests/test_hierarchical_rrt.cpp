@@ -131,8 +131,8 @@ BOOST_AUTO_TEST_CASE(uniform_flow_never_below_the_analytic_optimum)
                                   << " T_Lambda " << plan.discrete->travelTimeS);
         BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
         // RRT paths are jagged (thesis 7.3.2); straight connections from every root keep them near the optimum in
-        // a uniform current (measured: 0.8-3.1% above it).
-        BOOST_CHECK_LE(plan.duration(), 1.05 * optimum);
+        // a uniform current: issue 7 asks for 3% with the default settings (measured with 16 branches: 0.6-2.5%).
+        BOOST_CHECK_LE(plan.duration(), 1.03 * optimum);
         checkConsistent(plan, *flow, {8.3, 2.4}, 0.1);
     }
 }
