@@ -106,6 +106,20 @@ namespace ompl
                         }
                         at += (n + 3) / 4 * 4;
                     };
+                    // Types 1-6 in CDF-1 and CDF-2, up to 11 (the unsigned and 64-bit integers) in CDF-5. libnetcdf
+                    // takes the size of any other as 0 and divides by it in nc_open (NC_check_vlen: a SIGFPE on a
+                    // variable of type 12, fuzz finding).
+                    auto checkType = [&](std::uint64_t type, const char *what)
+                    {
+                        const std::uint64_t last = version == 5 ? 11 : 6;
+                        if (!bad && (type < 1 || type > last))
+                        {
+                            header.problem = std::string(what) + " of type " + std::to_string(type) + " at byte " +
+                                             std::to_string(at - 4) + " (CDF-" + std::to_string(version) +
+                                             " types are 1 to " + std::to_string(last) + ")";
+                            bad = true;
+                        }
+                    };
                     auto typeSize = [](std::uint64_t type) -> std::uint64_t
                     {
                         static const std::uint64_t sizes[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
@@ -120,6 +134,7 @@ namespace ompl
                         {
                             skipName("attribute");
                             const std::uint64_t type = integer(4);
+                            checkType(type, "an attribute");
                             const std::uint64_t count = integer(sizeBytes);
                             if (plausible(count, "attribute values", std::max<std::uint64_t>(1, typeSize(type))))
                                 at += (count * typeSize(type) + 3) / 4 * 4;
@@ -159,7 +174,7 @@ namespace ompl
                                 record = true;
                         }
                         skipAttributes();
-                        integer(4);
+                        checkType(integer(4), "a variable");
                         const std::uint64_t vsize = integer(sizeBytes);
                         const std::uint64_t begin = integer(offsetBytes);
                         if (record)
