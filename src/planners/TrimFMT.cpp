@@ -427,14 +427,13 @@ namespace ompl
                 return {gamma, horizontal > 0.0 ? std::atan2(d.y(), d.x()) : 0.0, model_.ballastFor(gamma)};
             }
 
-            /** \brief Run \a work on every listed edge in the pool; false if \a ptc stopped it (each worker polls it
-                before an edge, so a stop costs at most one edge per thread). */
+            /** \brief Run \a work(i) for i in [0, n) in the pool; false if \a ptc stopped it (each worker polls it
+                before an item, so a stop costs at most one item per thread). */
             template <typename Work>
-            bool forEachEdge(const std::vector<std::size_t> &list, const ompl::base::PlannerTerminationCondition &ptc,
-                             const Work &work)
+            bool runCancellable(std::size_t n, const ompl::base::PlannerTerminationCondition &ptc, const Work &work)
             {
                 std::atomic<bool> stopped{false};
-                pool_.run(list.size(),
+                pool_.run(n,
                           [&](std::size_t i)
                           {
                               if (stopped.load(std::memory_order_relaxed))
@@ -444,9 +443,17 @@ namespace ompl
                                   stopped = true;
                                   return;
                               }
-                              work(list[i]);
+                              work(i);
                           });
                 return !stopped;
+            }
+
+            /** \brief runCancellable over the edges of \a list: \a work gets the edge index. */
+            template <typename Work>
+            bool forEachEdge(const std::vector<std::size_t> &list, const ompl::base::PlannerTerminationCondition &ptc,
+                             const Work &work)
+            {
+                return runCancellable(list.size(), ptc, [&](std::size_t i) { work(list[i]); });
             }
 
             /** \brief Shoot every listed edge not shot yet; false if \a ptc stopped it (done shots are kept). */
@@ -672,8 +679,14 @@ namespace ompl
                             return -1;
                         }
 
+                        // The first expansions scan every backward edge of thousands of groups: poll here too.
                         std::vector<std::vector<Choice>> choices(groups.size());
-                        pool_.run(groups.size(), [&](std::size_t i) { choices[i] = bestParents(groups[i]); });
+                        if (!runCancellable(groups.size(), ptc,
+                                            [&](std::size_t i) { choices[i] = bestParents(groups[i]); }))
+                        {
+                            interrupted_ = true;
+                            return -1;
+                        }
 
                         std::vector<std::size_t> chosen;
                         for (const auto &list : choices)
