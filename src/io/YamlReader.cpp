@@ -120,25 +120,6 @@ namespace ompl
                 return s;
             }
 
-            /** The message with control characters (a newline in a quoted key or value) written as \xNN, so that an
-                error stays one line. */
-            std::string printable(const std::string &message)
-            {
-                std::string out;
-                for (const char c : message)
-                {
-                    const auto u = static_cast<unsigned char>(c);
-                    if (u < 0x20 || u == 0x7f)
-                    {
-                        char escaped[8];
-                        std::snprintf(escaped, sizeof escaped, "\\x%02X", u);
-                        out += escaped;
-                    }
-                    else
-                        out += c;
-                }
-                return out;
-            }
         }  // namespace
 
         YamlValue::YamlValue(YAML::Node node, std::string path, std::shared_ptr<YamlOrigin> origin)
@@ -155,18 +136,17 @@ namespace ompl
             }
             catch (const YAML::ParserException &e)
             {
-                throw InputError(
-                    printable(origin->name + ":" + std::to_string(e.mark.line + 1) + ": syntax error: " + e.msg));
+                throw InputError(origin->name + ":" + std::to_string(e.mark.line + 1) + ": syntax error: " + e.msg);
             }
             catch (const YAML::Exception &e)
             {
-                throw InputError(printable(origin->name + ":1: cannot read: " + e.msg));
+                throw InputError(origin->name + ":1: cannot read: " + e.msg);
             }
             if (!root || root.IsNull())
                 throw InputError(origin->name + ":1: the file is empty (expected a mapping of scenario keys)");
             if (!root.IsMap())
-                throw InputError(printable(origin->name + ":" + std::to_string(lineOf(root, 1)) +
-                                           ": expected a mapping of scenario keys, got " + kindOf(root)));
+                throw InputError(origin->name + ":" + std::to_string(lineOf(root, 1)) +
+                                 ": expected a mapping of scenario keys, got " + kindOf(root));
             return YamlValue(root, "", std::move(origin));
         }
 
@@ -180,7 +160,7 @@ namespace ompl
 
         void YamlValue::fail(const std::string &problem) const
         {
-            throw InputError(printable(where() + problem));
+            throw InputError(where() + problem);
         }
 
         void YamlValue::allowOnly(std::initializer_list<const char *> allowed) const
