@@ -10,6 +10,7 @@
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
+#include "ompl_glider/util/Error.hpp"
 
 using namespace ompl::glider;
 namespace ob = ompl::base;
@@ -96,6 +97,23 @@ BOOST_AUTO_TEST_CASE(uniform_flow_time_within_three_percent_and_never_below)
         // A static flow gives one-piece profiles.
         BOOST_CHECK_EQUAL(plan.stats.at("graph_partitions"), 1.0);
     }
+}
+
+BOOST_AUTO_TEST_CASE(synthesis_limits_are_declared_parameters)
+{
+    // The policy search's expansion limit is a declared parameter (ompl::tools::Benchmark records it): with room to
+    // expand it plans, with one expansion it must say that it ran out, not return a plan.
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.2, -0.1, 0.0));
+    AsvCase roomy(flow, 0.5, {9, 3}, {0.7, 0.6}, {8.3, 2.4}, 0.05);
+    BOOST_REQUIRE(roomy.planner->params().setParam("max_expansions", "20000"));
+    BOOST_REQUIRE(roomy.planner->params().setParam("max_stage_duration_s", "60"));
+    BOOST_CHECK_EQUAL(roomy.planner->params().getParam("max_expansions")->getValue(), "20000");
+    BOOST_CHECK_EQUAL(roomy.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    AsvCase starved(flow, 0.5, {9, 3}, {0.7, 0.6}, {8.3, 2.4}, 0.05);
+    BOOST_REQUIRE(starved.planner->params().setParam("max_expansions", "1"));
+    BOOST_CHECK(starved.solve() != ob::PlannerStatus::EXACT_SOLUTION);
+    BOOST_CHECK_NE(starved.planner->plan().failureReason.find("limit of 1 branches"), std::string::npos);
+    BOOST_CHECK_THROW(starved.planner->params().setParam("max_expansions", "0"), InputError);
 }
 
 BOOST_AUTO_TEST_CASE(time_varying_flow_plan_is_consistent_and_keeps_to_its_schedule)

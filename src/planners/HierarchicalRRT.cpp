@@ -556,7 +556,8 @@ namespace ompl
             graphSettings_.kind = "grid";
             auto &p = params();
             // PFTDSP's roadmap and branching parameters do not apply; the RRT's take their names.
-            for (const char *name : {"samples", "radius", "beta", "heuristic_weight"})
+            for (const char *name :
+                 {"samples", "radius", "beta", "heuristic_weight", "max_expansions", "max_stage_duration_s"})
                 p.remove(name);
             p.declareParam<std::string>(
                 "graph",

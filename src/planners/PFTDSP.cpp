@@ -681,6 +681,24 @@ namespace ompl
                     synthesisSettings_.heuristicWeight = v;
                 },
                 [this] { return synthesisSettings_.heuristicWeight; });
+            p.declareParam<int>(
+                "max_expansions",
+                [this](int v)
+                {
+                    if (v < 1)
+                        throw InputError("PFTDSP: parameter 'max_expansions': must be at least 1");
+                    synthesisSettings_.maxExpansions = static_cast<std::size_t>(v);
+                },
+                [this] { return static_cast<int>(synthesisSettings_.maxExpansions); });
+            p.declareParam<double>(
+                "max_stage_duration_s",
+                [this](double v)
+                {
+                    if (!(v > 0.0) || !std::isfinite(v))
+                        throw InputError("PFTDSP: parameter 'max_stage_duration_s': must be a positive number");
+                    synthesisSettings_.maxStageDuration = v;
+                },
+                [this] { return synthesisSettings_.maxStageDuration; });
             p.declareParam<double>(
                 "time_resolution_s", [this](double v) { graphSettings_.timeResolution = v; },
                 [this] { return graphSettings_.timeResolution; });
