@@ -5,6 +5,7 @@
 #define OMPL_GLIDER_TESTS_FLOW_PLAN_TEST_SUPPORT_
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -84,6 +85,19 @@ namespace testsupport
         const double a = speed * speed - w.squaredNorm();
         const double dw = d.dot(w);
         return (-dw + std::sqrt(dw * dw + a * d.squaredNorm())) / a;
+    }
+
+    /** The fastest time to any point of a goal disc of radius \a tolerance at \a d in a uniform current: the
+        analytic optimum minimised over 1e4 points of the rim. */
+    inline double uniformTimeToDisc(const Eigen::Vector2d &d, double tolerance, const Eigen::Vector2d &w, double speed)
+    {
+        double best = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 10000; ++i)
+        {
+            const double a = 2.0 * 3.14159265358979323846 * i / 10000.0;
+            best = std::min(best, uniformTime(d + tolerance * Eigen::Vector2d(std::cos(a), std::sin(a)), w, speed));
+        }
+        return best;
     }
 
     /** The water velocity (east, north, up) a plan segment holds. */

@@ -16,7 +16,6 @@ namespace ob = ompl::base;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
 
     /** An ASV problem on R^2 in [0, upper] with circular zones. */
     struct RrtCase
@@ -102,19 +101,6 @@ namespace
         return (a + u * ab - p).norm();
     }
 
-    /** Fastest time to any point of the goal disc in a uniform current: the analytic optimum minimised over
-        1e4 points of the rim. */
-    double uniformTimeToDisc(const Eigen::Vector2d &d, double tolerance, const Eigen::Vector2d &w, double speed)
-    {
-        double best = std::numeric_limits<double>::infinity();
-        for (int i = 0; i < 10000; ++i)
-        {
-            const double a = 2.0 * kPi * i / 10000.0;
-            best = std::min(
-                best, testsupport::uniformTime(d + tolerance * Eigen::Vector2d(std::cos(a), std::sin(a)), w, speed));
-        }
-        return best;
-    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(uniform_flow_never_below_the_analytic_optimum)
@@ -126,7 +112,7 @@ BOOST_AUTO_TEST_CASE(uniform_flow_never_below_the_analytic_optimum)
         RrtCase c(flow, {9, 3}, {0.7, 0.6}, {8.3, 2.4}, 0.1);
         BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
         const Plan &plan = c.planner->plan();
-        const double optimum = uniformTimeToDisc(Eigen::Vector2d(7.6, 1.8), 0.1, w, 0.5);
+        const double optimum = testsupport::uniformTimeToDisc(Eigen::Vector2d(7.6, 1.8), 0.1, w, 0.5);
         BOOST_TEST_MESSAGE("w = " << w.transpose() << ": T_sigma " << plan.duration() << " T*(disc) " << optimum
                                   << " T_Lambda " << plan.discrete->travelTimeS);
         BOOST_CHECK_GE(plan.duration(), optimum - 1e-6);
@@ -271,8 +257,8 @@ BOOST_AUTO_TEST_CASE(glider_in_uniform_flow_saws_near_the_horizontal_optimum)
     const Plan &plan = c.solveConsistent(*flow);
     // No glide is faster over the ground than the model's best horizontal speed plus the current, so the
     // analytic time at that speed to the goal disc bounds every plan from below.
-    const double optimum =
-        uniformTimeToDisc(Eigen::Vector2d(8.0, 1.0), 0.5, Eigen::Vector2d(0.1, 0.0), c.model.maxHorizontalSpeed());
+    const double optimum = testsupport::uniformTimeToDisc(Eigen::Vector2d(8.0, 1.0), 0.5, Eigen::Vector2d(0.1, 0.0),
+                                                          c.model.maxHorizontalSpeed());
     BOOST_TEST_MESSAGE("glider, uniform: T_sigma " << plan.duration() << " T* " << optimum << " T_Lambda "
                                                    << plan.discrete->travelTimeS << ", " << plan.inversions()
                                                    << " inversions");

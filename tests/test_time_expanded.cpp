@@ -34,19 +34,6 @@ namespace
         return problem;
     }
 
-    /** The analytic optimum to the nearest point of the goal disc (minimised over 1e4 rim points). */
-    double uniformTimeToDisc(const Eigen::Vector2d &d, double tolerance, const Eigen::Vector2d &w, double speed)
-    {
-        double best = std::numeric_limits<double>::infinity();
-        for (int i = 0; i < 10000; ++i)
-        {
-            const double a = 2.0 * kPi * i / 10000.0;
-            best = std::min(
-                best, testsupport::uniformTime(d + tolerance * Eigen::Vector2d(std::cos(a), std::sin(a)), w, speed));
-        }
-        return best;
-    }
-
     /** The re-integration check every flow planner's plan passes: each segment, re-integrated by RK4 from its
         'from', lands on its 'to'; the chain executed open loop from the start ends within the goal disc. */
     void checkConsistent(const Plan &plan, const FlowField &flow, const FlowGraphProblem &problem)
@@ -72,7 +59,7 @@ BOOST_AUTO_TEST_CASE(uniform_flow_executed_time_converges_to_the_analytic_optimu
     {
         auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(w.x(), w.y(), 0.0));
         const FlowGraphProblem problem = problemFor(flow, 0.05);
-        const double lower = uniformTimeToDisc(Eigen::Vector2d(7.6, 1.8), 0.05, w, 0.5);
+        const double lower = testsupport::uniformTimeToDisc(Eigen::Vector2d(7.6, 1.8), 0.05, w, 0.5);
         double previousGap = std::numeric_limits<double>::infinity();
         for (int level = 0; level < levels; ++level)
         {
@@ -199,7 +186,7 @@ BOOST_AUTO_TEST_CASE(obstacles_and_the_planner_interface)
         clearance = std::min(clearance, (sample.p.head<2>() - Eigen::Vector2d(4.5, 1.5)).norm() - 0.6);
     BOOST_CHECK_GT(clearance, -1e-3);
     // Round the zone takes longer than Zermelo's straight optimum onto the goal disc through open water.
-    BOOST_CHECK_GT(plan.duration(), uniformTimeToDisc(Eigen::Vector2d(8.0, 0.0), 0.5, {0.1, 0.05}, 0.5));
+    BOOST_CHECK_GT(plan.duration(), testsupport::uniformTimeToDisc(Eigen::Vector2d(8.0, 0.0), 0.5, {0.1, 0.05}, 0.5));
     BOOST_CHECK_THROW(planner->params().setParam("time_step_s", "-1"), InputError);
     TimeExpandedSettings bad;
     bad.cellsX = 0;
