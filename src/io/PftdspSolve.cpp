@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <optional>
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/base/GliderValidityChecker.hpp"
@@ -69,29 +68,29 @@ namespace ompl
         {
             // The clock starts here, as for TrimFMT, so that the graph's setup counts against the limit.
             const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
-            const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
-                ompl::base::timedPlannerTerminationCondition(limit),
-                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
-            std::map<std::string, std::string> params = scenario.planner.params;
-            for (const auto &[key, value] : options.params)
-                params[key] = value;
-            // Planning in a frozen flow is a property of the experiment, not of the planner.
+            const ompl::base::PlannerTerminationCondition ptc = solveTermination(limit);
+            // Planning in a frozen flow is a property of the experiment, not of the planner (an override wins).
+            const std::string frozenKey = "frozen_flow_time_s";
             std::optional<double> frozenAt;
-            if (const auto it = params.find("frozen_flow_time_s"); it != params.end())
+            const std::string *frozenText = nullptr;
+            if (const auto it = options.params.find(frozenKey); it != options.params.end())
+                frozenText = &it->second;
+            else if (const auto jt = scenario.planner.params.find(frozenKey); jt != scenario.planner.params.end())
+                frozenText = &jt->second;
+            if (frozenText)
             {
                 try
                 {
                     std::size_t used = 0;
-                    frozenAt = std::stod(it->second, &used);
-                    if (used != it->second.size() || !std::isfinite(*frozenAt))
-                        throw std::invalid_argument(it->second);
+                    frozenAt = std::stod(*frozenText, &used);
+                    if (used != frozenText->size() || !std::isfinite(*frozenAt))
+                        throw std::invalid_argument(*frozenText);
                 }
                 catch (const std::exception &)
                 {
-                    throw InputError(scenario.path + ": key 'planner.params.frozen_flow_time_s': '" + it->second +
+                    throw InputError(scenario.path + ": key 'planner.params.frozen_flow_time_s': '" + *frozenText +
                                      "' is not a number");
                 }
-                params.erase(it);
             }
             FlowFieldPtr planningField = scenario.flow;
             if (frozenAt)
@@ -173,21 +172,7 @@ namespace ompl
                 planner = pftdsp;
                 result = [pftdsp] { return pftdsp->plan(); };
             }
-            for (const auto &[key, value] : params)
-            {
-                if (!planner->params().hasParam(key))
-                {
-                    std::vector<std::string> names;
-                    planner->params().getParamNames(names);
-                    std::string known;
-                    for (const auto &n : names)
-                        known += (known.empty() ? "" : ", ") + n;
-                    throw InputError(scenario.where("planner.params." + key) + name + " has no parameter '" + key +
-                                     "' (known: " + known + ")");
-                }
-                if (!planner->params().setParam(key, value))
-                    throw InputError(scenario.where("planner.params." + key) + "cannot use '" + value + "'");
-            }
+            applyPlannerParams(*planner, scenario, options, {frozenKey});
             planner->setProblemDefinition(pdef);
             planner->setup();
             const auto started = std::chrono::steady_clock::now();

@@ -63,6 +63,37 @@ namespace ompl
             }
         }  // namespace
 
+        ompl::base::PlannerTerminationCondition solveTermination(double seconds)
+        {
+            return ompl::base::plannerOrTerminationCondition(
+                ompl::base::timedPlannerTerminationCondition(seconds),
+                ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
+        }
+
+        void applyPlannerParams(ompl::base::Planner &planner, const Scenario &scenario, const SolveOptions &options,
+                                const std::set<std::string> &handled)
+        {
+            auto apply = [&](const std::string &key, const std::string &value, const std::string &where)
+            {
+                if (handled.count(key))
+                    return;
+                if (!planner.params().hasParam(key))
+                {
+                    std::vector<std::string> names;
+                    planner.params().getParamNames(names);
+                    throw InputError(where + "unknown " + planner.getName() + " parameter '" + key +
+                                     "' (known: " + joined(names) + ")");
+                }
+                if (!planner.params().setParam(key, value))
+                    throw InputError(where + "bad value '" + value + "' for " + planner.getName() + " parameter '" +
+                                     key + "'");
+            };
+            for (const auto &[key, value] : scenario.planner.params)
+                apply(key, value, scenario.where("planner.params." + key));
+            for (const auto &[key, value] : options.params)
+                apply(key, value, "planner parameter override: ");
+        }
+
         std::vector<std::string> solvablePlanners()
         {
             return {"TrimFMT", "PFTDSP", "HierarchicalRRT", "TimeExpandedDijkstra"};
@@ -105,9 +136,7 @@ namespace ompl
 
                 const double limit = options.timeLimit.value_or(scenario.planner.timeLimit);
                 // The clock starts here, so that building the context and the planner's setup count against the limit.
-                const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
-                    ompl::base::timedPlannerTerminationCondition(limit),
-                    ompl::base::PlannerTerminationCondition([] { return interruptRequested(); }));
+                const ompl::base::PlannerTerminationCondition ptc = solveTermination(limit);
                 const GliderModel model = scenario.gliderModel();
                 const EnergyModel energy = scenario.energyModel();
                 const FlowFieldPtr flow = planningFlow(scenario);
@@ -127,22 +156,7 @@ namespace ompl
                 auto planner = std::make_shared<TrimFMT>(si, context.cache);
                 planner->setProblemDefinition(pdef);
                 planner->setSeed(scenario.planner.seed);
-                auto apply = [&](const std::string &key, const std::string &value, const std::string &where)
-                {
-                    if (!planner->params().hasParam(key))
-                    {
-                        std::vector<std::string> names;
-                        planner->params().getParamNames(names);
-                        throw InputError(where + "unknown TrimFMT parameter '" + key + "' (known: " + joined(names) +
-                                         ")");
-                    }
-                    if (!planner->params().setParam(key, value))
-                        throw InputError(where + "bad value '" + value + "' for TrimFMT parameter '" + key + "'");
-                };
-                for (const auto &[key, value] : scenario.planner.params)
-                    apply(key, value, scenario.where("planner.params." + key));
-                for (const auto &[key, value] : options.params)
-                    apply(key, value, "planner parameter override: ");
+                applyPlannerParams(*planner, scenario, options);
                 planner->setup();
 
                 const ompl::base::PlannerStatus status = planner->solve(ptc);

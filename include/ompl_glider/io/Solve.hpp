@@ -2,7 +2,9 @@
 #define OMPL_GLIDER_IO_SOLVE_
 
 #include <map>
+#include <ompl/base/Planner.h>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 #include "ompl_glider/io/Scenario.hpp"
@@ -22,6 +24,15 @@ namespace ompl
             /** \brief Planner parameters set after (and over) planner.params. */
             std::map<std::string, std::string> params;
         };
+
+        /** \brief The termination condition of a solve: \a seconds from now, or SIGINT (interruptRequested()). */
+        ompl::base::PlannerTerminationCondition solveTermination(double seconds);
+
+        /** \brief Set planner.params, then \a options.params (overrides), through \a planner's ParamSet, except the
+            keys in \a handled (read by the caller). An unknown key or a refused value throws InputError naming the
+            scenario key (or the override) and, for an unknown key, the known ones. */
+        void applyPlannerParams(ompl::base::Planner &planner, const Scenario &scenario, const SolveOptions &options,
+                                const std::set<std::string> &handled = {});
 
         /** \brief The names of the planners solveScenario() runs: TrimFMT (energy-optimal, glider) and the
             time-optimal hierarchical planners. */
