@@ -222,6 +222,86 @@ BOOST_AUTO_TEST_CASE(a_pilot_would_recognise_the_eac)
     }
 }
 
+BOOST_AUTO_TEST_CASE(the_forecast_evolves_like_the_eac)
+{
+    const GeoFrame frame(152.5, -33.23);
+    NetcdfFlowOptions options;
+    options.path = (committed / "eac_hycom.nc").string();
+    const auto flow = std::dynamic_pointer_cast<GriddedFlow>(loadNetcdfFlow(options, frame));
+    BOOST_REQUIRE(flow);
+    const auto &xs = flow->xs(), &ys = flow->ys();
+    const std::size_t days = flow->times().size(), deepest = flow->depths().size() - 1;
+    // The warm-core eddy's centre is where its counter-clockwise vorticity (dv/dx - du/dy > 0) peaks; at 990 m the
+    // jet has faded (e-folding 350 m against the eddy's 700 m), so the eddy stands alone there.
+    auto warmCentre = [&](std::size_t it)
+    {
+        double best = -1.0;
+        Eigen::Vector2d at(0.0, 0.0);
+        for (std::size_t iy = 1; iy + 1 < ys.size(); ++iy)
+            for (std::size_t ix = 1; ix + 1 < xs.size(); ++ix)
+            {
+                if (ys[iy] > -33.0 || ys[iy] < -35.5 || flow->nodeIsLand(deepest, iy, ix) ||
+                    flow->nodeIsLand(deepest, iy, ix - 1) || flow->nodeIsLand(deepest, iy, ix + 1) ||
+                    flow->nodeIsLand(deepest, iy - 1, ix) || flow->nodeIsLand(deepest, iy + 1, ix))
+                    continue;
+                const Eigen::Vector2d east = frame.toLocal(xs[ix + 1], ys[iy]) - frame.toLocal(xs[ix - 1], ys[iy]);
+                const Eigen::Vector2d north = frame.toLocal(xs[ix], ys[iy + 1]) - frame.toLocal(xs[ix], ys[iy - 1]);
+                const double zeta = (flow->nodeVelocity(it, deepest, iy, ix + 1).y() -
+                                     flow->nodeVelocity(it, deepest, iy, ix - 1).y()) /
+                                        east.norm() -
+                                    (flow->nodeVelocity(it, deepest, iy + 1, ix).x() -
+                                     flow->nodeVelocity(it, deepest, iy - 1, ix).x()) /
+                                        north.norm();
+                if (zeta > best)
+                {
+                    best = zeta;
+                    at = frame.toLocal(xs[ix], ys[iy]);
+                }
+            }
+        return at;
+    };
+    const Eigen::Vector2d drift = warmCentre(days - 1) - warmCentre(0);
+    const double kmPerDay = drift.norm() / 1000.0 / (flow->times().back() / 86400.0);
+    BOOST_TEST_MESSAGE("warm eddy drift (" << drift.x() / 1000 << ", " << drift.y() / 1000 << ") km, " << kmPerDay
+                                           << " km/day");
+    BOOST_CHECK_LT(drift.x(), -10e3);  // west
+    BOOST_CHECK_LT(drift.y(), -10e3);  // and south
+    BOOST_CHECK_GE(kmPerDay, 2.0);
+    BOOST_CHECK_LE(kmPerDay, 10.0);
+    // The attached jet off northern NSW (29.5S): its core (the fastest southward surface node along the row)
+    // meanders offshore and back, and its peak strengthens and weakens over the 15 days.
+    std::size_t row = 0;
+    for (std::size_t iy = 0; iy < ys.size(); ++iy)
+        if (std::abs(ys[iy] + 29.5) < std::abs(ys[row] + 29.5))
+            row = iy;
+    double coreMin = 1e9, coreMax = -1e9, peakMin = 1e9, peakMax = 0.0, surfaceMax = 0.0;
+    for (std::size_t it = 0; it < days; ++it)
+    {
+        double peak = 0.0, core = 0.0;
+        for (std::size_t ix = 0; ix < xs.size(); ++ix)
+            if (!flow->nodeIsLand(0, row, ix) && -flow->nodeVelocity(it, 0, row, ix).y() > peak)
+            {
+                peak = -flow->nodeVelocity(it, 0, row, ix).y();
+                core = frame.toLocal(xs[ix], ys[row]).x();
+            }
+        coreMin = std::min(coreMin, core);
+        coreMax = std::max(coreMax, core);
+        peakMin = std::min(peakMin, peak);
+        peakMax = std::max(peakMax, peak);
+        for (std::size_t iy = 0; iy < ys.size(); ++iy)
+            for (std::size_t ix = 0; ix < xs.size(); ++ix)
+                if (!flow->nodeIsLand(0, iy, ix))
+                    surfaceMax = std::max(surfaceMax, flow->nodeVelocity(it, 0, iy, ix).norm());
+    }
+    BOOST_TEST_MESSAGE("jet core at 29.5S moves over " << (coreMax - coreMin) / 1000 << " km; its peak ranges "
+                                                       << peakMin << "-" << peakMax << " m/s; surface maximum "
+                                                       << surfaceMax << " m/s");
+    BOOST_CHECK_GE(coreMax - coreMin, 15e3);
+    BOOST_CHECK_GE(peakMax / peakMin, 1.3);
+    BOOST_CHECK_GE(surfaceMax, 1.5);
+    BOOST_CHECK_LE(surfaceMax, 2.0);
+}
+
 BOOST_AUTO_TEST_CASE(cmems_variant_agrees_with_hycom)
 {
     const GeoFrame frame(152.5, -33.23);

@@ -90,11 +90,11 @@ namespace ompl
                 double radius, speed, depthScale;
             };
 
-            // Warm-core (anticyclonic: counter-clockwise in the southern hemisphere) eddy off Sydney drifting
-            // south-south-west ~4 km/day, and a cold-core (cyclonic: clockwise) eddy off Coffs Harbour drifting
-            // south ~7 km/day.
-            const Eddy warmEddy{153.10, -34.10, -0.012, -0.035, 75.0, 0.9, 700.0};
-            const Eddy coldEddy{153.95, -30.40, -0.010, -0.060, 45.0, -0.5, 400.0};
+            // Warm-core (anticyclonic: counter-clockwise in the southern hemisphere) eddy off Sydney and cold-core
+            // (cyclonic: clockwise) eddy off Coffs Harbour, both drifting south-west at about 5 km/day, as EAC
+            // eddies do.
+            const Eddy warmEddy{153.10, -34.10, -0.045, -0.030, 75.0, 1.0, 700.0};
+            const Eddy coldEddy{153.95, -30.40, -0.035, -0.035, 45.0, -0.6, 400.0};
 
             Eigen::Vector2d eddyVelocity(const Eddy &e, double lon, double lat, double depth, double day)
             {
@@ -105,6 +105,29 @@ namespace ompl
                 // Gaussian eddy: tangential speed peaks (at e.speed) on r = radius.
                 const double s = e.speed * std::exp(0.5 * (1.0 - r2)) / e.radius * std::exp(-depth / e.depthScale);
                 return {-s * dy, s * dx};
+            }
+
+            constexpr double twoPi = boost::math::double_constants::two_pi;
+
+            /** The jet's strength relative to its day-0 value: a 15-day swell and a 5-day pulse (EAC transport
+                varies on both scales), 0.73-1.27. */
+            double jetStrength(double day)
+            {
+                return 1.0 + 0.14 * std::sin(twoPi * day / 15.0) + 0.2 * std::sin(twoPi * day / 5.0);
+            }
+
+            /** Offshore displacement (km) of the jet core: a meander of 18 km amplitude and 2.4 degrees of latitude
+                wavelength travelling south at 0.4 degrees/day (one period in 6 days). */
+            double jetMeander(double lat, double day)
+            {
+                return 18.0 * std::sin(twoPi * (lat / 2.4 + day / 6.0));
+            }
+
+            /** Latitude (deg) where the EAC separates from the coast: it wanders 0.3 degrees either side of 32.6S
+                over 11 days. */
+            double separationLatitude(double day)
+            {
+                return -32.6 + 0.3 * std::sin(twoPi * day / 11.0);
             }
 
             // ---------------------------------------------------------------------------------- writing
@@ -441,24 +464,23 @@ namespace ompl
                     return -(10.0 + 140.0 * d / shelf);  // 150 m at the shelf break
                 // The slope falls to the Tasman abyssal plain (~4800 m), with gentle canyons along it.
                 const double slope = 4650.0 * std::tanh((d - shelf) / 45.0);
-                return -(150.0 + slope * (1.0 + 0.04 * std::sin(boost::math::double_constants::two_pi * lat / 0.7)));
+                return -(150.0 + slope * (1.0 + 0.04 * std::sin(twoPi * lat / 0.7)));
             }
 
             Eigen::Vector2d current(double lon, double lat, double depth, double day)
             {
                 const CoastFrame frame = coastFrame(lon, lat);
                 const double shelf = shelfWidth(lat);
-                // The EAC: a southward jet 18 km outside the shelf break, 1.3 m/s pulsing +-10% over 9 days, weakening
-                // to 30% south of its separation near 32.6S.
-                const double core = shelf + 18.0;
-                const double separation = 0.3 + 0.7 * smoothstep((lat + 33.2) / 1.2);
-                const double jet = 1.3 * (1.0 + 0.1 * std::sin(boost::math::double_constants::two_pi * day / 9.0)) *
-                                   separation * std::exp(-std::pow((frame.distance - core) / 22.0, 2)) *
-                                   std::exp(-depth / 350.0);
+                // The EAC: a southward jet 25 km outside the shelf break (meandering +-18 km), 1.4 m/s on day 0
+                // (1.0-1.8 m/s as it pulses), weakening to 30% south of its separation.
+                const double core = shelf + 25.0 + jetMeander(lat, day);
+                const double separated = separationLatitude(day);
+                const double attached = 0.3 + 0.7 * smoothstep((lat - separated + 0.6) / 1.2);
+                const double jet = 1.4 * jetStrength(day) * attached *
+                                   std::exp(-std::pow((frame.distance - core) / 22.0, 2)) * std::exp(-depth / 350.0);
                 Eigen::Vector2d v = jet * frame.south;
                 // The separated EAC turning east (the Tasman Front), offshore of the jet core.
-                const double frontLat = -32.6 + 0.01 * day;
-                v.x() += 0.7 * std::exp(-std::pow((lat - frontLat) / 0.25, 2)) *
+                v.x() += 0.7 * jetStrength(day) * std::exp(-std::pow((lat - separated) / 0.25, 2)) *
                          smoothstep((frame.distance - core) / 40.0) * std::exp(-depth / 400.0);
                 v += eddyVelocity(warmEddy, lon, lat, depth, day);
                 v += eddyVelocity(coldEddy, lon, lat, depth, day);

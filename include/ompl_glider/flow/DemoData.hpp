@@ -9,8 +9,9 @@ namespace ompl
     namespace glider
     {
         /** \brief The synthetic East Australian Current of the bundled data set (docs/data.md): a southward
-            boundary jet along the NSW shelf break that separates eastward near 32.6S, a drifting warm-core eddy
-            off Sydney and a cold-core eddy off Coffs Harbour, over a shelf-and-slope bathymetry. Not a forecast. */
+            boundary jet along the NSW shelf break that meanders, pulses and separates eastward near 32.6S, and a
+            warm-core eddy off Sydney and a cold-core eddy off Coffs Harbour drifting south-west, over a
+            shelf-and-slope bathymetry. Not a forecast. */
         namespace demo
         {
             /** \brief Day 0 of the data set (ISO-8601 UTC). */
