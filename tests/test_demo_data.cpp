@@ -150,9 +150,11 @@ BOOST_AUTO_TEST_CASE(hycom_file_reproduces_the_analytic_field)
     BOOST_CHECK_EQUAL(flow->timeWindow().first, 0.0);
     BOOST_CHECK_EQUAL(flow->timeWindow().second, 15 * 86400.0);
     BOOST_CHECK_EQUAL(flow->depths().size(), 7u);
-    // Every water node holds the analytic current to the packing precision (0.001 m/s).
+    // Every water node holds the analytic current to the packing precision: half the stored step (the float
+    // 0.001f) plus the rounding of the node's value to the float GriddedFlow keeps (docs/flows.md).
+    const double halfStep = 0.5 * static_cast<double>(0.001f);
     std::size_t water = 0, land = 0;
-    double worst = 0.0;
+    double worst = -1.0;
     for (std::size_t it = 0; it < flow->times().size(); it += 5)
         for (std::size_t iz = 0; iz < flow->depths().size(); ++iz)
             for (std::size_t iy = 0; iy < flow->ys().size(); iy += 3)
@@ -166,9 +168,11 @@ BOOST_AUTO_TEST_CASE(hycom_file_reproduces_the_analytic_field)
                     ++water;
                     const Eigen::Vector2d c =
                         demo::current(flow->xs()[ix], flow->ys()[iy], flow->depths()[iz], flow->times()[it] / 86400.0);
-                    worst = std::max(worst, (flow->nodeVelocity(it, iz, iy, ix).head<2>() - c).cwiseAbs().maxCoeff());
+                    const Eigen::Vector2d error = (flow->nodeVelocity(it, iz, iy, ix).head<2>() - c).cwiseAbs();
+                    for (int k = 0; k < 2; ++k)
+                        worst = std::max(worst, error[k] - halfStep - std::abs(c[k]) * std::ldexp(1.0, -24));
                 }
-    BOOST_CHECK_LE(worst, 0.0005 + 1e-9);
+    BOOST_CHECK_LE(worst, 0.0);
     BOOST_CHECK_GT(water, 1000u);
     BOOST_CHECK_GT(land, 1000u);
 }

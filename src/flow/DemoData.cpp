@@ -94,7 +94,7 @@ namespace ompl
             // (cyclonic: clockwise) eddy off Coffs Harbour, both drifting south-west at about 5 km/day, as EAC
             // eddies do.
             const Eddy warmEddy{153.10, -34.10, -0.045, -0.030, 75.0, 1.0, 700.0};
-            const Eddy coldEddy{153.95, -30.40, -0.035, -0.035, 45.0, -0.6, 400.0};
+            const Eddy coldEddy{153.95, -30.40, -0.035, -0.035, 45.0, -0.5, 400.0};
 
             Eigen::Vector2d eddyVelocity(const Eddy &e, double lon, double lat, double depth, double day)
             {
@@ -116,11 +116,11 @@ namespace ompl
                 return 1.0 + 0.14 * std::sin(twoPi * day / 15.0) + 0.2 * std::sin(twoPi * day / 5.0);
             }
 
-            /** Offshore displacement (km) of the jet core: a meander of 18 km amplitude and 2.4 degrees of latitude
-                wavelength travelling south at 0.4 degrees/day (one period in 6 days). */
+            /** Offshore displacement (km) of the jet core: a meander of 25 km amplitude and 2.8 degrees of latitude
+                wavelength travelling south at 0.47 degrees/day (one period in 6 days). */
             double jetMeander(double lat, double day)
             {
-                return 18.0 * std::sin(twoPi * (lat / 2.4 + day / 6.0));
+                return 25.0 * std::sin(twoPi * (lat / 2.8 + day / 6.0));
             }
 
             /** Latitude (deg) where the EAC separates from the coast: it wanders 0.3 degrees either side of 32.6S
@@ -471,13 +471,13 @@ namespace ompl
             {
                 const CoastFrame frame = coastFrame(lon, lat);
                 const double shelf = shelfWidth(lat);
-                // The EAC: a southward jet 25 km outside the shelf break (meandering +-18 km), 1.4 m/s on day 0
+                // The EAC: a southward jet 25 km outside the shelf break (meandering +-25 km), 1.4 m/s on day 0
                 // (1.0-1.8 m/s as it pulses), weakening to 30% south of its separation.
                 const double core = shelf + 25.0 + jetMeander(lat, day);
                 const double separated = separationLatitude(day);
                 const double attached = 0.3 + 0.7 * smoothstep((lat - separated + 0.6) / 1.2);
                 const double jet = 1.4 * jetStrength(day) * attached *
-                                   std::exp(-std::pow((frame.distance - core) / 22.0, 2)) * std::exp(-depth / 350.0);
+                                   std::exp(-std::pow((frame.distance - core) / 22.0, 2)) * std::exp(-depth / 420.0);
                 Eigen::Vector2d v = jet * frame.south;
                 // The separated EAC turning east (the Tasman Front), offshore of the jet core.
                 v.x() += 0.7 * jetStrength(day) * std::exp(-std::pow((lat - separated) / 0.25, 2)) *
