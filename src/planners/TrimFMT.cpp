@@ -690,10 +690,13 @@ namespace ompl
                 std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
                 // Nothing at or above the best chain of earlier batches (incumbent_) can improve on it.
                 auto bound = [&] { return std::min(terminalCost_, incumbent_); };
+                // Labels are pruned by cost plus the admissible bound and ordered by cost plus weight_ times it
+                // (weighted A*: weight_ > 1 finds a chain within that factor of the batch's best after far fewer
+                // expansions and shots, for the first solution).
                 auto relax = [&](std::size_t e, double c, int parent, std::uint32_t leg)
                 {
-                    const double f = c + costToGo(positions_[to_[e]], legs_[leg].trim.glideAngle < 0.0);
-                    if (!(c < cost_[e]) || !(f < bound()))
+                    const double h = costToGo(positions_[to_[e]], legs_[leg].trim.glideAngle < 0.0);
+                    if (!(c < cost_[e]) || !(c + h < bound()))
                         return;
                     if (cost_[e] == kInf)
                         touched_.push_back(e);
@@ -701,7 +704,7 @@ namespace ompl
                     parent_[e] = parent;
                     labelLeg_[e] = leg;
                     time_[e] = (parent >= 0 ? time_[parent] : departure_) + legs_[leg].duration;
-                    heap.push({f, static_cast<std::uint32_t>(e), Entry::Label});
+                    heap.push({c + weight_ * h, static_cast<std::uint32_t>(e), Entry::Label});
                 };
                 auto offer = [&](std::size_t next, double g, int parent, const Leg *in)
                 {
@@ -713,10 +716,11 @@ namespace ompl
                         const double optimistic = g + hotelW_ * (positions_[to_[next]] - from).norm() / speedMax_;
                         // With no vertical current able to cancel a trim's sink or climb, a deeper end is a dive.
                         const Eigen::Vector3d &end = positions_[to_[next]];
-                        const double f = optimistic + costToGo(end, slopeMin_ > 0.0 && end.z() > from.z());
-                        if (f < bound())
+                        const double h = costToGo(end, slopeMin_ > 0.0 && end.z() > from.z());
+                        if (optimistic + h < bound())
                         {
-                            heap.push({f, static_cast<std::uint32_t>(pending.size()), Entry::Pending});
+                            heap.push({optimistic + weight_ * h, static_cast<std::uint32_t>(pending.size()),
+                                       Entry::Pending});
                             pending.push_back({static_cast<std::uint32_t>(next), parent, g, l});
                         }
                         return;
@@ -784,7 +788,7 @@ namespace ompl
                         return terminalCost_;
                     const std::size_t e = top.id;
                     const double g = cost_[e];
-                    if (top.f > g + costToGo(e))
+                    if (top.f > g + weight_ * costToGo(e))
                         continue;
                     if (eager && legs_[labelLeg_[e]].collision == Unchecked)
                     {
@@ -981,6 +985,8 @@ namespace ompl
                 pumpPerDepth_{0.0};
             /** \brief The best chain's energy of earlier batches: the search prunes everything above it. */
             double incumbent_{kInf};
+            /** \brief The weight of the lower bound in the search's order (1: A*, the cheapest chain first). */
+            double weight_{1.0};
 
             std::map<std::array<double, 3>, int> positionIndex_;
             std::vector<Eigen::Vector3d> positions_;
@@ -1053,6 +1059,10 @@ namespace ompl
                                        "1:1:1000");
             declareParam<bool>("frozen", this, &TrimFMT::setFrozen, &TrimFMT::getFrozen, "0,1");
             declareParam<double>("time_step_s", this, &TrimFMT::setTimeStep, &TrimFMT::getTimeStep, "0.:1.:86400.");
+            declareParam<double>("stall_growth", this, &TrimFMT::setStallGrowth, &TrimFMT::getStallGrowth,
+                                 "0.:0.1:10.");
+            declareParam<double>("first_weight", this, &TrimFMT::setFirstWeight, &TrimFMT::getFirstWeight,
+                                 "1.:0.1:10.");
 
             addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
             addPlannerProgressProperty("batches INTEGER", [this] { return std::to_string(batchesDone_.load()); });
@@ -1092,6 +1102,20 @@ namespace ompl
             if (!(seconds >= 0.0) || !std::isfinite(seconds))
                 throw std::invalid_argument("time_step_s: must be 0 (derive) or a positive number");
             timeStep_ = seconds;
+        }
+
+        void TrimFMT::setStallGrowth(double growth)
+        {
+            if (!(growth >= 0.0) || !std::isfinite(growth))
+                throw std::invalid_argument("stall_growth: must be a number >= 0");
+            stallGrowth_ = growth;
+        }
+
+        void TrimFMT::setFirstWeight(double weight)
+        {
+            if (!(weight >= 1.0) || !std::isfinite(weight))
+                throw std::invalid_argument("first_weight: must be a number >= 1");
+            firstWeight_ = weight;
         }
 
         void TrimFMT::setImprovementTolerance(double tolerance)
@@ -1385,7 +1409,7 @@ namespace ompl
                 }
             }
 
-            std::size_t sampled = 0, batches = 0, stall = 0;
+            std::size_t sampled = 0, batches = 0, stall = 0, positionsAtImprovement = 0;
             double spread = 1.0, nearestBefore = std::numeric_limits<double>::infinity();
             double bestNearest = std::numeric_limits<double>::infinity(), firstSolution = -1.0;
             std::optional<TrimFMTSolution> best, nearest;
@@ -1414,8 +1438,38 @@ namespace ompl
                 }
                 if (ptc() || !im.buildEdges(ptc))
                     break;
-                im.incumbent_ = best ? best->cost : kInf;
-                const auto found = im.search(ptc);
+                // The chain the last search found, if it beats the best: retimed in a time-aware search, kept
+                // if it still reaches the goal and is cheaper.
+                auto adopt = [&](const std::optional<double> &found)
+                {
+                    if (!found || (best && !(*found < best->cost)))
+                        return;
+                    TrimFMTSolution chain = im.chainTo(im.terminalEdge_, true);
+                    if (timeAware)
+                        chain = im.retimed(std::move(chain));
+                    if (!chain.exact || (best && !(chain.cost < best->cost)))
+                        return;
+                    best = std::move(chain);
+                    bestCost_ = best->cost;
+                    if (firstSolution < 0.0)
+                        firstSolution = elapsed();
+                };
+                const double before = best ? best->cost : kInf;
+                // Until the first solution, a weighted search finds a chain after a fraction of the shots; the exact
+                // one then searches the same samples, every shot made kept, bounded by that chain. (Searches at
+                // weights in between cost more than they save: in a time-aware search their labels arrive at other
+                // times and ask for shots the exact one never uses.) A weighted search that finds no chain has
+                // expanded every label an exact one would, so there is none.
+                im.incumbent_ = before;
+                im.weight_ = best ? 1.0 : firstWeight_;
+                auto found = im.search(ptc);
+                if (found && im.weight_ > 1.0 && !im.interrupted_)
+                {
+                    adopt(found);
+                    im.weight_ = 1.0;
+                    im.incumbent_ = best ? best->cost : kInf;
+                    found = im.search(ptc);
+                }
                 if (!best && im.nearestEdge_ >= 0)
                 {
                     TrimFMTSolution chain = timeAware ? im.retimed(im.chainTo(im.nearestEdge_, false))
@@ -1431,24 +1485,8 @@ namespace ompl
                     break;
                 ++batches;
                 batchesDone_ = static_cast<unsigned int>(batches);
-                bool improved = false;
-                if (found && (!best || *found < best->cost * (1.0 - improvementTolerance_)))
-                    improved = true;
-                if (found && (!best || *found < best->cost))
-                {
-                    TrimFMTSolution chain = im.chainTo(im.terminalEdge_, true);
-                    if (timeAware)
-                        chain = im.retimed(std::move(chain));
-                    if (chain.exact && (!best || chain.cost < best->cost))
-                    {
-                        best = std::move(chain);
-                        bestCost_ = best->cost;
-                        if (firstSolution < 0.0)
-                            firstSolution = elapsed();
-                    }
-                    else
-                        improved = false;
-                }
+                adopt(found);
+                bool improved = best && best->cost < before * (1.0 - improvementTolerance_);
                 if (!best)
                 {
                     // Without a chain, progress is getting nearer the goal, and a graph still small is given time.
@@ -1457,6 +1495,8 @@ namespace ompl
                     nearestBefore = bestNearest;
                 }
                 stall = improved ? 0 : stall + 1;
+                if (improved)
+                    positionsAtImprovement = im.positions_.size();
                 // The spread starts again from the full spacing once it has shrunk to nothing.
                 if (best)
                     spread = improved ? std::min(1.0, 1.5 * spread) : (spread < 1.0 / 128.0 ? 1.0 : 0.5 * spread);
@@ -1475,8 +1515,13 @@ namespace ompl
                 }
                 // Without a chain, two batches that bring the search no nearer are evidence enough that more samples
                 // will not reach the goal (a wall, a current too strong), and each costs more than the last.
-                // With a chain, stop once stall_batches batches in a row brought nothing.
-                if (stallBatches_ > 0 && best && stall >= stallBatches_)
+                // With a chain, stop once stall_batches batches in a row brought nothing and the graph has grown by
+                // stall_growth since the last improvement: a sampling planner's cost falls with the logarithm of its
+                // samples, so a fixed count of batches, an ever smaller share of a growing graph, would stop ever
+                // earlier in its convergence.
+                if (stallBatches_ > 0 && best && stall >= stallBatches_ &&
+                    static_cast<double>(im.positions_.size()) >=
+                        (1.0 + stallGrowth_) * static_cast<double>(positionsAtImprovement))
                 {
                     stopReason = "converged";
                     break;

@@ -151,11 +151,22 @@ namespace ompl
             void setStallBatches(unsigned int n) { stallBatches_ = n; }
             /** \brief Consecutive batches without improvement after which the planner stops. */
             unsigned int getStallBatches() const { return stallBatches_; }
+            /** \brief Growth of the positions since the last improvement (a fraction of the positions then) that
+                must also have brought nothing before the planner stops. Throws std::invalid_argument below 0. */
+            void setStallGrowth(double growth);
+            /** \brief Growth since the last improvement after which the planner stops. */
+            double getStallGrowth() const { return stallGrowth_; }
             /** \brief Relative energy improvement a batch must bring to count as one (or, before a solution, relative
                 progress towards the goal). */
             void setImprovementTolerance(double tolerance);
             /** \brief Relative improvement a batch must bring. */
             double getImprovementTolerance() const { return improvementTolerance_; }
+            /** \brief Weight of the lower bound in the first batch's first search (weighted A*: a first chain within
+                this factor of the batch's cheapest, after far fewer shots), which an A* search of the same samples
+                then refines; 1 = A* at once. Throws std::invalid_argument below 1. */
+            void setFirstWeight(double weight);
+            /** \brief Weight of the lower bound until the first solution. */
+            double getFirstWeight() const { return firstWeight_; }
             /** \brief Worker threads (0 = all cores). */
             void setThreads(unsigned int n) { threads_ = n; }
             /** \brief Worker threads (0 = all cores). */
@@ -230,6 +241,8 @@ namespace ompl
             unsigned int maxBatches_{0};
             unsigned int stallBatches_{3};
             double improvementTolerance_{1e-3};
+            double firstWeight_{5.0};
+            double stallGrowth_{0.5};
             unsigned int threads_{0};
             ShotMethod shotMethod_{ShotMethod::Newton};
             unsigned int shotSeeds_{0};
