@@ -210,7 +210,7 @@ BOOST_AUTO_TEST_CASE(termination_returns_best_so_far_flagged_approximate)
     // reaches the goal; later, after it did, when later batches are refining.
     auto unlimited = kSawtoothGrid;
     unlimited.erase("max_batches");
-    for (const int limit : {1000, 20000})
+    for (const int limit : {525, 20000})
     {
         auto planner = problem.planner(unlimited);
         problem.pdef->clearSolutionPaths();
@@ -219,7 +219,7 @@ BOOST_AUTO_TEST_CASE(termination_returns_best_so_far_flagged_approximate)
         const auto status = planner->solve(ptc);
         BOOST_TEST(planner->statistics().at("interrupted") == 1.0);
         BOOST_REQUIRE(planner->solution());
-        if (limit == 1000)
+        if (limit == 525)
         {
             BOOST_TEST(status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
             BOOST_TEST(!planner->solution()->exact);

@@ -113,8 +113,10 @@ BOOST_AUTO_TEST_CASE(default_geometry_in_still_water_and_weak_currents)
 
 BOOST_AUTO_TEST_CASE(thesis_scenarios_plan_with_no_parameters_for_several_seeds)
 {
-    // The cheap thesis cases (1 km domains), with the planner's derived settings, seeds 1 to 5.
-    for (const char *file : {"thesis_4_4_1_opposing_current.yaml", "thesis_4_4_3_source_sink_island.yaml"})
+    // The cheap thesis cases (1 km domains), with the planner's derived settings, seeds 1 to 5 (4.3.4 refines until
+    // its limit, so it gets a shorter one: its first plan comes within a second).
+    for (const char *file : {"thesis_4_3_4_sawtooth.yaml", "thesis_4_4_1_opposing_current.yaml",
+                             "thesis_4_4_3_source_sink_island.yaml"})
         for (int seed = 1; seed <= 5; ++seed)
             BOOST_TEST_CONTEXT(file << ", seed " << seed)
             {
@@ -122,7 +124,14 @@ BOOST_AUTO_TEST_CASE(thesis_scenarios_plan_with_no_parameters_for_several_seeds)
                 s.planner.params.clear();
                 s.planner.seed = static_cast<unsigned long>(seed);
                 SolveOptions options;
-                options.timeLimit = 10.0;
-                requireConsistent(solveScenario(s, options), s);
+                options.timeLimit = std::string(file) == "thesis_4_3_4_sawtooth.yaml" ? 4.0 : 10.0;
+                const Plan plan = solveScenario(s, options);
+                requireConsistent(plan, s);
+                if (std::string(file) == "thesis_4_3_4_sawtooth.yaml")
+                {
+                    // The physical pumping bound of reaching the goal ball by a climb (see the first case).
+                    const double unpaired = 1.0 + 1.0 / std::tan(s.gliderModel().glideAngleMin());
+                    BOOST_TEST(plan.energy.total() >= inversionLowerBound(s.gliderModel(), s.energy, 1000.0 - unpaired));
+                }
             }
 }
