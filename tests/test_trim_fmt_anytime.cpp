@@ -115,8 +115,8 @@ BOOST_AUTO_TEST_CASE(thesis_scenarios_plan_with_no_parameters_for_several_seeds)
 {
     // The cheap thesis cases (1 km domains), with the planner's derived settings, seeds 1 to 5 (4.3.4 refines until
     // its limit, so it gets a shorter one: its first plan comes within a second).
-    for (const char *file : {"thesis_4_3_4_sawtooth.yaml", "thesis_4_4_1_opposing_current.yaml",
-                             "thesis_4_4_3_source_sink_island.yaml"})
+    for (const char *file :
+         {"thesis_4_3_4_sawtooth.yaml", "thesis_4_4_1_opposing_current.yaml", "thesis_4_4_3_source_sink_island.yaml"})
         for (int seed = 1; seed <= 5; ++seed)
             BOOST_TEST_CONTEXT(file << ", seed " << seed)
             {
@@ -131,7 +131,8 @@ BOOST_AUTO_TEST_CASE(thesis_scenarios_plan_with_no_parameters_for_several_seeds)
                 {
                     // The physical pumping bound of reaching the goal ball by a climb (see the first case).
                     const double unpaired = 1.0 + 1.0 / std::tan(s.gliderModel().glideAngleMin());
-                    BOOST_TEST(plan.energy.total() >= inversionLowerBound(s.gliderModel(), s.energy, 1000.0 - unpaired));
+                    BOOST_TEST(plan.energy.total() >=
+                               inversionLowerBound(s.gliderModel(), s.energy, 1000.0 - unpaired));
                 }
             }
 }

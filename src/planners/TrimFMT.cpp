@@ -719,8 +719,8 @@ namespace ompl
                         const double h = costToGo(end, slopeMin_ > 0.0 && end.z() > from.z());
                         if (optimistic + h < bound())
                         {
-                            heap.push({optimistic + weight_ * h, static_cast<std::uint32_t>(pending.size()),
-                                       Entry::Pending});
+                            heap.push(
+                                {optimistic + weight_ * h, static_cast<std::uint32_t>(pending.size()), Entry::Pending});
                             pending.push_back({static_cast<std::uint32_t>(next), parent, g, l});
                         }
                         return;
@@ -1090,32 +1090,35 @@ namespace ompl
             return out.str();
         }
 
+        namespace
+        {
+            /** \brief \a value if it is finite and at least \a least, else std::invalid_argument("name: rule"). */
+            double atLeast(double value, double least, const char *name, const char *rule)
+            {
+                if (!(value >= least) || !std::isfinite(value))
+                    throw std::invalid_argument(std::string(name) + ": " + rule);
+                return value;
+            }
+        }  // namespace
+
         void TrimFMT::setMaxEdgeDuration(double seconds)
         {
-            if (!(seconds >= 0.0) || !std::isfinite(seconds))
-                throw std::invalid_argument("max_edge_duration_s: must be 0 (derive) or a positive number");
-            maxEdgeDuration_ = seconds;
+            maxEdgeDuration_ = atLeast(seconds, 0.0, "max_edge_duration_s", "must be 0 (derive) or a positive number");
         }
 
         void TrimFMT::setTimeStep(double seconds)
         {
-            if (!(seconds >= 0.0) || !std::isfinite(seconds))
-                throw std::invalid_argument("time_step_s: must be 0 (derive) or a positive number");
-            timeStep_ = seconds;
+            timeStep_ = atLeast(seconds, 0.0, "time_step_s", "must be 0 (derive) or a positive number");
         }
 
         void TrimFMT::setStallGrowth(double growth)
         {
-            if (!(growth >= 0.0) || !std::isfinite(growth))
-                throw std::invalid_argument("stall_growth: must be a number >= 0");
-            stallGrowth_ = growth;
+            stallGrowth_ = atLeast(growth, 0.0, "stall_growth", "must be a number >= 0");
         }
 
         void TrimFMT::setFirstWeight(double weight)
         {
-            if (!(weight >= 1.0) || !std::isfinite(weight))
-                throw std::invalid_argument("first_weight: must be a number >= 1");
-            firstWeight_ = weight;
+            firstWeight_ = atLeast(weight, 1.0, "first_weight", "must be a number >= 1");
         }
 
         void TrimFMT::setImprovementTolerance(double tolerance)
