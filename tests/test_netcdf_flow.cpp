@@ -39,9 +39,16 @@ namespace
                 1e-4 * std::sin(lat + lon) * (1 + depth / 100.0)};
     }
 
-    void textAttribute(int nc, int var, const char *name, const std::string &value)
+    /** A text attribute as NC_CHAR, or as a netCDF-4 NC_STRING when \a asString. */
+    void textAttribute(int nc, int var, const char *name, const std::string &value, bool asString = false)
     {
-        ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()));
+        if (!asString)
+        {
+            ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()));
+            return;
+        }
+        const char *strings[1] = {value.c_str()};
+        ok(nc_put_att_string(nc, var, name, 1, strings));
     }
 
     /** A description of a test file; the writer below turns it into NetCDF. */
@@ -56,6 +63,7 @@ namespace
         bool packed{true};               // short with scale_factor; else float with _FillValue 1e20
         bool depthLast{false};           // (time, lat, lon, depth) instead of (time, depth, lat, lon)
         bool writeV{true};
+        bool stringAttributes{false};  // text attributes as netCDF-4 strings, as the Copernicus Marine toolbox writes
         int format{NC_NETCDF4};
         std::vector<double> times{219000, 219024, 219048};  // hours; 219000 h after 2000-01-01 is 2024-12-25 00:00
         std::vector<double> depths{0, 50, 200};
@@ -87,6 +95,8 @@ namespace
     {
         int nc;
         ok(nc_create(path.c_str(), NC_CLOBBER | s.format, &nc));
+        auto text = [&](int var, const char *name, const std::string &value)
+        { textAttribute(nc, var, name, value, s.stringAttributes); };
         int dt, dz, dy, dx;
         ok(nc_def_dim(nc, s.timeName.c_str(), s.times.size(), &dt));
         ok(nc_def_dim(nc, s.depthName.c_str(), s.depths.size(), &dz));
@@ -97,21 +107,21 @@ namespace
         ok(nc_def_var(nc, s.depthName.c_str(), NC_DOUBLE, 1, &dz, &vz));
         ok(nc_def_var(nc, s.latName.c_str(), NC_DOUBLE, 1, &dy, &vy));
         ok(nc_def_var(nc, s.lonName.c_str(), NC_DOUBLE, 1, &dx, &vx));
-        textAttribute(nc, vt, "units", s.timeUnits);
-        textAttribute(nc, vz, "units", "m");
-        textAttribute(nc, vz, "positive", "down");
+        text(vt, "units", s.timeUnits);
+        text(vz, "units", "m");
+        text(vz, "positive", "down");
         if (s.axisAttributesOnly)
         {
-            textAttribute(nc, vt, "axis", "T");
-            textAttribute(nc, vz, "axis", "Z");
-            textAttribute(nc, vy, "axis", "Y");
-            textAttribute(nc, vx, "axis", "X");
+            text(vt, "axis", "T");
+            text(vz, "axis", "Z");
+            text(vy, "axis", "Y");
+            text(vx, "axis", "X");
         }
         else
         {
-            textAttribute(nc, vt, "standard_name", "time");
-            textAttribute(nc, vy, "units", "degrees_north");
-            textAttribute(nc, vx, "units", "degrees_east");
+            text(vt, "standard_name", "time");
+            text(vy, "units", "degrees_north");
+            text(vx, "units", "degrees_east");
         }
         const int dims4[4] = {dt, dz, dy, dx}, dimsDepthLast[4] = {dt, dy, dx, dz};
         const int *dims = s.depthLast ? dimsDepthLast : dims4;
@@ -122,9 +132,9 @@ namespace
                 return;
             int var;
             ok(nc_def_var(nc, name.c_str(), s.packed ? NC_SHORT : NC_FLOAT, 4, dims, &var));
-            textAttribute(nc, var, "units", s.velocityUnits);
+            text(var, "units", s.velocityUnits);
             if (!standard.empty())
-                textAttribute(nc, var, "standard_name", standard);
+                text(var, "standard_name", standard);
             if (s.packed)
             {
                 const short fill = static_cast<short>(fillShort);
@@ -303,6 +313,42 @@ BOOST_AUTO_TEST_CASE(cmems_float_descending_latitude)
     options.departureTimeS = 6 * 3600.0;
     const auto flow = loadNetcdfFlow(options, frame);
     checkRoundTrip(s, *flow, frame, 6.0);
+}
+
+BOOST_AUTO_TEST_CASE(netcdf4_string_attributes_as_the_copernicus_marine_toolbox_writes)
+{
+    // Units, standard names, axes and positive as NC_STRING attributes (the Copernicus Marine toolbox 2 and its web
+    // form write every text attribute so): read like NC_CHAR ones.
+    Spec s;
+    s.uName = "uo";
+    s.vName = "vo";
+    s.uStandard = "eastward_sea_water_velocity";
+    s.vStandard = "northward_sea_water_velocity";
+    s.packed = false;
+    s.velocityUnits = "m s-1";
+    s.timeUnits = "seconds since 1970-01-01 00:00:00";
+    // 1735689600 s after 1970-01-01 is 2025-01-01 00:00.
+    s.times = {1735689600, 1735776000};
+    s.hoursOf = [](double t) { return (t - 1735689600) / 3600.0; };
+    s.stringAttributes = true;
+    const fs::path path = tempDir() / "string_attributes.nc";
+    write(path, s);
+    const GeoFrame frame(152.0, -33.2);
+    NetcdfFlowOptions options;
+    options.path = path.string();
+    const auto flow = loadNetcdfFlow(options, frame);
+    BOOST_CHECK(flow->isTimeVarying());
+    checkRoundTrip(s, *flow, frame, 0.0);
+
+    // An attribute holding several strings cannot be one unit or name: refused, naming it.
+    int nc, var;
+    ok(nc_open(path.c_str(), NC_WRITE, &nc));
+    ok(nc_inq_varid(nc, "time", &var));
+    ok(nc_redef(nc));
+    const char *two[2] = {"seconds since 1970-01-01", "hours since 1950-01-01"};
+    ok(nc_put_att_string(nc, var, "units", 2, two));
+    ok(nc_close(nc));
+    expectInputError(options, frame, "attribute 'units' of 'time' holds 2 strings, expected one");
 }
 
 BOOST_AUTO_TEST_CASE(cf_standard_names_axes_and_overrides)

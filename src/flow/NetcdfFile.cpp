@@ -308,11 +308,28 @@ namespace ompl
             {
                 nc_type type;
                 std::size_t length;
-                if (nc_inq_att(id_, var, attribute.c_str(), &type, &length) != NC_NOERR || type != NC_CHAR)
+                if (nc_inq_att(id_, var, attribute.c_str(), &type, &length) != NC_NOERR ||
+                    (type != NC_CHAR && type != NC_STRING))
                     return std::nullopt;
-                std::string value(length, '\0');
-                check(nc_get_att_text(id_, var, attribute.c_str(), value.data()),
-                      "cannot read attribute '" + attribute + "'");
+                std::string value;
+                if (type == NC_STRING)
+                {
+                    // NetCDF-4 string attributes: what the Copernicus Marine toolbox (v2) and its web form write.
+                    if (length != 1)
+                        fail("attribute '" + attribute + "' of '" + variableName(var) + "' holds " +
+                             std::to_string(length) + " strings, expected one");
+                    char *strings[1] = {nullptr};
+                    check(nc_get_att_string(id_, var, attribute.c_str(), strings),
+                          "cannot read attribute '" + attribute + "'");
+                    value = strings[0] ? strings[0] : "";
+                    nc_free_string(1, strings);
+                }
+                else
+                {
+                    value.assign(length, '\0');
+                    check(nc_get_att_text(id_, var, attribute.c_str(), value.data()),
+                          "cannot read attribute '" + attribute + "'");
+                }
                 while (!value.empty() &&
                        (value.back() == '\0' || std::isspace(static_cast<unsigned char>(value.back()))))
                     value.pop_back();
