@@ -27,6 +27,12 @@ foreach(name test_termination test_atomic_output)
     endif()
 endforeach()
 
+# The glider missions in a real forecast's weak currents plan tens of hours of flight, twelve runs of up to two minutes
+# each on a loaded two-core machine: more than the default limit.
+if(TEST test_real_weak_currents)
+    set_tests_properties(test_real_weak_currents PROPERTIES TIMEOUT 1200)
+endif()
+
 # Known failures, open defects tracked in the issues (see the closing note of the session that listed them). They
 # still build and run under plain `ctest`; the README's test command (scripts/test.sh) runs `ctest -LE
 # known_failure` and then prints this list, so CI measures everything else without hiding that these fail.

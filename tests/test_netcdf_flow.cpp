@@ -75,6 +75,19 @@ namespace
         std::vector<std::array<std::size_t, 3>> land{{0, 0, 0}, {2, 1, 1}};
     };
 
+    /** The CMEMS layout: uo and vo as floats in m s-1 over latitude and longitude. */
+    Spec cmemsSpec()
+    {
+        Spec s;
+        s.uName = "uo";
+        s.vName = "vo";
+        s.latName = "latitude";
+        s.lonName = "longitude";
+        s.packed = false;
+        s.velocityUnits = "m s-1";
+        return s;
+    }
+
     const double fillShort = -30000, fillFloat = 1e20;
 
     /** Normalised longitude for the analytic field (the files may store 0-360). */
@@ -292,13 +305,7 @@ BOOST_AUTO_TEST_CASE(longitudes_0_360_west_of_greenwich)
 
 BOOST_AUTO_TEST_CASE(cmems_float_descending_latitude)
 {
-    Spec s;
-    s.uName = "uo";
-    s.vName = "vo";
-    s.latName = "latitude";
-    s.lonName = "longitude";
-    s.packed = false;
-    s.velocityUnits = "m s-1";
+    Spec s = cmemsSpec();
     s.timeUnits = "hours since 1950-01-01";
     // 656976 h after 1950-01-01 is 2024-12-12 00:00.
     s.times = {656976, 657000};
@@ -319,13 +326,9 @@ BOOST_AUTO_TEST_CASE(netcdf4_string_attributes_as_the_copernicus_marine_toolbox_
 {
     // Units, standard names, axes and positive as NC_STRING attributes (the Copernicus Marine toolbox 2 and its web
     // form write every text attribute so): read like NC_CHAR ones.
-    Spec s;
-    s.uName = "uo";
-    s.vName = "vo";
+    Spec s = cmemsSpec();
     s.uStandard = "eastward_sea_water_velocity";
     s.vStandard = "northward_sea_water_velocity";
-    s.packed = false;
-    s.velocityUnits = "m s-1";
     s.timeUnits = "seconds since 1970-01-01 00:00:00";
     // 1735689600 s after 1970-01-01 is 2025-01-01 00:00.
     s.times = {1735689600, 1735776000};

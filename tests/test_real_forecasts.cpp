@@ -2,13 +2,15 @@
 // the message a user needs), values are checked against the file's own, read here with the NetCDF C library, and
 // missions are planned on the ones that can carry them: an ASV on the HF-radar surface field, a glider on the
 // one-field HYCOM forecast (issue 14: TrimFMT with the scenario's params and with none, consistent plans; issue 17: a
-// one-field file plans with no beyond_forecast key and the summary says it is steady).
+// one-field file plans with no beyond_forecast key and the summary says it is steady). The glider missions in the
+// HYCOM file's weak currents are in test_real_weak_currents.cpp.
 #define BOOST_TEST_MODULE test_real_forecasts
 #include <netcdf.h>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include "RealMissionSupport.hpp"
 #include "ReliabilityTestSupport.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
@@ -25,6 +27,7 @@ namespace
     const fs::path hfRadar = source / "data/real/hfr_rtv_midatl_6km_oi_maracoos_2022_02_21_1200.nc";
     const fs::path croco = source / "data/real/CROCO_idealized.nc";
     const fs::path hycom = source / "data/real/hycom_glby_930_2019030712_t003_uv3z.nc";
+    const fs::path cmems = source / "data/real/cmems_glo_phy-cur_anfc_P1D-m_2025-01-01_north_sea.nc";
 
     void ok(int status)
     {
@@ -48,26 +51,6 @@ namespace
         std::vector<double> values(n);
         ok(nc_get_var_double(nc, var, values.data()));
         return values;
-    }
-
-    /** A bundled glider mission on a real file planned by TrimFMT in-process, with its scenario's params (\a own)
-        or with none (the settings the planner derives from the vehicle, depth band and current), for \a seed and
-        \a seconds: it must reach the goal with a plan that passes the consistency check. */
-    void requireConsistentMission(const std::string &file, bool own, unsigned long seed, double seconds)
-    {
-        BOOST_TEST_CONTEXT(file << (own ? ", its params" : ", no params") << ", seed " << seed)
-        {
-            Scenario scenario = loadScenario((source / "scenarios" / file).string());
-            if (!own)
-                scenario.planner.params.clear();
-            scenario.planner.seed = seed;
-            SolveOptions options;
-            options.timeLimit = seconds;
-            const Plan plan = solveScenario(scenario, options);
-            BOOST_REQUIRE_MESSAGE(plan.solved, plan.failureReason);
-            const PlanCheckReport check = checkScenarioPlan(plan, scenario);
-            BOOST_TEST(check.ok(), check.summary());
-        }
     }
 }  // namespace
 
@@ -247,10 +230,64 @@ BOOST_AUTO_TEST_CASE(trim_fmt_plans_both_hycom_missions_with_their_params_and_wi
     for (const char *file : {"real_hycom_hatteras_glider.yaml", "real_hycom_hatteras_east_glider.yaml"})
     {
         for (unsigned long seed = 2; seed <= 3; ++seed)
-            requireConsistentMission(file, true, seed, 60.0);
+            realMission::requireSolvedMission(file, true, seed, 60.0);
         for (unsigned long seed = 1; seed <= 2; ++seed)
-            requireConsistentMission(file, false, seed, 20.0);
+            realMission::requireSolvedMission(file, false, seed, 20.0);
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_copernicus_marine_download_loads_with_its_string_attributes_and_the_files_values)
+{
+    // The file as the Copernicus Marine web form wrote it: netCDF-4 string attributes, NaN fill, two daily means; no
+    // `variables` override, the default departure (the first time).
+    const GeoFrame frame(3.0, 53.0);
+    NetcdfFlowOptions options;
+    options.path = cmems.string();
+    const auto flow = loadNetcdfFlow(options, frame);
+    BOOST_CHECK(flow->isTimeVarying());
+
+    int nc;
+    ok(nc_open(cmems.c_str(), NC_NOWRITE, &nc));
+    const auto lats = coordinate(nc, "latitude"), lons = coordinate(nc, "longitude"), depths = coordinate(nc, "depth"),
+               times = coordinate(nc, "time");
+    BOOST_REQUIRE_EQUAL(times.size(), 2u);
+    int u, v;
+    ok(nc_inq_varid(nc, "uo", &u));
+    ok(nc_inq_varid(nc, "vo", &v));
+    // Nodes across the southern North Sea, the Dover Strait and the Dutch and German coasts, at both depths and both
+    // days (seconds since 1970 in the file, scenario time from the first): the loader gives the file's value, and
+    // land where it has NaN.
+    std::size_t water = 0, land = 0;
+    for (std::size_t it = 0; it < times.size(); ++it)
+        for (std::size_t iz = 0; iz < depths.size(); ++iz)
+            for (std::size_t iy = 0; iy < lats.size(); iy += 5)
+                for (std::size_t ix = 0; ix < lons.size(); ix += 7)
+                {
+                    const std::size_t index[4] = {it, iz, iy, ix};
+                    float rawU, rawV;
+                    ok(nc_get_var1_float(nc, u, index, &rawU));
+                    ok(nc_get_var1_float(nc, v, index, &rawV));
+                    const Eigen::Vector2d q = frame.toLocal(lons[ix], lats[iy]);
+                    const Eigen::Vector3d p(q.x(), q.y(), depths[iz]);
+                    BOOST_TEST_CONTEXT("day " << it << " lon " << lons[ix] << " lat " << lats[iy] << " depth "
+                                              << depths[iz])
+                    {
+                        const bool missing = std::isnan(rawU) || std::isnan(rawV);
+                        BOOST_CHECK_EQUAL(flow->isLand(p), missing);
+                        if (missing)
+                        {
+                            ++land;
+                            continue;
+                        }
+                        ++water;
+                        const Eigen::Vector3d got = flow->velocity(p, times[it] - times[0]);
+                        BOOST_CHECK_SMALL(got.x() - rawU, 1e-6);
+                        BOOST_CHECK_SMALL(got.y() - rawV, 1e-6);
+                    }
+                }
+    ok(nc_close(nc));
+    BOOST_CHECK_GT(water, 300u);
+    BOOST_CHECK_GT(land, 300u);
 }
 
 BOOST_AUTO_TEST_CASE(cleanup)
