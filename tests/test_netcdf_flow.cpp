@@ -199,6 +199,15 @@ namespace
         ok(nc_close(nc));
     }
 
+    /** Options whose path is \a s written to \a name in the scratch directory. */
+    NetcdfFlowOptions written(const Spec &s, const std::string &name)
+    {
+        NetcdfFlowOptions options;
+        options.path = (tempDir() / name).string();
+        write(options.path, s);
+        return options;
+    }
+
     /** Check every node and the midpoints along longitude against the analytic field as stored. */
     void checkRoundTrip(const Spec &s, const FlowField &flow, const GeoFrame &frame, double departureHours)
     {
@@ -263,11 +272,8 @@ namespace
 BOOST_AUTO_TEST_CASE(hycom_packed_round_trip)
 {
     const Spec s;
-    const fs::path path = tempDir() / "hycom.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "hycom.nc");
     options.departureIso = "2024-12-25T12:00:00Z";  // 12 h after the first field
     const auto flow = loadNetcdfFlow(options, frame);
     BOOST_CHECK_EQUAL(flow->typeName(), "netcdf");
@@ -291,10 +297,7 @@ BOOST_AUTO_TEST_CASE(longitudes_0_360_west_of_greenwich)
     Spec s;
     s.lons = {235.0, 235.5, 236.0, 236.5};
     s.lats = {35.0, 35.5, 36.0};
-    const fs::path path = tempDir() / "hycom_0_360.nc";
-    write(path, s);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "hycom_0_360.nc");
     for (double lon0 : {-124.2, 235.8})
     {
         const GeoFrame frame(lon0, 35.4);
@@ -312,11 +315,8 @@ BOOST_AUTO_TEST_CASE(cmems_float_descending_latitude)
     s.hoursOf = [](double t) { return t - 656976; };
     s.lats = {-32.5, -33.0, -33.5};  // north to south, as some products store it
     s.land = {{1, 2, 0}};
-    const fs::path path = tempDir() / "cmems.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.0);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "cmems.nc");
     options.departureTimeS = 6 * 3600.0;
     const auto flow = loadNetcdfFlow(options, frame);
     checkRoundTrip(s, *flow, frame, 6.0);
@@ -334,18 +334,15 @@ BOOST_AUTO_TEST_CASE(netcdf4_string_attributes_as_the_copernicus_marine_toolbox_
     s.times = {1735689600, 1735776000};
     s.hoursOf = [](double t) { return (t - 1735689600) / 3600.0; };
     s.stringAttributes = true;
-    const fs::path path = tempDir() / "string_attributes.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "string_attributes.nc");
     const auto flow = loadNetcdfFlow(options, frame);
     BOOST_CHECK(flow->isTimeVarying());
     checkRoundTrip(s, *flow, frame, 0.0);
 
     // An attribute holding several strings cannot be one unit or name: refused, naming it.
     int nc, var;
-    ok(nc_open(path.c_str(), NC_WRITE, &nc));
+    ok(nc_open(options.path.c_str(), NC_WRITE, &nc));
     ok(nc_inq_varid(nc, "time", &var));
     ok(nc_redef(nc));
     const char *two[2] = {"seconds since 1970-01-01", "hours since 1950-01-01"};
@@ -373,11 +370,8 @@ BOOST_AUTO_TEST_CASE(cf_standard_names_axes_and_overrides)
     s.times = {0, 1};
     s.hoursOf = [](double t) { return 24 * t; };
     s.packed = false;
-    const fs::path path = tempDir() / "cf.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "cf.nc");
     checkRoundTrip(s, *loadNetcdfFlow(options, frame), frame, 0.0);
 
     // Names without standard_name need the override.
@@ -401,22 +395,16 @@ BOOST_AUTO_TEST_CASE(netcdf3_classic_files_load_too)
 {
     Spec s;
     s.format = 0;  // plain netCDF-3 classic (nc_create's default format)
-    const fs::path path = tempDir() / "classic.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "classic.nc");
     checkRoundTrip(s, *loadNetcdfFlow(options, frame), frame, 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(time_window_errors_and_hold)
 {
     const Spec s;
-    const fs::path path = tempDir() / "window.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "window.nc");
     const auto flow = loadNetcdfFlow(options, frame);
     const Eigen::Vector2d q = frame.toLocal(152.0, -33.0);
     try
@@ -428,7 +416,7 @@ BOOST_AUTO_TEST_CASE(time_window_errors_and_hold)
     {
         const std::string m = e.what();
         BOOST_TEST_INFO(m);
-        BOOST_CHECK(m.find(path.string()) == 0);
+        BOOST_CHECK(m.find(options.path) == 0);
         BOOST_CHECK(m.find("259200") != std::string::npos);
         BOOST_CHECK(m.find("[0, 172800] s") != std::string::npos);
     }
