@@ -7,6 +7,7 @@
 #define BOOST_TEST_MODULE test_real_forecasts
 #include <netcdf.h>
 #include <boost/test/unit_test.hpp>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,7 @@ namespace
     const fs::path croco = source / "data/real/CROCO_idealized.nc";
     const fs::path hycom = source / "data/real/hycom_glby_930_2019030712_t003_uv3z.nc";
     const fs::path cmems = source / "data/real/cmems_glo_phy-cur_anfc_P1D-m_2025-01-01_north_sea.nc";
+    const fs::path glorys = source / "data/real/GLORYS_NA_20120101.nc";
 
     void ok(int status)
     {
@@ -51,6 +53,66 @@ namespace
         std::vector<double> values(n);
         ok(nc_get_var_double(nc, var, values.data()));
         return values;
+    }
+
+    /** \brief Names of a file's velocity components and coordinates. */
+    struct FieldNames
+    {
+        /** \brief Eastward and northward components, latitude, longitude and depth coordinates. */
+        const char *u, *v, *lat, *lon, *depth;
+    };
+
+    /** A one-time file of packed shorts (time, depth, lat, lon), loaded as it is: the loader must give a steady field
+        whose value at every \a strides-th node (depth, lat, lon) is the file's packed value times its scale, at any
+        time, and land where the file has fill (below the seabed). Returns the counts of water and land nodes. */
+    std::pair<std::size_t, std::size_t> checkPackedSteadyField(const fs::path &path, const GeoFrame &frame,
+                                                               const FieldNames &names,
+                                                               const std::array<std::size_t, 3> &strides)
+    {
+        NetcdfFlowOptions options;
+        options.path = path.string();
+        const auto flow = loadNetcdfFlow(options, frame);
+        BOOST_CHECK(!flow->isTimeVarying());
+        int nc;
+        ok(nc_open(path.c_str(), NC_NOWRITE, &nc));
+        const auto lats = coordinate(nc, names.lat), lons = coordinate(nc, names.lon),
+                   depths = coordinate(nc, names.depth);
+        int u, v;
+        ok(nc_inq_varid(nc, names.u, &u));
+        ok(nc_inq_varid(nc, names.v, &v));
+        double scale, offset;
+        short fill;
+        ok(nc_get_att_double(nc, u, "scale_factor", &scale));
+        ok(nc_get_att_double(nc, u, "add_offset", &offset));
+        ok(nc_get_att_short(nc, u, "_FillValue", &fill));
+        std::size_t water = 0, land = 0;
+        for (std::size_t iz = 0; iz < depths.size(); iz += strides[0])
+            for (std::size_t iy = 0; iy < lats.size(); iy += strides[1])
+                for (std::size_t ix = 0; ix < lons.size(); ix += strides[2])
+                {
+                    const std::size_t index[4] = {0, iz, iy, ix};
+                    short rawU, rawV;
+                    ok(nc_get_var1_short(nc, u, index, &rawU));
+                    ok(nc_get_var1_short(nc, v, index, &rawV));
+                    const Eigen::Vector2d q = frame.toLocal(lons[ix], lats[iy]);
+                    const Eigen::Vector3d p(q.x(), q.y(), depths[iz]);
+                    BOOST_TEST_CONTEXT(path.filename()
+                                       << " lon " << lons[ix] << " lat " << lats[iy] << " depth " << depths[iz])
+                    {
+                        const bool missing = rawU == fill || rawV == fill;
+                        BOOST_CHECK_EQUAL(flow->isLand(p), missing);
+                        if (missing)
+                        {
+                            ++land;
+                            continue;
+                        }
+                        ++water;
+                        BOOST_CHECK_SMALL(flow->velocity(p, 0.0).x() - (rawU * scale + offset), 1e-5);
+                        BOOST_CHECK_SMALL(flow->velocity(p, 86400.0).y() - (rawV * scale + offset), 1e-5);
+                    }
+                }
+        ok(nc_close(nc));
+        return {water, land};
     }
 }  // namespace
 
@@ -153,54 +215,22 @@ BOOST_AUTO_TEST_CASE(a_croco_history_file_is_refused_saying_how_to_regrid)
 
 BOOST_AUTO_TEST_CASE(a_one_field_hycom_forecast_loads_with_the_files_values_and_its_seabed_as_land)
 {
-    // The file as it is: found by HYCOM's names, one field (steady) with the default beyond_forecast.
-    const GeoFrame frame(-75.0, 35.0);
-    NetcdfFlowOptions options;
-    options.path = hycom.string();
-    const auto flow = loadNetcdfFlow(options, frame);
-    BOOST_CHECK(!flow->isTimeVarying());
-
-    int nc;
-    ok(nc_open(hycom.c_str(), NC_NOWRITE, &nc));
-    const auto lats = coordinate(nc, "lat"), lons = coordinate(nc, "lon"), depths = coordinate(nc, "depth");
-    int u, v;
-    ok(nc_inq_varid(nc, "water_u", &u));
-    ok(nc_inq_varid(nc, "water_v", &v));
-    float scale;
-    short fill;
-    ok(nc_get_att_float(nc, u, "scale_factor", &scale));
-    ok(nc_get_att_short(nc, u, "_FillValue", &fill));
-    // Nodes through the whole water column, from the shelf off Cape Hatteras to the Gulf Stream and the 3 km deep
-    // slope: the loader gives the file's packed value times its scale, and land where the file has fill (below the
-    // seabed), at any time.
-    std::size_t water = 0, land = 0;
-    for (std::size_t iz = 0; iz < depths.size(); iz += 3)
-        for (std::size_t iy = 0; iy < lats.size(); iy += 4)
-            for (std::size_t ix = 0; ix < lons.size(); ix += 3)
-            {
-                const std::size_t index[4] = {0, iz, iy, ix};
-                short rawU, rawV;
-                ok(nc_get_var1_short(nc, u, index, &rawU));
-                ok(nc_get_var1_short(nc, v, index, &rawV));
-                const Eigen::Vector2d q = frame.toLocal(lons[ix], lats[iy]);
-                const Eigen::Vector3d p(q.x(), q.y(), depths[iz]);
-                BOOST_TEST_CONTEXT("lon " << lons[ix] << " lat " << lats[iy] << " depth " << depths[iz])
-                {
-                    const bool missing = rawU == fill || rawV == fill;
-                    BOOST_CHECK_EQUAL(flow->isLand(p), missing);
-                    if (missing)
-                    {
-                        ++land;
-                        continue;
-                    }
-                    ++water;
-                    BOOST_CHECK_SMALL(flow->velocity(p, 0.0).x() - rawU * scale, 1e-5);
-                    BOOST_CHECK_SMALL(flow->velocity(p, 86400.0).y() - rawV * scale, 1e-5);
-                }
-            }
-    ok(nc_close(nc));
+    // The file as it is: found by HYCOM's names, one field (steady) with the default beyond_forecast. Nodes through
+    // the whole water column, from the shelf off Cape Hatteras to the Gulf Stream and the 3 km deep slope.
+    const auto [water, land] =
+        checkPackedSteadyField(hycom, GeoFrame(-75.0, 35.0), {"water_u", "water_v", "lat", "lon", "depth"}, {3, 4, 3});
     BOOST_CHECK_GT(water, 300u);
     BOOST_CHECK_GT(land, 100u);
+}
+
+BOOST_AUTO_TEST_CASE(a_glorys_reanalysis_field_loads_with_the_files_values_and_its_seabed_as_land)
+{
+    // The CMEMS names and standard names, packed shorts, one daily mean (steady): every node of the five levels
+    // (6 m to 3868 m) from the Rockall Trough to the Faroe-Shetland Channel.
+    const auto [water, land] =
+        checkPackedSteadyField(glorys, GeoFrame(-7.5, 60.0), {"uo", "vo", "latitude", "longitude", "depth"}, {1, 1, 1});
+    BOOST_CHECK_GT(water, 700u);
+    BOOST_CHECK_GT(land, 200u);
 }
 
 BOOST_AUTO_TEST_CASE(a_glider_plans_on_the_one_field_hycom_file_with_no_beyond_forecast_key)

@@ -1,4 +1,4 @@
-// Glider missions planned by TrimFMT where the real HYCOM forecast of data/real/ (data/README.md) has weak currents,
+// Glider missions planned by TrimFMT where the real forecasts of data/real/ (data/README.md) have weak currents,
 // as most of the ocean does (issue 14): with the scenario's params and with none, several seeds, each plan solved,
 // consistent, ending within the goal's tolerance and costing no less than the planner's energy bound. Its own
 // executable, so that these long missions (tens of hours of flight, shots of up to three hours) have ctest's time
@@ -21,14 +21,14 @@ BOOST_AUTO_TEST_CASE(trim_fmt_plans_the_abyssal_and_midwater_missions_with_their
         }
 }
 
-// Known failures (issue 14, data/README.md): a 1000 m Slocum and a Seaglider in the same file's weak water within
-// their depth rating. TrimFMT stops "converged" after two batches in 1-3 s with no chain of feasible shots to the
-// goal. Disabled so that ctest measures the rest; run them with
-// `build/tests/test_real_weak_currents --run_test=@known_failure`.
-BOOST_AUTO_TEST_CASE(trim_fmt_plans_a_deep_slocum_and_seaglider_in_weak_currents,
-                     *utf::label("known_failure") * utf::disabled())
+// Known failures (issue 14, data/README.md): a 1000 m Slocum and a Seaglider in the HYCOM file's weak water within
+// their depth rating, where TrimFMT stops with no chain of feasible shots to the goal, and a 1000 m Slocum across
+// the Rockall Trough on the GLORYS file, where its first batch does not finish within the limit. Disabled so that
+// ctest measures the rest; run them with `build/tests/test_real_weak_currents --run_test=@known_failure`.
+BOOST_AUTO_TEST_CASE(trim_fmt_plans_1000_m_gliders_in_weak_currents, *utf::label("known_failure") * utf::disabled())
 {
-    for (const char *file : {"real_hycom_hatteras_deep_slocum.yaml", "real_hycom_hatteras_deep_seaglider.yaml"})
+    for (const char *file : {"real_hycom_hatteras_deep_slocum.yaml", "real_hycom_hatteras_deep_seaglider.yaml",
+                             "real_glorys_rockall_slocum.yaml"})
         for (unsigned long seed = 1; seed <= 3; ++seed)
         {
             realMission::requireSolvedMission(file, true, seed, 60.0);
