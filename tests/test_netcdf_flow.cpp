@@ -39,9 +39,16 @@ namespace
                 1e-4 * std::sin(lat + lon) * (1 + depth / 100.0)};
     }
 
-    void textAttribute(int nc, int var, const char *name, const std::string &value)
+    /** A text attribute as NC_CHAR, or as a netCDF-4 NC_STRING when \a asString. */
+    void textAttribute(int nc, int var, const char *name, const std::string &value, bool asString = false)
     {
-        ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()));
+        if (!asString)
+        {
+            ok(nc_put_att_text(nc, var, name, value.size(), value.c_str()));
+            return;
+        }
+        const char *strings[1] = {value.c_str()};
+        ok(nc_put_att_string(nc, var, name, 1, strings));
     }
 
     /** A description of a test file; the writer below turns it into NetCDF. */
@@ -56,6 +63,7 @@ namespace
         bool packed{true};               // short with scale_factor; else float with _FillValue 1e20
         bool depthLast{false};           // (time, lat, lon, depth) instead of (time, depth, lat, lon)
         bool writeV{true};
+        bool stringAttributes{false};  // text attributes as netCDF-4 strings, as the Copernicus Marine toolbox writes
         int format{NC_NETCDF4};
         std::vector<double> times{219000, 219024, 219048};  // hours; 219000 h after 2000-01-01 is 2024-12-25 00:00
         std::vector<double> depths{0, 50, 200};
@@ -66,6 +74,19 @@ namespace
         /** Land nodes (iz, iy, ix) written as fill. */
         std::vector<std::array<std::size_t, 3>> land{{0, 0, 0}, {2, 1, 1}};
     };
+
+    /** The CMEMS layout: uo and vo as floats in m s-1 over latitude and longitude. */
+    Spec cmemsSpec()
+    {
+        Spec s;
+        s.uName = "uo";
+        s.vName = "vo";
+        s.latName = "latitude";
+        s.lonName = "longitude";
+        s.packed = false;
+        s.velocityUnits = "m s-1";
+        return s;
+    }
 
     const double fillShort = -30000, fillFloat = 1e20;
 
@@ -87,6 +108,8 @@ namespace
     {
         int nc;
         ok(nc_create(path.c_str(), NC_CLOBBER | s.format, &nc));
+        auto text = [&](int var, const char *name, const std::string &value)
+        { textAttribute(nc, var, name, value, s.stringAttributes); };
         int dt, dz, dy, dx;
         ok(nc_def_dim(nc, s.timeName.c_str(), s.times.size(), &dt));
         ok(nc_def_dim(nc, s.depthName.c_str(), s.depths.size(), &dz));
@@ -97,21 +120,21 @@ namespace
         ok(nc_def_var(nc, s.depthName.c_str(), NC_DOUBLE, 1, &dz, &vz));
         ok(nc_def_var(nc, s.latName.c_str(), NC_DOUBLE, 1, &dy, &vy));
         ok(nc_def_var(nc, s.lonName.c_str(), NC_DOUBLE, 1, &dx, &vx));
-        textAttribute(nc, vt, "units", s.timeUnits);
-        textAttribute(nc, vz, "units", "m");
-        textAttribute(nc, vz, "positive", "down");
+        text(vt, "units", s.timeUnits);
+        text(vz, "units", "m");
+        text(vz, "positive", "down");
         if (s.axisAttributesOnly)
         {
-            textAttribute(nc, vt, "axis", "T");
-            textAttribute(nc, vz, "axis", "Z");
-            textAttribute(nc, vy, "axis", "Y");
-            textAttribute(nc, vx, "axis", "X");
+            text(vt, "axis", "T");
+            text(vz, "axis", "Z");
+            text(vy, "axis", "Y");
+            text(vx, "axis", "X");
         }
         else
         {
-            textAttribute(nc, vt, "standard_name", "time");
-            textAttribute(nc, vy, "units", "degrees_north");
-            textAttribute(nc, vx, "units", "degrees_east");
+            text(vt, "standard_name", "time");
+            text(vy, "units", "degrees_north");
+            text(vx, "units", "degrees_east");
         }
         const int dims4[4] = {dt, dz, dy, dx}, dimsDepthLast[4] = {dt, dy, dx, dz};
         const int *dims = s.depthLast ? dimsDepthLast : dims4;
@@ -122,9 +145,9 @@ namespace
                 return;
             int var;
             ok(nc_def_var(nc, name.c_str(), s.packed ? NC_SHORT : NC_FLOAT, 4, dims, &var));
-            textAttribute(nc, var, "units", s.velocityUnits);
+            text(var, "units", s.velocityUnits);
             if (!standard.empty())
-                textAttribute(nc, var, "standard_name", standard);
+                text(var, "standard_name", standard);
             if (s.packed)
             {
                 const short fill = static_cast<short>(fillShort);
@@ -174,6 +197,15 @@ namespace
                 ok(nc_put_var_float(nc, var, floats.data()));
         }
         ok(nc_close(nc));
+    }
+
+    /** Options whose path is \a s written to \a name in the scratch directory. */
+    NetcdfFlowOptions written(const Spec &s, const std::string &name)
+    {
+        NetcdfFlowOptions options;
+        options.path = (tempDir() / name).string();
+        write(options.path, s);
+        return options;
     }
 
     /** Check every node and the midpoints along longitude against the analytic field as stored. */
@@ -240,11 +272,8 @@ namespace
 BOOST_AUTO_TEST_CASE(hycom_packed_round_trip)
 {
     const Spec s;
-    const fs::path path = tempDir() / "hycom.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "hycom.nc");
     options.departureIso = "2024-12-25T12:00:00Z";  // 12 h after the first field
     const auto flow = loadNetcdfFlow(options, frame);
     BOOST_CHECK_EQUAL(flow->typeName(), "netcdf");
@@ -268,10 +297,7 @@ BOOST_AUTO_TEST_CASE(longitudes_0_360_west_of_greenwich)
     Spec s;
     s.lons = {235.0, 235.5, 236.0, 236.5};
     s.lats = {35.0, 35.5, 36.0};
-    const fs::path path = tempDir() / "hycom_0_360.nc";
-    write(path, s);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "hycom_0_360.nc");
     for (double lon0 : {-124.2, 235.8})
     {
         const GeoFrame frame(lon0, 35.4);
@@ -282,27 +308,47 @@ BOOST_AUTO_TEST_CASE(longitudes_0_360_west_of_greenwich)
 
 BOOST_AUTO_TEST_CASE(cmems_float_descending_latitude)
 {
-    Spec s;
-    s.uName = "uo";
-    s.vName = "vo";
-    s.latName = "latitude";
-    s.lonName = "longitude";
-    s.packed = false;
-    s.velocityUnits = "m s-1";
+    Spec s = cmemsSpec();
     s.timeUnits = "hours since 1950-01-01";
     // 656976 h after 1950-01-01 is 2024-12-12 00:00.
     s.times = {656976, 657000};
     s.hoursOf = [](double t) { return t - 656976; };
     s.lats = {-32.5, -33.0, -33.5};  // north to south, as some products store it
     s.land = {{1, 2, 0}};
-    const fs::path path = tempDir() / "cmems.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.0);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "cmems.nc");
     options.departureTimeS = 6 * 3600.0;
     const auto flow = loadNetcdfFlow(options, frame);
     checkRoundTrip(s, *flow, frame, 6.0);
+}
+
+BOOST_AUTO_TEST_CASE(netcdf4_string_attributes_as_the_copernicus_marine_toolbox_writes)
+{
+    // Units, standard names, axes and positive as NC_STRING attributes (the Copernicus Marine toolbox 2 and its web
+    // form write every text attribute so): read like NC_CHAR ones.
+    Spec s = cmemsSpec();
+    s.uStandard = "eastward_sea_water_velocity";
+    s.vStandard = "northward_sea_water_velocity";
+    s.timeUnits = "seconds since 1970-01-01 00:00:00";
+    // 1735689600 s after 1970-01-01 is 2025-01-01 00:00.
+    s.times = {1735689600, 1735776000};
+    s.hoursOf = [](double t) { return (t - 1735689600) / 3600.0; };
+    s.stringAttributes = true;
+    const GeoFrame frame(152.0, -33.2);
+    NetcdfFlowOptions options = written(s, "string_attributes.nc");
+    const auto flow = loadNetcdfFlow(options, frame);
+    BOOST_CHECK(flow->isTimeVarying());
+    checkRoundTrip(s, *flow, frame, 0.0);
+
+    // An attribute holding several strings cannot be one unit or name: refused, naming it.
+    int nc, var;
+    ok(nc_open(options.path.c_str(), NC_WRITE, &nc));
+    ok(nc_inq_varid(nc, "time", &var));
+    ok(nc_redef(nc));
+    const char *two[2] = {"seconds since 1970-01-01", "hours since 1950-01-01"};
+    ok(nc_put_att_string(nc, var, "units", 2, two));
+    ok(nc_close(nc));
+    expectInputError(options, frame, "attribute 'units' of 'time' holds 2 strings, expected one");
 }
 
 BOOST_AUTO_TEST_CASE(cf_standard_names_axes_and_overrides)
@@ -324,11 +370,8 @@ BOOST_AUTO_TEST_CASE(cf_standard_names_axes_and_overrides)
     s.times = {0, 1};
     s.hoursOf = [](double t) { return 24 * t; };
     s.packed = false;
-    const fs::path path = tempDir() / "cf.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "cf.nc");
     checkRoundTrip(s, *loadNetcdfFlow(options, frame), frame, 0.0);
 
     // Names without standard_name need the override.
@@ -352,22 +395,16 @@ BOOST_AUTO_TEST_CASE(netcdf3_classic_files_load_too)
 {
     Spec s;
     s.format = 0;  // plain netCDF-3 classic (nc_create's default format)
-    const fs::path path = tempDir() / "classic.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "classic.nc");
     checkRoundTrip(s, *loadNetcdfFlow(options, frame), frame, 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(time_window_errors_and_hold)
 {
     const Spec s;
-    const fs::path path = tempDir() / "window.nc";
-    write(path, s);
     const GeoFrame frame(152.0, -33.2);
-    NetcdfFlowOptions options;
-    options.path = path.string();
+    NetcdfFlowOptions options = written(s, "window.nc");
     const auto flow = loadNetcdfFlow(options, frame);
     const Eigen::Vector2d q = frame.toLocal(152.0, -33.0);
     try
@@ -379,7 +416,7 @@ BOOST_AUTO_TEST_CASE(time_window_errors_and_hold)
     {
         const std::string m = e.what();
         BOOST_TEST_INFO(m);
-        BOOST_CHECK(m.find(path.string()) == 0);
+        BOOST_CHECK(m.find(options.path) == 0);
         BOOST_CHECK(m.find("259200") != std::string::npos);
         BOOST_CHECK(m.find("[0, 172800] s") != std::string::npos);
     }
