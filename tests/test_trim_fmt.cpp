@@ -208,8 +208,11 @@ BOOST_AUTO_TEST_CASE(termination_returns_best_so_far_flagged_approximate)
     // Without a batch limit the planner refines until the condition stops it. Conditions that stop after a number
     // of checks (one per sample, per position, per popped label and per shot): early, before the first search
     // reaches the goal; later, after it did, when later batches are refining.
+    // One thread, so that the checks come in the same order every run and the early stop always lands between the
+    // same two events.
     auto unlimited = kSawtoothGrid;
     unlimited.erase("max_batches");
+    unlimited["threads"] = "1";
     for (const int limit : {525, 20000})
     {
         auto planner = problem.planner(unlimited);
