@@ -29,6 +29,7 @@
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
+#include "ompl_glider/planners/PFTDSP.hpp"
 
 using namespace ompl::glider;
 namespace ob = ompl::base;
@@ -113,12 +114,14 @@ namespace
 
     /** PFTDSP or HierarchicalRRT on \a query with the scenario's parameters (those the planner has), then
         \a extra. */
-    std::shared_ptr<PFTDSP> makePlanner(bool rrt, const Scenario &scenario, const Query &query,
-                                        const std::map<std::string, std::string> &extra)
+    std::shared_ptr<FlowGraphPlanner> makePlanner(bool rrt, const Scenario &scenario, const Query &query,
+                                                  const std::map<std::string, std::string> &extra)
     {
-        std::shared_ptr<PFTDSP> planner =
-            rrt ? std::make_shared<HierarchicalRRT>(query.si, scenario.flow, scenario.environment, query.vehicle)
-                : std::make_shared<PFTDSP>(query.si, scenario.flow, scenario.environment, query.vehicle);
+        std::shared_ptr<FlowGraphPlanner> planner;
+        if (rrt)
+            planner = std::make_shared<HierarchicalRRT>(query.si, scenario.flow, scenario.environment, query.vehicle);
+        else
+            planner = std::make_shared<PFTDSP>(query.si, scenario.flow, scenario.environment, query.vehicle);
         planner->setGoalAnyDepth(scenario.goal.anyDepth);
         planner->setDeparture(scenario.departureTime);
         for (const auto *params : {&scenario.planner.params, &extra})

@@ -167,7 +167,7 @@ namespace
             const double departure = span * k / 10.0;
             double begin = now();
             const DiscreteSolution discrete = solveDiscrete(graph, departure);
-            const SynthesisResult synthesis = synthesiseBranching(graph, discrete, run.planner->synthesisSettings());
+            const SynthesisResult synthesis = synthesiseBranching(graph, discrete, run.planner->branchingSettings());
             pftdsp += now() - begin;
             solved += synthesis.reached ? 1 : 0;
             if (synthesis.reached)
@@ -191,7 +191,7 @@ namespace
         // In a static flow a path departing later is the first one shifted in time, exactly (the flow does not
         // depend on time); so is the baseline's, which one query would then also serve.
         const DiscreteSolution first = solveDiscrete(graph, 0.0);
-        const SynthesisResult once = synthesiseBranching(graph, first, run.planner->synthesisSettings());
+        const SynthesisResult once = synthesiseBranching(graph, first, run.planner->branchingSettings());
         if (!once.reached)
             return;
         double begin = now();

@@ -24,7 +24,7 @@ namespace
     struct AsvCase
     {
         ob::SpaceInformationPtr si;
-        std::shared_ptr<PFTDSP> planner;
+        std::shared_ptr<FlowGraphPlanner> planner;
         std::shared_ptr<const FlowField> flow;
         double speed;
 

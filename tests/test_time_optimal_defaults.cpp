@@ -50,8 +50,11 @@ namespace
         {
             FlowGraphVehicle vehicle;
             vehicle.asvSpeed = speed;
-            auto pftdsp = name == "PFTDSP" ? std::make_shared<PFTDSP>(query.si, flow, nullptr, vehicle)
-                                           : std::make_shared<HierarchicalRRT>(query.si, flow, nullptr, vehicle);
+            std::shared_ptr<FlowGraphPlanner> pftdsp;
+            if (name == "PFTDSP")
+                pftdsp = std::make_shared<PFTDSP>(query.si, flow, nullptr, vehicle);
+            else
+                pftdsp = std::make_shared<HierarchicalRRT>(query.si, flow, nullptr, vehicle);
             pftdsp->setDeparture(departure);
             pftdsp->setDepartureWindow(window);
             planner = pftdsp;

@@ -18,6 +18,7 @@
 #include "ompl_glider/base/GliderControlSpace.hpp"
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/planners/FlowGraphPlanner.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
@@ -120,9 +121,9 @@ namespace ompl
                 return plan;
             }
 
-            Plan pftdspPlan(const ompl::base::Planner &planner, const PlannerInputs & /*inputs*/)
+            Plan flowGraphPlan(const ompl::base::Planner &planner, const PlannerInputs & /*inputs*/)
             {
-                Plan plan = dynamic_cast<const PFTDSP &>(planner).plan();
+                Plan plan = dynamic_cast<const FlowGraphPlanner &>(planner).plan();
                 double shots = 0.0;
                 for (const char *key : {"graph_integrations", "synthesis_integrations"})
                     if (const auto it = plan.stats.find(key); it != plan.stats.end())
@@ -163,7 +164,7 @@ namespace ompl
                 return mission.frozenFlowTime ? frozenFlow(mission.flow, *mission.frozenFlowTime) : mission.flow;
             }
 
-            /** PFTDSP or its RRT-synthesis subclass HierarchicalRRT, built alike. */
+            /** PFTDSP or HierarchicalRRT (a FlowGraphPlanner), built alike. */
             template <typename Hierarchical>
             ompl::base::PlannerPtr makeHierarchical(const ompl::base::SpaceInformationPtr &si,
                                                     const PlannerInputs &inputs)
@@ -201,14 +202,27 @@ namespace ompl
                 return entry;
             }
 
+            /** Which of chooseTimeOptimalDefaults' choices a time-optimal planner takes. */
+            enum class ScaleDefaults
+            {
+                Graph,
+                GraphAndTree,
+                Lattice
+            };
+
             PlannerRegistry::Entry timeOptimal(const std::string &name, PlannerFactory factory, PlanExtractor plan,
-                                               std::vector<VehicleKind> vehicles, const std::string &description)
+                                               std::vector<VehicleKind> vehicles, ScaleDefaults defaults,
+                                               const std::string &description)
             {
                 PlannerRegistry::Entry entry = stock(name, SetupKind::Geometric, std::move(factory), description);
                 entry.plan = std::move(plan);
                 entry.vehicles = std::move(vehicles);
                 entry.objectives = {ObjectiveKind::Time};
                 entry.anyStartAttitude = true;
+                entry.scaleDefaults = [defaults](const TimeOptimalDefaults &chosen) {
+                    return defaultParameters(chosen, defaults == ScaleDefaults::Lattice,
+                                             defaults == ScaleDefaults::GraphAndTree);
+                };
                 return entry;
             }
 
@@ -382,13 +396,15 @@ namespace ompl
             { return dynamic_cast<const TrimFMT &>(planner).refusal(); };
             registry.add(std::move(trimFmt));
             const std::vector<VehicleKind> both{VehicleKind::Glider, VehicleKind::Asv};
-            registry.add(timeOptimal("PFTDSP", makeHierarchical<PFTDSP>, pftdspPlan, both,
+            registry.add(timeOptimal("PFTDSP", makeHierarchical<PFTDSP>, flowGraphPlan, both, ScaleDefaults::Graph,
                                      "PF-TDSP policy and branching synthesis (thesis ch. 5-6), time-optimal in a "
                                      "time-varying flow"));
-            registry.add(timeOptimal("HierarchicalRRT", makeHierarchical<HierarchicalRRT>, pftdspPlan, both,
+            registry.add(timeOptimal("HierarchicalRRT", makeHierarchical<HierarchicalRRT>, flowGraphPlan, both,
+                                     ScaleDefaults::GraphAndTree,
                                      "the PF-TDSP policy with RRT synthesis (thesis 7.3): routes round obstacles on "
                                      "the discrete path"));
             registry.add(timeOptimal("TimeExpandedDijkstra", makeTimeExpanded, timeExpandedPlan, {VehicleKind::Asv},
+                                     ScaleDefaults::Lattice,
                                      "the baseline: Dijkstra over a time-expanded lattice, one departure"));
             registry.add(stock(
                 "ompl::geometric::RRTstar", SetupKind::Geometric,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include "ompl_glider/app/PlannerRegistry.hpp"
 #include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
 #include "ompl_glider/util/Error.hpp"
 
@@ -65,9 +66,11 @@ namespace ompl
 
         std::string describeTimeOptimalDefaults(const Mission &mission)
         {
-            const std::string &name = mission.planner;
-            const bool lattice = name == "TimeExpandedDijkstra";
-            if (!lattice && name != "PFTDSP" && name != "HierarchicalRRT")
+            const PlannerRegistry &registry = PlannerRegistry::global();
+            if (!registry.contains(mission.planner))
+                return "";
+            const auto &scaleDefaults = registry.at(mission.planner).scaleDefaults;
+            if (!scaleDefaults)
                 return "";
             FlowGraphProblem problem;
             problem.flow = mission.flow;
@@ -102,15 +105,14 @@ namespace ompl
             TimeOptimalDefaults defaults;
             try
             {
-                defaults =
-                    chooseTimeOptimalDefaults(problem, t0, lattice ? std::nullopt : mission.departureWindow, cells);
+                defaults = chooseTimeOptimalDefaults(problem, t0, mission.departureWindow, cells);
             }
             catch (const std::exception &e)
             {
                 return std::string("defaults   none chosen: ") + e.what() + "\n";
             }
             std::string chosen;
-            for (const auto &[key, value] : defaultParameters(defaults, lattice, name == "HierarchicalRRT"))
+            for (const auto &[key, value] : scaleDefaults(defaults))
                 if (!params.count(key))
                     chosen += (chosen.empty() ? "" : ", ") + key + "=" + value;
             if (chosen.empty())

@@ -6,10 +6,12 @@
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 #include <string>
+#include <utility>
 #include <vector>
 #include "ompl_glider/app/Mission.hpp"
 #include "ompl_glider/base/GliderSetup.hpp"
 #include "ompl_glider/steer/Plan.hpp"
+#include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
 
 namespace ompl
 {
@@ -124,6 +126,11 @@ namespace ompl
                 /** \brief After a solve, the planner's refusal of the problem (a bad input, e.g. a graph over the
                     memory limit) or ""; unset for planners that never refuse. */
                 std::function<std::string(const ompl::base::Planner &)> refusal;
+                /** \brief For planners whose size-dependent settings default to values chosen from the scenario's
+                    scales (chooseTimeOptimalDefaults): those settings as (parameter, value) pairs, for the summary;
+                    unset for the others. */
+                std::function<std::vector<std::pair<std::string, std::string>>(const TimeOptimalDefaults &)>
+                    scaleDefaults;
 
                 /** \brief True if it plans for \a vehicle. */
                 bool plansFor(VehicleKind vehicle) const;

@@ -33,10 +33,10 @@ namespace ompl
         PlanReplay replayPlan(const Plan &plan, const FlowField &flow, const Mission &mission,
                               const IntegratorSettings &settings = IntegratorSettings{1e-9, 1e-9, 0.5, 10.0});
 
-        /** \brief For a mission planned by PFTDSP, HierarchicalRRT or TimeExpandedDijkstra, the settings the
-            planner will choose for the parameters its params leave out (chooseTimeOptimalDefaults) and the
-            scales they come from, as summary lines ("defaults   ..."); empty for other planners or when every such
-            parameter is given. */
+        /** \brief For a mission whose planner chooses its size-dependent settings from the scenario (its entry in
+            PlannerRegistry::global() has scaleDefaults), the settings it will choose for the parameters its params
+            leave out (chooseTimeOptimalDefaults) and the scales they come from, as summary lines ("defaults   ...");
+            empty for other planners or when every such parameter is given. */
         std::string describeTimeOptimalDefaults(const Mission &mission);
     }  // namespace glider
 }  // namespace ompl

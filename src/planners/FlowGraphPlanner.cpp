@@ -1,0 +1,507 @@
+#include "ompl_glider/planners/FlowGraphPlanner.hpp"
+
+#include <boost/math/constants/constants.hpp>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <sstream>
+#include "ompl_glider/base/GliderGoal.hpp"
+#include "ompl_glider/base/GliderTrimStateSpace.hpp"
+#include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
+#include "ompl_glider/util/Error.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            constexpr double kDegree = boost::math::double_constants::degree;
+
+            std::vector<double> parseNumbers(const std::string &text, const std::string &owner, const std::string &key)
+            {
+                std::vector<double> numbers;
+                std::string item;
+                std::stringstream in(text);
+                while (std::getline(in, item, ','))
+                {
+                    if (item.find_first_not_of(" \t[]") == std::string::npos)
+                        continue;
+                    std::size_t used = 0;
+                    const std::string trimmed = item.substr(item.find_first_not_of(" \t["));
+                    double value = 0.0;
+                    try
+                    {
+                        value = std::stod(trimmed, &used);
+                    }
+                    catch (const std::exception &)
+                    {
+                        throw InputError(owner + ": parameter '" + key + "': '" + text + "' is not a list of numbers");
+                    }
+                    if (!std::isfinite(value) || trimmed.find_first_not_of(" \t]", used) != std::string::npos)
+                        throw InputError(owner + ": parameter '" + key + "': '" + text + "' is not a list of numbers");
+                    numbers.push_back(value);
+                }
+                return numbers;
+            }
+        }  // namespace
+
+        FlowGraphPlanner::FlowGraphPlanner(const ompl::base::SpaceInformationPtr &si, FlowFieldPtr flow,
+                                           EnvironmentPtr environment, const FlowGraphVehicle &vehicle,
+                                           const std::string &name, Graphs graphs)
+            : ompl::base::Planner(si, name),
+              flow_(std::move(flow)),
+              environment_(std::move(environment)),
+              vehicle_(vehicle),
+              graphs_(graphs)
+        {
+            if (!flow_)
+                throw InputError(name + ": no flow field given");
+            specs_.approximateSolutions = true;
+            specs_.optimizingPaths = true;
+            specs_.directed = true;
+            specs_.multithreaded = true;
+            // 0 = chosen from the scenario's scales at solve().
+            graphSettings_.horizon = 0.0;
+            graphSettings_.partitions = 0;
+            graphSettings_.maxEdgeDuration = 0.0;
+            graphSettings_.shooter.tolerance = 0.0;
+
+            auto &p = params();
+            p.declareParam<std::string>(
+                "graph",
+                [this](const std::string &v)
+                {
+                    if (graphs_ == Graphs::GridOnly && v != "grid")
+                        throw InputError(getName() + ": parameter 'graph': '" + v +
+                                         "': its synthesis needs the state-line grid");
+                    graphSettings_.kind = v;
+                },
+                [this] { return graphSettings_.kind; });
+            p.declareParam<std::string>(
+                "cells",
+                [this](const std::string &v)
+                {
+                    if (v == "auto")
+                    {
+                        graphSettings_.cellsX = graphSettings_.cellsY = 0;
+                        return;
+                    }
+                    const auto n = parseNumbers(v, getName(), "cells");
+                    if (n.size() != 2 || n[0] < 1 || n[1] < 1 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]))
+                        throw InputError(getName() + ": parameter 'cells': '" + v +
+                                         "' is not two positive integers nx,ny");
+                    graphSettings_.cellsX = static_cast<int>(n[0]);
+                    graphSettings_.cellsY = static_cast<int>(n[1]);
+                },
+                [this]
+                {
+                    return graphSettings_.cellsX == 0
+                               ? std::string("auto")
+                               : std::to_string(graphSettings_.cellsX) + "," + std::to_string(graphSettings_.cellsY);
+                });
+            p.declareParam<int>(
+                "partitions", [this](int v) { graphSettings_.partitions = v; },
+                [this] { return graphSettings_.partitions; });
+            p.declareParam<double>(
+                "horizon_s", [this](double v) { graphSettings_.horizon = v; },
+                [this] { return graphSettings_.horizon; });
+            p.declareParam<int>(
+                "headings", [this](int v) { vehicle_.headings = v; }, [this] { return vehicle_.headings; });
+            p.declareParam<std::string>(
+                "glide_angles_deg",
+                [this](const std::string &v)
+                {
+                    vehicle_.glideAngles.clear();
+                    for (double degrees : parseNumbers(v, getName(), "glide_angles_deg"))
+                        vehicle_.glideAngles.push_back(std::abs(degrees) * kDegree);
+                },
+                [this]
+                {
+                    std::string text;
+                    for (double a : vehicle_.glideAngles)
+                        text += (text.empty() ? "" : ",") + std::to_string(a / kDegree);
+                    return text;
+                });
+            p.declareParam<std::string>(
+                "depth_band_m",
+                [this](const std::string &v)
+                {
+                    const auto n = parseNumbers(v, getName(), "depth_band_m");
+                    if (n.size() != 2 || !(n[0] < n[1]))
+                        throw InputError(getName() + ": parameter 'depth_band_m': '" + v +
+                                         "' is not min,max with min < max");
+                    vehicle_.depthMin = n[0];
+                    vehicle_.depthMax = n[1];
+                },
+                [this] { return std::to_string(vehicle_.depthMin) + "," + std::to_string(vehicle_.depthMax); });
+            if (graphs_ == Graphs::GridOrRoadmap)
+            {
+                p.declareParam<int>(
+                    "samples", [this](int v) { graphSettings_.samples = v; },
+                    [this] { return graphSettings_.samples; });
+                p.declareParam<double>(
+                    "radius", [this](double v) { graphSettings_.radius = v; },
+                    [this] { return graphSettings_.radius; });
+                p.declareParam<double>(
+                    "beta", [this](double v) { graphSettings_.beta = v; }, [this] { return graphSettings_.beta; });
+            }
+            p.declareParam<double>(
+                "time_resolution_s", [this](double v) { graphSettings_.timeResolution = v; },
+                [this] { return graphSettings_.timeResolution; });
+            p.declareParam<double>(
+                "merge_tolerance_s", [this](double v) { graphSettings_.mergeTolerance = v; },
+                [this] { return graphSettings_.mergeTolerance; });
+            p.declareParam<double>(
+                "max_edge_duration_s",
+                [this](double v)
+                {
+                    graphSettings_.maxEdgeDuration = v;
+                    branching_.maxStageDuration = v;
+                },
+                [this] { return graphSettings_.maxEdgeDuration; });
+            p.declareParam<double>(
+                "shot_tolerance_m", [this](double v) { graphSettings_.shooter.tolerance = v; },
+                [this] { return graphSettings_.shooter.tolerance; });
+            p.declareParam<double>(
+                "integrator_tolerance",
+                [this](double v)
+                {
+                    if (!(v > 0.0) || !std::isfinite(v))
+                        throw InputError(getName() + ": parameter 'integrator_tolerance': must be a positive number");
+                    graphSettings_.integrator.absTol = graphSettings_.integrator.relTol = v;
+                },
+                [this] { return graphSettings_.integrator.absTol; });
+            p.declareParam<double>(
+                "integrator_max_step_s",
+                [this](double v)
+                {
+                    graphSettings_.integrator.maxStep = v;
+                    graphSettings_.integrator.initialStep = std::min(graphSettings_.integrator.initialStep, v);
+                },
+                [this] { return graphSettings_.integrator.maxStep; });
+            p.declareParam<double>(
+                "step_fraction",
+                [this](double v)
+                {
+                    if (!(v > 0.0 && v <= 1.0))
+                        throw InputError(getName() + ": parameter 'step_fraction': must lie in (0, 1]");
+                    graphSettings_.stepFraction = v;
+                },
+                [this] { return graphSettings_.stepFraction; });
+            p["step_fraction"].setRangeSuggestion("0.01:0.01:1.0");
+            p.declareParam<bool>(
+                "prune_by_bound", [this](bool v) { graphSettings_.pruneByBound = v; },
+                [this] { return graphSettings_.pruneByBound; });
+            p["prune_by_bound"].setRangeSuggestion("0,1");
+            p.declareParam<bool>(
+                "until_settled", [this](bool v) { graphSettings_.untilSettled = v; },
+                [this] { return graphSettings_.untilSettled; });
+            p["until_settled"].setRangeSuggestion("0,1");
+            p.declareParam<double>(
+                "shot_rough_fraction",
+                [this](double v)
+                {
+                    if (!(v >= 0.0 && v <= 1.0))
+                        throw InputError(getName() + ": parameter 'shot_rough_fraction': must lie in [0, 1]");
+                    graphSettings_.shooter.roughFraction = v;
+                },
+                [this] { return graphSettings_.shooter.roughFraction; });
+            p["shot_rough_fraction"].setRangeSuggestion("0:0.001:1");
+            p.declareParam<bool>(
+                "shortcut", [this](bool v) { shortcut_ = v; }, [this] { return shortcut_; });
+            p["shortcut"].setRangeSuggestion("0,1");
+            p.declareParam<unsigned>(
+                "threads",
+                [this](unsigned v)
+                {
+                    graphSettings_.threads = v;
+                    branching_.threads = v;
+                },
+                [this] { return graphSettings_.threads; });
+            p.declareParam<unsigned long>(
+                "seed", [this](unsigned long v) { graphSettings_.seed = v; }, [this] { return graphSettings_.seed; });
+            p.declareParam<double>(
+                "departure_s", [this](double v) { departure_ = v; }, [this] { return departure_; });
+            p.declareParam<std::string>(
+                "departure_window_s",
+                [this](const std::string &v)
+                {
+                    const auto n = parseNumbers(v, getName(), "departure_window_s");
+                    if (n.empty())
+                        window_.reset();
+                    else if (n.size() != 2 || n[1] < n[0])
+                        throw InputError(getName() + ": parameter 'departure_window_s': '" + v +
+                                         "' is not earliest,latest with earliest <= latest");
+                    else
+                        window_ = std::make_pair(n[0], n[1]);
+                },
+                [this] {
+                    return window_ ? std::to_string(window_->first) + "," + std::to_string(window_->second)
+                                   : std::string();
+                });
+            p.declareParam<bool>(
+                "goal_any_depth", [this](bool v) { goalAnyDepth_ = v; }, [this] { return goalAnyDepth_; });
+        }
+
+        FlowGraphPlanner::~FlowGraphPlanner() = default;
+
+        void FlowGraphPlanner::clear()
+        {
+            ompl::base::Planner::clear();
+            graph_.reset();
+            discrete_ = DiscreteSolution();
+            plan_ = Plan();
+        }
+
+        ompl::base::PlannerStatus FlowGraphPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            checkValidity();
+            const auto begin = std::chrono::steady_clock::now();
+            const auto space = si_->getStateSpace();
+            const auto *gliderSpace = dynamic_cast<const GliderTrimStateSpace *>(space.get());
+            const auto *vectorSpace = dynamic_cast<const ompl::base::RealVectorStateSpace *>(space.get());
+            if ((gliderSpace != nullptr) != vehicle_.isGlider() || (!gliderSpace && !vectorSpace))
+            {
+                OMPL_ERROR("%s: a glider needs a GliderTrimStateSpace, an ASV a RealVectorStateSpace",
+                           getName().c_str());
+                return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            }
+            auto position = [&](const ompl::base::State *state)
+            {
+                if (gliderSpace)
+                    return gliderSpace->toVehicleState(state).position;
+                const auto *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                return Eigen::Vector3d(values[0], values[1], vectorSpace->getDimension() > 2 ? values[2] : 0.0);
+            };
+            const ompl::base::State *start = pis_.nextStart();
+            auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
+            if (!start || !goal || !goal->canSample())
+            {
+                OMPL_ERROR("%s: needs a start state and a sampleable goal region", getName().c_str());
+                return ompl::base::PlannerStatus::INVALID_GOAL;
+            }
+            FlowGraphProblem problem;
+            problem.flow = flow_;
+            problem.environment = graphEnvironment();
+            problem.vehicle = vehicle_;
+            if (gliderSpace)
+            {
+                problem.lower = gliderSpace->lowerBounds();
+                problem.upper = gliderSpace->upperBounds();
+            }
+            else
+            {
+                const auto &bounds = vectorSpace->getBounds();
+                for (unsigned i = 0; i < std::min(3u, vectorSpace->getDimension()); ++i)
+                {
+                    problem.lower[i] = bounds.low[i];
+                    problem.upper[i] = bounds.high[i];
+                }
+            }
+            if (problem.vehicle.isGlider() && !(problem.vehicle.depthMin < problem.vehicle.depthMax))
+            {
+                problem.vehicle.depthMin = problem.lower.z();
+                problem.vehicle.depthMax = problem.upper.z();
+            }
+            problem.start = position(start);
+            problem.goalTolerance = goal->getThreshold();
+            problem.goalAnyDepth = goalAnyDepth_;
+            // A GliderGoal samples anywhere in its ball; the graph's goal is its centre.
+            if (const auto *glider = dynamic_cast<const GliderGoal *>(goal))
+            {
+                problem.goal = glider->position();
+                problem.goalAnyDepth = problem.goalAnyDepth || glider->anyDepth();
+            }
+            else
+            {
+                ompl::base::State *goalState = si_->allocState();
+                goal->sampleGoal(goalState);
+                problem.goal = position(goalState);
+                si_->freeState(goalState);
+            }
+
+            plan_ = Plan();
+            plan_.planner = getName();
+            try
+            {
+                return solveProblem(problem, ptc, begin);
+            }
+            catch (const InputError &e)
+            {
+                OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+                plan_.failureReason = e.what();
+                return ompl::base::PlannerStatus::INVALID_START;
+            }
+            catch (const std::exception &e)
+            {
+                OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+                plan_.failureReason = e.what();
+                return ompl::base::PlannerStatus::ABORT;
+            }
+        }
+
+        ompl::base::PlannerStatus FlowGraphPlanner::solveProblem(const FlowGraphProblem &problem,
+                                                                 const ompl::base::PlannerTerminationCondition &ptc,
+                                                                 std::chrono::steady_clock::time_point begin)
+        {
+            const auto space = si_->getStateSpace();
+            const auto *gliderSpace = dynamic_cast<const GliderTrimStateSpace *>(space.get());
+            const auto *vectorSpace = dynamic_cast<const ompl::base::RealVectorStateSpace *>(space.get());
+            FlowGraphSettings settings = graphSettings_;
+            // The partitions must cover every departure the policy is asked about.
+            settings.t0 = window_ ? std::min(window_->first, departure_) : departure_;
+            std::optional<std::pair<int, int>> cells;
+            if (settings.cellsX > 0)
+                cells = std::make_pair(settings.cellsX, settings.cellsY);
+            const TimeOptimalDefaults defaults = chooseTimeOptimalDefaults(problem, settings.t0, window_, cells);
+            if (!(settings.horizon > 0.0))
+                settings.horizon = defaults.horizon;
+            if (settings.partitions <= 0)
+                settings.partitions = defaults.partitions;
+            if (settings.cellsX <= 0)
+            {
+                settings.cellsX = defaults.cellsX;
+                settings.cellsY = defaults.cellsY;
+            }
+            if (!(settings.maxEdgeDuration > 0.0))
+                settings.maxEdgeDuration = defaults.maxEdgeDuration;
+            if (!(settings.shooter.tolerance > 0.0))
+                settings.shooter.tolerance = defaults.shotTolerance;
+            if (!flow_->isTimeVarying())
+                settings.partitions = 1;
+            const StopRequest stop = [&ptc] { return ptc.eval(); };
+
+            if (graphs_ == Graphs::GridOnly && settings.kind != "grid")
+                throw InputError(getName() + ": its synthesis needs a state-line grid, not graph '" + settings.kind +
+                                 "'");
+            // The query's answer is settled once the partitions cover its latest departure plus its travel time,
+            // with a quarter of that time to spare for synthesis, whose branches may run later than the schedule.
+            const SettledBefore settled = [&](const FlowGraph &graph)
+            {
+                const DiscreteSolution answer = solveDiscrete(graph, departure_, window_, stop);
+                return answer.reachable ? (window_ ? window_->second : answer.departure) + 1.25 * answer.travelTime
+                                        : std::numeric_limits<double>::infinity();
+            };
+            graph_ = std::make_shared<const FlowGraph>(buildFlowGraph(problem, settings, stop, settled));
+            const double buildSeconds = graph_->stats().buildSeconds;
+            if (!graph_->stats().complete)
+            {
+                plan_.failureReason = "stopped by the termination condition while building the graph";
+                plan_.stats["build_time_s"] = buildSeconds;
+                return ompl::base::PlannerStatus::TIMEOUT;
+            }
+            discrete_ = solveDiscrete(*graph_, departure_, window_, stop);
+            if (!discrete_.reachable)
+            {
+                plan_.failureReason = discrete_.stopped
+                                          ? "stopped by the termination condition while solving the policy"
+                                          : "the goal cannot be reached on the graph from this departure";
+                plan_.stats["build_time_s"] = buildSeconds;
+                plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
+                return discrete_.stopped ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
+            }
+            SynthesisResult synthesis = synthesise(*graph_, discrete_, stop);
+            const double shortcut =
+                shortcut_ && synthesis.reached && !stop() ? shortcutToGoal(*graph_, synthesis.best, environment_) : 0.0;
+            plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());
+            plan_.stats["shortcut_gain_s"] = shortcut;
+            plan_.failureReason = synthesis.failure;
+            plan_.stats["build_time_s"] = buildSeconds;
+            plan_.stats["graph_partitions_evaluated"] = static_cast<double>(graph_->stats().partitionsEvaluated);
+            plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
+            plan_.stats["synthesis_time_s"] = synthesis.seconds;
+            plan_.stats["synthesis_integrations"] = static_cast<double>(synthesis.integrations);
+            plan_.stats["synthesis_stages"] = static_cast<double>(synthesis.stages);
+            for (const auto &[key, value] : synthesis.stats)
+                plan_.stats[key] = value;
+            plan_.stats["solve_time_s"] = secondsSince(begin);
+            if (window_)
+                plan_.stats["best_departure_s"] = discrete_.departure;
+
+            if (plan_.waypoints.size() < 2)
+                return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+            for (const auto &waypoint : plan_.waypoints)
+            {
+                ompl::base::State *state = si_->allocState();
+                if (gliderSpace)
+                    gliderSpace->fromVehicleState(waypoint.state, state);
+                else
+                {
+                    auto *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                    for (unsigned i = 0; i < std::min(3u, vectorSpace->getDimension()); ++i)
+                        values[i] = waypoint.state.position[i];
+                }
+                path->append(state);
+                si_->freeState(state);
+            }
+            Eigen::Vector3d miss = plan_.waypoints.back().state.position - problem.goal;
+            if (problem.goalAnyDepth || !problem.vehicle.isGlider())
+                miss.z() = 0.0;
+            pdef_->addSolutionPath(path, !synthesis.reached, synthesis.reached ? 0.0 : miss.norm(), getName());
+            return synthesis.reached ? ompl::base::PlannerStatus::EXACT_SOLUTION
+                                     : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+        }
+
+        void FlowGraphPlanner::getPlannerData(ompl::base::PlannerData &data) const
+        {
+            ompl::base::Planner::getPlannerData(data);
+            if (!graph_)
+                return;
+            const auto space = si_->getStateSpace();
+            const auto *gliderSpace = dynamic_cast<const GliderTrimStateSpace *>(space.get());
+            std::vector<ompl::base::State *> states;
+            for (const auto &node : graph_->nodes())
+            {
+                ompl::base::State *state = si_->allocState();
+                if (gliderSpace)
+                {
+                    VehicleState v;
+                    v.position = node.position;
+                    v.attitude.glideAngle = -vehicle_.glider.glideAngleMax();
+                    v.attitude.ballast = vehicle_.glider.params().mbMax;
+                    gliderSpace->fromVehicleState(v, state);
+                }
+                else
+                {
+                    auto *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                    const unsigned dims = std::min(3u, space->as<ompl::base::RealVectorStateSpace>()->getDimension());
+                    for (unsigned i = 0; i < dims; ++i)
+                        values[i] = node.position[i];
+                }
+                states.push_back(state);
+            }
+            for (std::size_t i = 0; i < states.size(); ++i)
+            {
+                if (static_cast<int>(i) == graph_->startNode())
+                    data.addStartVertex(ompl::base::PlannerDataVertex(states[i]));
+                else if (static_cast<int>(i) == graph_->goalNode())
+                    data.addGoalVertex(ompl::base::PlannerDataVertex(states[i]));
+                else
+                    data.addVertex(ompl::base::PlannerDataVertex(states[i]));
+            }
+            for (const auto &edge : graph_->edges())
+            {
+                const auto &values = edge.travelTime.values;
+                const auto first =
+                    std::find_if(values.begin(), values.end(), [](const auto &v) { return v.has_value(); });
+                const double weight = first != values.end() ? **first : std::numeric_limits<double>::infinity();
+                data.addEdge(ompl::base::PlannerDataVertex(states[static_cast<std::size_t>(edge.from)]),
+                             ompl::base::PlannerDataVertex(states[static_cast<std::size_t>(edge.to)]),
+                             ompl::base::PlannerDataEdge(), ompl::base::Cost(weight));
+            }
+            // PlannerData keeps pointers; give it its own copies before these states go.
+            data.decoupleFromPlanner();
+            for (auto *state : states)
+                si_->freeState(state);
+        }
+
+    }  // namespace glider
+}  // namespace ompl

@@ -1,0 +1,429 @@
+#include "ompl_glider/tdsp/BranchingSynthesis.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <tuple>
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            /** A branch with the node whose state line it last crossed and its ranking score. */
+            struct Candidate
+            {
+                SynthesisBranch branch;
+                int node{-1};
+                double score{0.0};
+            };
+
+            /** Keep the \a count best-scored candidates. Stable: ties keep generation order, so the result does not
+                depend on the thread count. */
+            std::vector<Candidate> selectCandidates(std::vector<Candidate> candidates, std::size_t count)
+            {
+                std::stable_sort(candidates.begin(), candidates.end(),
+                                 [](const Candidate &a, const Candidate &b) { return a.score < b.score; });
+                if (candidates.size() > count)
+                    candidates.resize(count);
+                return candidates;
+            }
+
+            /** Expand every branch by every control (or by one shot to \a shotTarget when it is >= 0) in parallel;
+                each crossing is offered to \a accept, which returns its score or nothing to drop it. */
+            template <typename Accept>
+            std::vector<Candidate> expand(const FlowGraph &graph, const std::vector<Candidate> &beam,
+                                          const std::vector<FlowControl> &controls, int shotTarget,
+                                          const SynthesisSettings &settings, const StopRequest &stop,
+                                          std::atomic<std::size_t> &integrations, const Accept &accept)
+            {
+                const bool glider = graph.problem().vehicle.isGlider();
+                const std::size_t width = shotTarget >= 0 ? 1 : controls.size();
+                std::vector<std::optional<Candidate>> slots(beam.size() * width);
+                parallelFor(
+                    slots.size(), settings.threads,
+                    [&](std::size_t task)
+                    {
+                        const auto &from = beam[task / width];
+                        Candidate next{from.branch, -1, 0.0};
+                        ++integrations;
+                        if (shotTarget >= 0)
+                        {
+                            const auto leg = graph.shoot(from.branch.state, shotTarget);
+                            if (!leg)
+                                return;
+                            next.branch.state = stateAfter(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
+                            next.branch.legs.push_back(*leg);
+                            next.node = shotTarget;
+                        }
+                        else
+                        {
+                            const auto crossing = graph.propagate(from.node, from.branch.state, controls[task % width],
+                                                                  settings.maxStageDuration);
+                            if (!crossing.crossed)
+                                return;
+                            next.branch.state = crossing.arrival;
+                            next.branch.legs.insert(next.branch.legs.end(), crossing.legs.begin(), crossing.legs.end());
+                            next.node = crossing.node;
+                        }
+                        const std::optional<double> score = accept(next);
+                        if (!score)
+                            return;
+                        next.score = *score;
+                        slots[task] = std::move(next);
+                    },
+                    stop);
+                std::vector<Candidate> candidates;
+                for (auto &slot : slots)
+                    if (slot)
+                        candidates.push_back(std::move(*slot));
+                return candidates;
+            }
+
+            /** Finish a branch at the goal: already within tolerance, or one more shot. */
+            std::optional<SynthesisBranch> finish(const FlowGraph &graph, SynthesisBranch branch,
+                                                  std::atomic<std::size_t> &integrations)
+            {
+                if (graph.atGoal(branch.state.p))
+                    return branch;
+                const auto leg = graph.shoot(branch.state, graph.goalNode());
+                ++integrations;
+                if (!leg || !graph.atGoal(leg->trajectory.back().p))
+                    return std::nullopt;
+                const bool diving = graph.problem().vehicle.isGlider() ? leg->trim.glideAngle < 0.0 : true;
+                branch.state = stateAfter(*leg, diving);
+                branch.legs.push_back(*leg);
+                return branch;
+            }
+
+            bool hasEdge(const FlowGraph &graph, int from, int to)
+            {
+                return std::any_of(graph.edges().begin(), graph.edges().end(),
+                                   [&](const FlowGraphEdge &e) { return e.from == from && e.to == to; });
+            }
+
+            /** Policy-guided best-first synthesis. A branch that crosses state line s' at t' is ranked by its
+                predicted arrival t' + w T_s'(t'), with T_s' the exact travel-time function of the solved policy;
+                branches are expanded best first, a fixed batch at a time (so the result does not depend on the
+                thread count), and a branch is dropped when one that crossed the same stretch of the same line in the
+                same time partition did so earlier (arriving earlier there is never worse within a partition, and a
+                static flow has one partition). Completed branches compete in the same queue by their true arrival,
+                so the first one popped is the fastest found. The search tree keeps only each branch's parent and
+                control; the winner's legs are integrated again (deterministically) at the end. Returns the
+                expansions done. */
+            std::size_t searchPolicy(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                     const std::vector<FlowControl> &controls, const SynthesisSettings &settings,
+                                     const StopRequest &stop, std::atomic<std::size_t> &integrations,
+                                     const std::vector<Candidate> &starts, std::optional<SynthesisBranch> &fastest,
+                                     std::string &failure)
+            {
+                struct Entry
+                {
+                    long parent;  // -1 for a start
+                    int control;  // index into controls; -1 for the final shot or a start
+                    int node;     // the node reached (the goal for a completed branch)
+                    FlowVehicleState state;
+                    bool complete;
+                    double limit;  // the longest hold of the propagation that reached it, to rebuild it exactly
+                };
+                const bool roadmap = graph.kind() == "prm";
+                const bool glider = graph.problem().vehicle.isGlider();
+                std::vector<Entry> tree;
+                using Key = std::pair<double, std::size_t>;
+                std::priority_queue<Key, std::vector<Key>, std::greater<Key>> open;
+                auto push = [&](const Entry &entry, double score)
+                {
+                    open.push({score, tree.size()});
+                    tree.push_back(entry);
+                };
+                for (const auto &start : starts)
+                    push({-1, -1, start.node, start.branch.state, false, 0.0}, 0.0);
+                const long bins = std::max(1, settings.branches);
+                const auto &times = graph.partitionTimes();
+                std::map<std::tuple<int, long, long>, double> earliest;
+                auto cell = [&](const Entry &e)
+                {
+                    const long bin = lineStretch(graph.nodes()[static_cast<std::size_t>(e.node)], e.state.p, bins);
+                    const long partition =
+                        static_cast<long>(std::upper_bound(times.begin(), times.end(), e.state.t) - times.begin());
+                    return std::make_tuple(e.node, bin, partition);
+                };
+                // Rebuild the legs of a tree entry by integrating its controls again from the root.
+                auto rebuild = [&](std::size_t index)
+                {
+                    std::vector<std::size_t> chain;
+                    for (long i = static_cast<long>(index); i >= 0; i = tree[static_cast<std::size_t>(i)].parent)
+                        chain.push_back(static_cast<std::size_t>(i));
+                    SynthesisBranch branch{tree[chain.back()].state, {}};
+                    for (auto it = chain.rbegin() + 1; it != chain.rend(); ++it)
+                    {
+                        const Entry &step = tree[*it];
+                        const Entry &from = tree[static_cast<std::size_t>(step.parent)];
+                        if (step.control >= 0 && roadmap)
+                        {
+                            const int to = graph.edges()[static_cast<std::size_t>(step.control)].to;
+                            if (const auto leg = graph.shoot(branch.state, to))
+                                branch.legs.push_back(*leg);
+                        }
+                        else if (step.control >= 0)
+                        {
+                            const auto crossing = graph.propagate(
+                                from.node, branch.state, controls[static_cast<std::size_t>(step.control)], step.limit);
+                            branch.legs.insert(branch.legs.end(), crossing.legs.begin(), crossing.legs.end());
+                        }
+                        else if (const auto done = finish(graph, branch, integrations))
+                            branch = *done;
+                        branch.state = step.state;
+                    }
+                    return branch;
+                };
+                constexpr std::size_t kBatch = 8;
+                std::size_t expansions = 0;
+                // The earliest completed arrival so far: a branch can only rank below it by crossing a line before
+                // it (its score is at least its time), so no propagation needs to run past it. Updated between
+                // batches only, so the search does not depend on the thread count.
+                double firstArrival = fastest ? fastest->state.t : std::numeric_limits<double>::infinity();
+                while (!open.empty() && expansions < settings.maxExpansions)
+                {
+                    if (stop && stop())
+                    {
+                        failure = "stopped by the termination condition during synthesis";
+                        return expansions;
+                    }
+                    std::vector<std::size_t> batch;
+                    while (!open.empty() && batch.size() < kBatch)
+                    {
+                        const auto [score, index] = open.top();
+                        // A path already known (the schedule's) arrives no later than anything still open promises.
+                        if (batch.empty() && fastest && !(score < fastest->state.t))
+                            return expansions;
+                        if (tree[index].complete)
+                        {
+                            if (batch.empty())
+                            {
+                                fastest = rebuild(index);
+                                return expansions;
+                            }
+                            // Expand the batch first: one of its branches may still finish earlier.
+                            break;
+                        }
+                        open.pop();
+                        const auto key = cell(tree[index]);
+                        const auto seen = earliest.find(key);
+                        if (seen != earliest.end() && seen->second <= tree[index].state.t)
+                            continue;
+                        earliest[key] = tree[index].state.t;
+                        batch.push_back(index);
+                    }
+                    expansions += batch.size();
+                    for (std::size_t index : batch)
+                    {
+                        const Entry &entry = tree[index];
+                        if (entry.node != graph.goalNode() && !hasEdge(graph, entry.node, graph.goalNode()))
+                            continue;
+                        if (const auto done = finish(graph, SynthesisBranch{entry.state, {}}, integrations))
+                        {
+                            push({static_cast<long>(index), -1, graph.goalNode(), done->state, true, 0.0},
+                                 done->state.t);
+                            firstArrival = std::min(firstArrival, done->state.t);
+                        }
+                    }
+                    std::vector<std::size_t> onward;
+                    for (std::size_t index : batch)
+                        if (tree[index].node != graph.goalNode())
+                            onward.push_back(index);
+                    // Grid: every control from every branch. Roadmap: a shot along every edge out of its node, at
+                    // the branch's actual time (the option is then the edge index).
+                    std::vector<std::pair<std::size_t, int>> tasks;
+                    for (std::size_t parent : onward)
+                    {
+                        if (!roadmap)
+                            for (std::size_t c = 0; c < controls.size(); ++c)
+                                tasks.emplace_back(parent, static_cast<int>(c));
+                        else
+                            for (std::size_t e = 0; e < graph.edges().size(); ++e)
+                                if (graph.edges()[e].from == tree[parent].node)
+                                    tasks.emplace_back(parent, static_cast<int>(e));
+                    }
+                    std::vector<std::optional<std::pair<Entry, double>>> slots(tasks.size());
+                    parallelFor(
+                        slots.size(), settings.threads,
+                        [&](std::size_t task)
+                        {
+                            const auto [parent, option] = tasks[task];
+                            const Entry &from = tree[parent];
+                            ++integrations;
+                            Entry next{static_cast<long>(parent), option, -1, from.state, false, 0.0};
+                            if (roadmap)
+                            {
+                                const int to = graph.edges()[static_cast<std::size_t>(option)].to;
+                                const auto leg = graph.shoot(from.state, to);
+                                if (!leg)
+                                    return;
+                                next.node = to;
+                                next.state = stateAfter(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
+                            }
+                            else
+                            {
+                                const double limit = std::min(settings.maxStageDuration, firstArrival - from.state.t);
+                                if (!(limit > 0.0))
+                                    return;
+                                const auto crossing = graph.propagate(
+                                    from.node, from.state, controls[static_cast<std::size_t>(option)], limit);
+                                next.limit = limit;
+                                if (!crossing.crossed)
+                                    return;
+                                next.node = crossing.node;
+                                next.state = crossing.arrival;
+                            }
+                            const auto remaining =
+                                profileAt(discrete.travelTimes[static_cast<std::size_t>(next.node)], next.state.t);
+                            if (!remaining)
+                                return;
+                            slots[task] = std::make_pair(next, next.state.t + settings.heuristicWeight * *remaining);
+                        },
+                        stop);
+                    for (const auto &slot : slots)
+                        if (slot)
+                            push(slot->first, slot->second);
+                }
+                if (!fastest)
+                    failure = expansions >= settings.maxExpansions
+                                  ? "synthesis expanded its limit of " + std::to_string(settings.maxExpansions) +
+                                        " branches without reaching the goal"
+                                  : "no branch reaches the goal within its tolerance";
+                return expansions;
+            }
+        }  // namespace
+
+        std::size_t policyExpansionLimit(const FlowGraph &graph, const SynthesisSettings &settings)
+        {
+            if (settings.maxExpansions > 0)
+                return settings.maxExpansions;
+            // An expansion propagates every control, as a (node, partition) task of the build does: allow the
+            // search about four times the build's work.
+            const double tasks =
+                4.0 * static_cast<double>(graph.nodes().size()) * static_cast<double>(graph.partitionTimes().size());
+            return static_cast<std::size_t>(std::clamp(tasks, 2000.0, 400000.0));
+        }
+
+        SynthesisResult synthesiseBranching(const FlowGraph &graph, const DiscreteSolution &discrete,
+                                            const SynthesisSettings &requested, const StopRequest &stop)
+        {
+            SynthesisSettings settings = requested;
+            if (!(settings.maxStageDuration > 0.0))
+                settings.maxStageDuration = graph.settings().maxEdgeDuration;
+            settings.maxExpansions = policyExpansionLimit(graph, requested);
+            const auto begin = std::chrono::steady_clock::now();
+            SynthesisResult result;
+            if (!discrete.reachable || discrete.nodes.empty())
+            {
+                result.failure = "the goal cannot be reached on the graph from this departure";
+                return result;
+            }
+            const bool glider = graph.problem().vehicle.isGlider();
+            const bool roadmap = graph.kind() == "prm";
+            const auto controls = graph.controls();
+            const auto count = static_cast<std::size_t>(std::max(1, settings.branches));
+            std::atomic<std::size_t> integrations{0};
+            std::vector<Candidate> beam;
+            const Eigen::Vector3d startPosition = graph.problem().start;
+            beam.push_back({{{startPosition, discrete.departure, true}, {}}, graph.startNode(), 0.0});
+            if (glider)
+                beam.push_back({{{startPosition, discrete.departure, false}, {}}, graph.startNode(), 0.0});
+            std::optional<SynthesisBranch> fastest;
+            auto offerComplete = [&](const std::vector<Candidate> &arrived)
+            {
+                for (const auto &candidate : arrived)
+                {
+                    auto done = finish(graph, candidate.branch, integrations);
+                    if (done && (!fastest || done->state.t < fastest->state.t))
+                        fastest = std::move(done);
+                }
+            };
+
+            if (settings.mode == "schedule")
+            {
+                // Thesis 6.1.2: follow Lambda line by line, keeping the N arrivals closest to the schedule. On a
+                // roadmap every stage is a shot to the next node at the actual time.
+                for (std::size_t k = 0; k + 1 < discrete.nodes.size(); ++k)
+                {
+                    if (stop && stop())
+                    {
+                        result.failure = "stopped by the termination condition during synthesis";
+                        break;
+                    }
+                    const int target = discrete.nodes[k + 1];
+                    const double scheduled = discrete.times[k + 1];
+                    const bool shot = roadmap || !graph.nodes()[static_cast<std::size_t>(target)].hasLine;
+                    auto candidates = expand(graph, beam, controls, shot ? target : -1, settings, stop, integrations,
+                                             [&](const Candidate &c) -> std::optional<double>
+                                             {
+                                                 if (c.node != target)
+                                                     return std::nullopt;
+                                                 return std::abs(c.branch.state.t - scheduled);
+                                             });
+                    // A stage cut short may have lost its best arrivals: report the stop rather than a worse path.
+                    if (stop && stop())
+                    {
+                        result.failure = "stopped by the termination condition during synthesis";
+                        break;
+                    }
+                    if (candidates.empty())
+                    {
+                        result.failure = "no control carries the vehicle from " +
+                                         graph.nodes()[static_cast<std::size_t>(discrete.nodes[k])].name + " across " +
+                                         graph.nodes()[static_cast<std::size_t>(target)].name + " (stage " +
+                                         std::to_string(k + 1) + " of " + std::to_string(discrete.nodes.size() - 1) +
+                                         ")";
+                        break;
+                    }
+                    beam = selectCandidates(std::move(candidates), count);
+                    result.stages = k + 1;
+                }
+                if (result.stages + 1 == discrete.nodes.size())
+                    offerComplete(beam);
+            }
+            else
+            {
+                // A search sized from the graph (no explicit limit) starts from the schedule's path when it has one
+                // (it costs a few stages): only branches that promise to arrive before it are expanded, it stands if
+                // none does, and a search that runs out still leaves a solved graph with a plan.
+                SynthesisResult known;
+                if (requested.maxExpansions == 0)
+                {
+                    SynthesisSettings schedule = settings;
+                    schedule.mode = "schedule";
+                    known = synthesiseBranching(graph, discrete, schedule, stop);
+                    integrations += known.integrations;
+                    if (known.reached)
+                        fastest = std::move(known.best);
+                }
+                result.stages = searchPolicy(graph, discrete, controls, settings, stop, integrations, beam, fastest,
+                                             result.failure);
+                if (!fastest && !known.failure.empty())
+                    result.failure += "; in schedule mode: " + known.failure;
+            }
+            if (fastest)
+            {
+                result.reached = true;
+                result.best = std::move(*fastest);
+            }
+            else
+            {
+                if (!beam.empty())
+                    result.best = beam.front().branch;
+                if (result.failure.empty())
+                    result.failure = "no branch reaches the goal within its tolerance";
+            }
+            result.integrations = integrations;
+            result.seconds = secondsSince(begin);
+            return result;
+        }
+
+    }  // namespace glider
+}  // namespace ompl

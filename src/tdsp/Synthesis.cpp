@@ -1,0 +1,232 @@
+#include "ompl_glider/tdsp/Synthesis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include "ompl_glider/tdsp/PfTdspSolver.hpp"
+#include "ompl_glider/tdsp/TimeDependentGraph.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            TimeDependentGraph toTimeDependentGraph(const FlowGraph &graph)
+            {
+                TimeDependentGraph tdg;
+                for (const auto &node : graph.nodes())
+                    tdg.addNode(node.name);
+                for (const auto &edge : graph.edges())
+                {
+                    std::vector<double> values;
+                    values.reserve(edge.travelTime.values.size());
+                    for (const auto &value : edge.travelTime.values)
+                        values.push_back(value ? *value : PiecewiseConstant::infinity);
+                    tdg.addEdge(static_cast<std::size_t>(edge.from), static_cast<std::size_t>(edge.to),
+                                PiecewiseConstant(edge.travelTime.times, std::move(values)));
+                }
+                tdg.addGoal(static_cast<std::size_t>(graph.goalNode()));
+                return tdg;
+            }
+        }  // namespace
+
+        double secondsSince(std::chrono::steady_clock::time_point begin)
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        }
+
+        FlowVehicleState stateAfter(const FlowLeg &leg, bool diving)
+        {
+            return {leg.trajectory.back().p, leg.startTime + leg.duration, diving};
+        }
+
+        DiscreteSolution solveDiscrete(const FlowGraph &graph, double departure,
+                                       const std::optional<std::pair<double, double>> &window, const StopRequest &stop)
+        {
+            DiscreteSolution solution;
+            solution.departure = departure;
+            if (stop && stop())
+            {
+                solution.stopped = true;
+                return solution;
+            }
+            const auto begin = std::chrono::steady_clock::now();
+            const TimeDependentGraph tdg = toTimeDependentGraph(graph);
+            PfTdspSolver solver(tdg);
+            PfTdspSolver::Options options;
+            options.stop = stop;
+            solver.solve(options);
+            solution.converged = solver.converged();
+            if (solver.status() == PfTdspSolver::Status::Stopped)
+            {
+                solution.stopped = true;
+                solution.solveSeconds = secondsSince(begin);
+                return solution;
+            }
+            solution.iterations = solver.iterations();
+            solution.breakpoints = solver.totalBreakpoints();
+            for (std::size_t node = 0; node < tdg.numNodes(); ++node)
+            {
+                const auto &travel = solver.travelTime(node);
+                EdgeProfile profile;
+                profile.times = travel.times();
+                for (double value : travel.values())
+                    profile.values.push_back(std::isfinite(value) ? std::optional<double>(value) : std::nullopt);
+                solution.travelTimes.push_back(std::move(profile));
+            }
+            const auto start = static_cast<std::size_t>(graph.startNode());
+            if (window)
+                solution.departure = solver.bestDeparture(start, window->first, window->second).departure;
+            const TdspPath path = solver.path(start, solution.departure);
+            solution.solveSeconds = secondsSince(begin);
+            if (path.nodes.empty())
+                return solution;
+            solution.reachable = true;
+            for (std::size_t k = 0; k < path.nodes.size(); ++k)
+            {
+                solution.nodes.push_back(static_cast<int>(path.nodes[k]));
+                solution.times.push_back(path.times[k]);
+            }
+            solution.travelTime = solution.times.back() - solution.times.front();
+            return solution;
+        }
+        long lineStretch(const FlowGraphNode &node, const Eigen::Vector3d &p, long stretches)
+        {
+            if (!node.hasLine || stretches < 1)
+                return 0;
+            const Eigen::Vector2d along = node.lineB - node.lineA;
+            const double u = (p.head<2>() - node.lineA).dot(along) / along.squaredNorm();
+            return std::clamp(static_cast<long>(std::floor(u * static_cast<double>(stretches))), 0L, stretches - 1);
+        }
+
+        std::optional<double> profileAt(const EdgeProfile &profile, double t)
+        {
+            const auto it = std::upper_bound(profile.times.begin(), profile.times.end(), t);
+            if (it == profile.times.begin())
+                return std::nullopt;
+            return profile.values[static_cast<std::size_t>(it - profile.times.begin()) - 1];
+        }
+
+        double shortcutToGoal(const FlowGraph &graph, SynthesisBranch &branch, const EnvironmentPtr &environment)
+        {
+            if (graph.problem().vehicle.isGlider() || branch.legs.empty())
+                return 0.0;
+            const double arrival = branch.state.t;
+            std::optional<std::pair<std::size_t, FlowLeg>> best;
+            const auto &problem = graph.problem();
+            auto end = [&] { return best ? best->second.startTime + best->second.duration : arrival; };
+            auto offer = [&](std::size_t k, const std::optional<FlowLeg> &leg)
+            {
+                if (!leg || !graph.atGoal(leg->trajectory.back().p) || !(leg->startTime + leg->duration < end()))
+                    return;
+                if (environment)
+                {
+                    std::vector<Eigen::Vector3d> polyline;
+                    for (const auto &sample : leg->trajectory)
+                        polyline.push_back(sample.p);
+                    if (!environment->isPathValid(polyline))
+                        return;
+                }
+                best = std::make_pair(k, *leg);
+            };
+            for (std::size_t k = 0; k < branch.legs.size(); ++k)
+            {
+                const FlowVehicleState from{branch.legs[k].trajectory.front().p, branch.legs[k].startTime, true};
+                const auto centre = graph.shootFar(from, problem.goal, end() - from.t);
+                if (!centre)
+                    continue;
+                offer(k, centre);
+                const Eigen::Vector3d water = AsvModel(problem.vehicle.asvSpeed).waterVelocity(centre->trim.heading);
+                offer(k, graph.shootFar(from,
+                                        nearSideOfGoal(from.p, centre->trajectory.back().p, water, centre->duration,
+                                                       problem.goal, problem.goalTolerance),
+                                        end() - from.t));
+            }
+            if (!best)
+                return 0.0;
+            branch.legs.resize(best->first);
+            branch.legs.push_back(best->second);
+            branch.state = stateAfter(best->second, true);
+            return arrival - branch.state.t;
+        }
+
+        Plan assembleFlowPlan(const FlowGraph &graph, const DiscreteSolution &discrete, const SynthesisBranch &branch,
+                              bool reached, const std::string &plannerName)
+        {
+            const auto &vehicle = graph.problem().vehicle;
+            Plan plan;
+            plan.planner = plannerName;
+            plan.objective = ObjectiveKind::Time;
+            plan.vehicle = vehicle.kind;
+            plan.departureTime = discrete.departure;
+            plan.solved = reached;
+            plan.approximate = !reached && !branch.legs.empty();
+            const EnergyModel energy(vehicle.glider, vehicle.energy);
+            PlanWaypoint first;
+            first.t = discrete.departure;
+            first.state.position = graph.problem().start;
+            if (!branch.legs.empty())
+                first.state.attitude = branch.legs.front().trim;
+            plan.waypoints.push_back(first);
+            for (const auto &leg : branch.legs)
+            {
+                PlanSegment segment;
+                segment.startTime = leg.startTime;
+                segment.duration = leg.duration;
+                segment.from = leg.trajectory.front().p;
+                segment.to = leg.trajectory.back().p;
+                segment.trim = leg.trim;
+                // The vehicle holds the trim into the next node, so a change is paid where the next leg starts.
+                PlanWaypoint waypoint;
+                waypoint.t = leg.startTime + leg.duration;
+                waypoint.state.position = segment.to;
+                waypoint.state.attitude = leg.trim;
+                const auto &previous = plan.waypoints.back();
+                if (vehicle.isGlider())
+                    plan.energy += energy.edge(previous.state.attitude, leg.trim, waypoint.state.attitude,
+                                               previous.state.position.z(), segment.to.z(), leg.duration);
+                else
+                    plan.energy += energy.hotel(leg.duration);
+                plan.segments.push_back(segment);
+                plan.waypoints.push_back(waypoint);
+                for (std::size_t i = plan.trajectory.empty() ? 0 : 1; i < leg.trajectory.size(); ++i)
+                    plan.trajectory.push_back(leg.trajectory[i]);
+            }
+            DiscreteSchedule schedule;
+            for (int node : discrete.nodes)
+                schedule.nodes.push_back(graph.nodes()[static_cast<std::size_t>(node)].name);
+            schedule.scheduleS = discrete.times;
+            schedule.travelTimeS = discrete.travelTime;
+            plan.discrete = schedule;
+            plan.stats["t_lambda_s"] = discrete.travelTime;
+            plan.stats["t_sigma_s"] = plan.duration();
+            plan.stats["tdsp_iterations"] = static_cast<double>(discrete.iterations);
+            plan.stats["tdsp_breakpoints"] = static_cast<double>(discrete.breakpoints);
+            plan.stats["graph_nodes"] = static_cast<double>(graph.nodes().size());
+            plan.stats["graph_edges"] = static_cast<double>(graph.edges().size());
+            plan.stats["graph_partitions"] = static_cast<double>(graph.partitionTimes().size());
+            plan.stats["graph_pieces"] = static_cast<double>(graph.stats().piecesAfterMerge);
+            plan.stats["graph_merge_tolerance_s"] = graph.stats().mergeTolerance;
+            plan.stats["graph_time_resolution_s"] = graph.stats().timeResolution;
+            // Each edge time is rounded up to the lattice by less than one step: the exact functions' T_Lambda along
+            // the same nodes is at most this much shorter.
+            plan.stats["t_lambda_rounding_bound_s"] =
+                static_cast<double>(discrete.nodes.empty() ? 0 : discrete.nodes.size() - 1) *
+                graph.stats().timeResolution;
+            plan.stats["graph_integrations"] = static_cast<double>(graph.stats().integrations);
+            plan.stats["graph_horizon_s"] = graph.settings().horizon;
+            plan.stats["graph_max_edge_duration_s"] = graph.settings().maxEdgeDuration;
+            plan.stats["graph_shot_tolerance_m"] = graph.settings().shooter.tolerance;
+            if (graph.kind() == "grid")
+            {
+                plan.stats["graph_cells_x"] = graph.settings().cellsX;
+                plan.stats["graph_cells_y"] = graph.settings().cellsY;
+            }
+            if (graph.kind() == "prm")
+                plan.stats["prm_radius_m"] = graph.stats().radius;
+            return plan;
+        }
+
+    }  // namespace glider
+}  // namespace ompl
