@@ -31,6 +31,7 @@
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/steer/Integrate.hpp"
+#include "ompl_glider/tdsp/BranchingSynthesis.hpp"
 
 using namespace ompl::glider;
 namespace ob = ompl::base;
@@ -147,8 +148,10 @@ namespace
 
     /** Issue 16: PFTDSP's product is the policy for every departure. Its cost (graph and policy) against one
         baseline query at equal travel time, and 100 departures (every 1% of the first half of the horizon) through
-        the policy (each one solve and one synthesis on the same graph) against 100 baseline queries; 10 of the
-        departures are timed and scaled by 10 for both, with the mean travel time of each over them. */
+        the policy (synthesiseDepartures: one solve, then each departure's synthesis, shifted in a steady flow and
+        started from the previous departure's path in a time-varying one; all 100 run and timed) against 100
+        baseline queries (10 of them timed and scaled by 10). Every departure's plan is re-integrated; the mean
+        travel times are over the 10 departures both ran. */
     void allDepartures(const PftdspRun &run, const FlowGraphProblem &problem, const TimeExpandedSettings &level,
                        double baselineSeconds)
     {
@@ -160,63 +163,51 @@ namespace
             stat("build_time_s"), stat("tdsp_solve_time_s"), policy, policy / baselineSeconds, baselineSeconds);
         const auto &graph = *run.planner->graph();
         const double span = 0.5 * run.plan.stats.at("graph_horizon_s");
-        double pftdsp = 0.0, baseline = 0.0, pftdspTime = 0.0, baselineTime = 0.0;
-        int solved = 0, baselineSolved = 0;
-        for (int k = 0; k < 10; ++k)
+        std::vector<double> departures;
+        for (int k = 0; k < 100; ++k)
+            departures.push_back(span * k / 100.0);
+        double begin = now();
+        const std::vector<DepartureSynthesis> all =
+            synthesiseDepartures(graph, departures, run.planner->branchingSettings());
+        const double pftdsp = now() - begin;
+        double baseline = 0.0, pftdspTime = 0.0, baselineTime = 0.0, allTime = 0.0, worst = 0.0, chainWorst = 0.0;
+        int solved = 0, baselineSolved = 0, allSolved = 0;
+        for (std::size_t k = 0; k < all.size(); ++k)
         {
-            const double departure = span * k / 10.0;
-            double begin = now();
-            const DiscreteSolution discrete = solveDiscrete(graph, departure);
-            const SynthesisResult synthesis = synthesiseBranching(graph, discrete, run.planner->branchingSettings());
-            pftdsp += now() - begin;
-            solved += synthesis.reached ? 1 : 0;
-            if (synthesis.reached)
-                pftdspTime += synthesis.best.state.t - departure;
+            const SynthesisResult &synthesis = all[k].synthesis;
+            if (!synthesis.reached)
+                continue;
+            ++allSolved;
+            const double travel = synthesis.best.state.t - departures[k];
+            allTime += travel;
+            const Plan plan = assembleFlowPlan(graph, all[k].discrete, synthesis.best, true, "PFTDSP");
+            const auto [landing, chain] = reintegrate(plan, *problem.flow, problem.vehicle.asvSpeed, problem.goal);
+            worst = std::max(worst, landing);
+            chainWorst = std::max(chainWorst, chain);
+            if (k % 10 == 0)
+            {
+                ++solved;
+                pftdspTime += travel;
+            }
+        }
+        for (std::size_t k = 0; k < departures.size(); k += 10)
+        {
             begin = now();
-            const TimeExpandedResult result = planTimeExpanded(problem, departure, level);
+            const TimeExpandedResult result = planTimeExpanded(problem, departures[k], level);
             baseline += now() - begin;
             baselineSolved += result.plan.solved ? 1 : 0;
             if (result.plan.solved)
                 baselineTime += result.executedTime;
         }
         std::printf(
-            "   100 departures in [0, %.3g] s: PFTDSP graph + 100 x (solve + synthesis) ~ %.3f s (%d/10 timed "
-            "solved, mean T_sigma %.3f s), baseline 100 queries ~ %.3f s (%d/10 solved, mean T_exec %.3f s): ratio "
-            "%.3f (PFTDSP / baseline)\n",
-            span, policy + 10.0 * pftdsp, solved, solved > 0 ? pftdspTime / solved : 0.0, 10.0 * baseline,
-            baselineSolved, baselineSolved > 0 ? baselineTime / baselineSolved : 0.0,
-            (policy + 10.0 * pftdsp) / (10.0 * baseline));
-        if (problem.flow->isTimeVarying())
-            return;
-        // In a static flow a path departing later is the first one shifted in time, exactly (the flow does not
-        // depend on time); so is the baseline's, which one query would then also serve.
-        const DiscreteSolution first = solveDiscrete(graph, 0.0);
-        const SynthesisResult once = synthesiseBranching(graph, first, run.planner->branchingSettings());
-        if (!once.reached)
-            return;
-        double begin = now();
-        Plan shifted;
-        for (int k = 0; k < 100; ++k)
-        {
-            const double departure = 2.0 * span * k / 100.0;
-            const DiscreteSolution discrete = solveDiscrete(graph, departure);
-            SynthesisBranch branch = once.best;
-            branch.state.t += departure;
-            for (auto &leg : branch.legs)
-            {
-                leg.startTime += departure;
-                for (auto &sample : leg.trajectory)
-                    sample.t += departure;
-            }
-            shifted = assembleFlowPlan(graph, discrete, branch, true, "PFTDSP");
-        }
-        const double reuse = now() - begin + once.seconds;
-        const auto [worst, chain] = reintegrate(shifted, *problem.flow, problem.vehicle.asvSpeed, problem.goal);
-        std::printf(
-            "   static flow, one synthesis shifted to every departure: PFTDSP graph + 100 solves + 1 synthesis = "
-            "%.3f s, ratio %.3f against 100 baseline queries (the last departure's plan re-integrated: worst "
-            "segment landing %.2e m, chain ends %.3f m from the goal)\n",
-            policy + reuse, (policy + reuse) / (10.0 * baseline), worst, chain);
+            "   100 departures in [0, %.3g] s: PFTDSP graph + 100 departures = %.3f + %.3f s (%d/100 solved, mean "
+            "T_sigma %.3f s over all, %.3f s over the 10 the baseline ran, %d/10 solved), baseline 100 queries ~ %.3f "
+            "s (%d/10 solved, mean T_exec %.3f s): ratio %.3f (PFTDSP / baseline); every plan re-integrated: worst "
+            "segment landing %.2e m, chain ends at most %.3f m from the goal\n",
+            span, policy, pftdsp, allSolved, allSolved > 0 ? allTime / allSolved : 0.0,
+            solved > 0 ? pftdspTime / solved : 0.0, solved, 10.0 * baseline, baselineSolved,
+            baselineSolved > 0 ? baselineTime / baselineSolved : 0.0, (policy + pftdsp) / (10.0 * baseline), worst,
+            chainWorst);
     }
 
     /** One level of the baseline's lattice, as run. */

@@ -409,7 +409,7 @@ namespace ompl
             }
             SynthesisResult synthesis = synthesise(*graph_, discrete_, stop);
             const double shortcut =
-                shortcut_ && synthesis.reached && !stop() ? shortcutToGoal(*graph_, synthesis.best, environment_) : 0.0;
+                shortcut_ && synthesis.reached ? shortcutToGoal(*graph_, synthesis.best, environment_, stop) : 0.0;
             plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());
             plan_.stats["shortcut_gain_s"] = shortcut;
             plan_.failureReason = synthesis.failure;

@@ -384,7 +384,9 @@ namespace ompl
             Move goalMove{goal, 0.0, 0.0};
             for (std::size_t popped = 0; !queue.empty() && queue.top().first < goalArrival; ++popped)
             {
-                if (popped % 1024 == 0 && stop && stop())
+                // A label's moves (every heading, each averaging the current) take tens of microseconds: polling every
+                // 64 labels sees a stop within milliseconds even on a loaded machine.
+                if (popped % 64 == 0 && stop && stop())
                 {
                     result.failure = "stopped by the termination condition";
                     break;

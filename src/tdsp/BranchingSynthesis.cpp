@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -14,6 +15,11 @@ namespace ompl
     {
         namespace
         {
+            /** How far past a replayed path's arrival (a fraction of its travel time) the search started from it
+                still expands: the predicted arrivals t' + T_s'(t') are not lower bounds, and a search cut at the
+                replay's own arrival keeps it too often where another departure's path is no longer the best. */
+            constexpr double kReplaySlack = 0.05;
+
             /** A branch with the node whose state line it last crossed and its ranking score. */
             struct Candidate
             {
@@ -119,7 +125,7 @@ namespace ompl
                                      const std::vector<FlowControl> &controls, const SynthesisSettings &settings,
                                      const StopRequest &stop, std::atomic<std::size_t> &integrations,
                                      const std::vector<Candidate> &starts, std::optional<SynthesisBranch> &fastest,
-                                     std::string &failure)
+                                     double slack, std::string &failure)
             {
                 struct Entry
                 {
@@ -186,7 +192,13 @@ namespace ompl
                 // The earliest completed arrival so far: a branch can only rank below it by crossing a line before
                 // it (its score is at least its time), so no propagation needs to run past it. Updated between
                 // batches only, so the search does not depend on the thread count.
-                double firstArrival = fastest ? fastest->state.t : std::numeric_limits<double>::infinity();
+                // A known path bounds the search at its arrival, or \a slack (a fraction of its travel time) later.
+                auto bound = [&]
+                {
+                    return fastest ? fastest->state.t + slack * (fastest->state.t - discrete.departure)
+                                   : std::numeric_limits<double>::infinity();
+                };
+                double firstArrival = bound();
                 while (!open.empty() && expansions < settings.maxExpansions)
                 {
                     if (stop && stop())
@@ -199,13 +211,15 @@ namespace ompl
                     {
                         const auto [score, index] = open.top();
                         // A path already known (the schedule's) arrives no later than anything still open promises.
-                        if (batch.empty() && fastest && !(score < fastest->state.t))
+                        if (batch.empty() && !(score < bound()))
                             return expansions;
                         if (tree[index].complete)
                         {
                             if (batch.empty())
                             {
-                                fastest = rebuild(index);
+                                SynthesisBranch found = rebuild(index);
+                                if (!fastest || found.state.t < fastest->state.t)
+                                    fastest = std::move(found);
                                 return expansions;
                             }
                             // Expand the batch first: one of its branches may still finish earlier.
@@ -312,7 +326,8 @@ namespace ompl
         }
 
         SynthesisResult synthesiseBranching(const FlowGraph &graph, const DiscreteSolution &discrete,
-                                            const SynthesisSettings &requested, const StopRequest &stop)
+                                            const SynthesisSettings &requested, const StopRequest &stop,
+                                            const std::optional<SynthesisBranch> &known)
         {
             SynthesisSettings settings = requested;
             if (!(settings.maxStageDuration > 0.0))
@@ -338,8 +353,11 @@ namespace ompl
             std::optional<SynthesisBranch> fastest;
             auto offerComplete = [&](const std::vector<Candidate> &arrived)
             {
+                // One shot per kept branch (hundreds with many branches): the stop is polled before each.
                 for (const auto &candidate : arrived)
                 {
+                    if (stop && stop())
+                        break;
                     auto done = finish(graph, candidate.branch, integrations);
                     if (done && (!fastest || done->state.t < fastest->state.t))
                         fastest = std::move(done);
@@ -393,20 +411,23 @@ namespace ompl
                 // A search sized from the graph (no explicit limit) starts from the schedule's path when it has one
                 // (it costs a few stages): only branches that promise to arrive before it are expanded, it stands if
                 // none does, and a search that runs out still leaves a solved graph with a plan.
-                SynthesisResult known;
-                if (requested.maxExpansions == 0)
+                // A path known to reach the goal (another departure's, replayed) bounds the search the same way.
+                SynthesisResult scheduled;
+                if (known)
+                    fastest = known;
+                else if (requested.maxExpansions == 0)
                 {
                     SynthesisSettings schedule = settings;
                     schedule.mode = "schedule";
-                    known = synthesiseBranching(graph, discrete, schedule, stop);
-                    integrations += known.integrations;
-                    if (known.reached)
-                        fastest = std::move(known.best);
+                    scheduled = synthesiseBranching(graph, discrete, schedule, stop);
+                    integrations += scheduled.integrations;
+                    if (scheduled.reached)
+                        fastest = std::move(scheduled.best);
                 }
                 result.stages = searchPolicy(graph, discrete, controls, settings, stop, integrations, beam, fastest,
-                                             result.failure);
-                if (!fastest && !known.failure.empty())
-                    result.failure += "; in schedule mode: " + known.failure;
+                                             known ? kReplaySlack : 0.0, result.failure);
+                if (!fastest && !scheduled.failure.empty())
+                    result.failure += "; in schedule mode: " + scheduled.failure;
             }
             if (fastest)
             {
@@ -425,5 +446,90 @@ namespace ompl
             return result;
         }
 
+        std::optional<SynthesisBranch> replayAt(const FlowGraph &graph, const SynthesisBranch &path, double departure,
+                                                std::size_t &integrations)
+        {
+            if (graph.problem().vehicle.isGlider() || path.legs.empty())
+                return std::nullopt;
+            const auto &environment = graph.problem().environment;
+            const Eigen::Vector2d lower = graph.problem().lower.head<2>(), upper = graph.problem().upper.head<2>();
+            SynthesisBranch branch{{graph.problem().start, departure, true}, {}};
+            const auto never = [](const Eigen::Vector3d &) { return 1.0; };
+            for (const auto &leg : path.legs)
+            {
+                ++integrations;
+                FlowHold held = graph.hold(branch.state, {leg.trim.heading, 0.0}, leg.duration, never);
+                if (held.failed || held.legs.empty())
+                    return std::nullopt;
+                for (auto &piece : held.legs)
+                {
+                    std::vector<Eigen::Vector3d> polyline;
+                    for (const auto &sample : piece.trajectory)
+                    {
+                        const Eigen::Vector2d p = sample.p.head<2>();
+                        if ((p.array() < lower.array()).any() || (p.array() > upper.array()).any())
+                            return std::nullopt;
+                        polyline.push_back(sample.p);
+                    }
+                    if (environment && !environment->isPathValid(polyline))
+                        return std::nullopt;
+                    branch.legs.push_back(std::move(piece));
+                }
+                branch.state = stateAfter(branch.legs.back(), true);
+            }
+            std::atomic<std::size_t> shots{0};
+            auto done = finish(graph, std::move(branch), shots);
+            integrations += shots;
+            return done;
+        }
+
+        std::vector<DepartureSynthesis> synthesiseDepartures(const FlowGraph &graph,
+                                                             const std::vector<double> &departures,
+                                                             const SynthesisSettings &settings, const StopRequest &stop)
+        {
+            std::vector<DepartureSynthesis> out;
+            out.reserve(departures.size());
+            std::vector<DiscreteSolution> discretes = solveDiscreteAt(graph, departures, stop);
+            const bool steady = !graph.problem().flow->isTimeVarying();
+            // The last departure that reached the goal: shifted (steady flow) or replayed (time-varying) to the next.
+            std::optional<std::size_t> previous;
+            for (std::size_t k = 0; k < departures.size(); ++k)
+            {
+                if (stop && stop())
+                    break;
+                const auto begin = std::chrono::steady_clock::now();
+                DepartureSynthesis next{std::move(discretes[k]), {}};
+                const double departure = next.discrete.departure;
+                if (steady && previous && next.discrete.reachable)
+                {
+                    // The flow does not depend on time: a later departure's path is the earlier one shifted, exactly.
+                    const double shift = departure - out[*previous].discrete.departure;
+                    next.synthesis = out[*previous].synthesis;
+                    SynthesisBranch &branch = next.synthesis.best;
+                    branch.state.t += shift;
+                    for (auto &leg : branch.legs)
+                    {
+                        leg.startTime += shift;
+                        for (auto &sample : leg.trajectory)
+                            sample.t += shift;
+                    }
+                    next.synthesis.integrations = 0;
+                }
+                else
+                {
+                    std::size_t replays = 0;
+                    std::optional<SynthesisBranch> known;
+                    if (previous && next.discrete.reachable && settings.mode == "policy")
+                        known = replayAt(graph, out[*previous].synthesis.best, departure, replays);
+                    next.synthesis = synthesiseBranching(graph, next.discrete, settings, stop, known);
+                    next.synthesis.integrations += replays;
+                }
+                next.synthesis.seconds = secondsSince(begin);
+                out.push_back(std::move(next));
+                if (out.back().synthesis.reached)
+                    previous = out.size() - 1;
+            }
+            return out;
+        }
     }  // namespace glider
 }  // namespace ompl

@@ -370,8 +370,9 @@ namespace ompl
                 // First every root tries straight connections to points spread along the target (in a steady
                 // current the fastest way across a stage is straight, which random extensions rarely find).
                 const std::size_t spread = static_cast<std::size_t>(std::max(1, settings.branches));
-                for (std::size_t r = 0; r < roots.size() && !(stop && stop()); ++r)
-                    for (std::size_t i = 0; i < spread; ++i)
+                // Each extension integrates a whole edge per candidate: the stop is polled before every one.
+                for (std::size_t r = 0; r < roots.size(); ++r)
+                    for (std::size_t i = 0; i < spread && !(stop && stop()); ++i)
                         extend(r, stage.along((static_cast<double>(i) + 0.5) / static_cast<double>(spread)), true);
                 for (int s = 0; s < settings.samplesPerStage; ++s)
                 {

@@ -41,56 +41,105 @@ namespace ompl
             return {leg.trajectory.back().p, leg.startTime + leg.duration, diving};
         }
 
+        namespace
+        {
+            /** The policy solved once, with the fields every departure's solution shares. */
+            struct SolvedPolicy
+            {
+                DiscreteSolution shared;
+                std::optional<PfTdspSolver> solver;
+            };
+
+            SolvedPolicy solvePolicy(const TimeDependentGraph &tdg, const StopRequest &stop)
+            {
+                SolvedPolicy policy;
+                if (stop && stop())
+                {
+                    policy.shared.stopped = true;
+                    return policy;
+                }
+                PfTdspSolver &solver = policy.solver.emplace(tdg);
+                PfTdspSolver::Options options;
+                options.stop = stop;
+                solver.solve(options);
+                DiscreteSolution &shared = policy.shared;
+                shared.converged = solver.converged();
+                if (solver.status() == PfTdspSolver::Status::Stopped)
+                {
+                    shared.stopped = true;
+                    return policy;
+                }
+                shared.iterations = solver.iterations();
+                shared.breakpoints = solver.totalBreakpoints();
+                for (std::size_t node = 0; node < tdg.numNodes(); ++node)
+                {
+                    const auto &travel = solver.travelTime(node);
+                    EdgeProfile profile;
+                    profile.times = travel.times();
+                    for (double value : travel.values())
+                        profile.values.push_back(std::isfinite(value) ? std::optional<double>(value) : std::nullopt);
+                    shared.travelTimes.push_back(std::move(profile));
+                }
+                return policy;
+            }
+
+            /** Follow the solved policy from the start at \a solution.departure. */
+            void follow(const PfTdspSolver &solver, const FlowGraph &graph, DiscreteSolution &solution)
+            {
+                const TdspPath path = solver.path(static_cast<std::size_t>(graph.startNode()), solution.departure);
+                if (path.nodes.empty())
+                    return;
+                solution.reachable = true;
+                for (std::size_t k = 0; k < path.nodes.size(); ++k)
+                {
+                    solution.nodes.push_back(static_cast<int>(path.nodes[k]));
+                    solution.times.push_back(path.times[k]);
+                }
+                solution.travelTime = solution.times.back() - solution.times.front();
+            }
+        }  // namespace
+
         DiscreteSolution solveDiscrete(const FlowGraph &graph, double departure,
                                        const std::optional<std::pair<double, double>> &window, const StopRequest &stop)
         {
-            DiscreteSolution solution;
-            solution.departure = departure;
-            if (stop && stop())
-            {
-                solution.stopped = true;
-                return solution;
-            }
             const auto begin = std::chrono::steady_clock::now();
             const TimeDependentGraph tdg = toTimeDependentGraph(graph);
-            PfTdspSolver solver(tdg);
-            PfTdspSolver::Options options;
-            options.stop = stop;
-            solver.solve(options);
-            solution.converged = solver.converged();
-            if (solver.status() == PfTdspSolver::Status::Stopped)
+            SolvedPolicy policy = solvePolicy(tdg, stop);
+            DiscreteSolution solution = std::move(policy.shared);
+            solution.departure = departure;
+            if (!solution.stopped)
             {
-                solution.stopped = true;
+                if (window)
+                    solution.departure =
+                        policy.solver
+                            ->bestDeparture(static_cast<std::size_t>(graph.startNode()), window->first, window->second)
+                            .departure;
+                follow(*policy.solver, graph, solution);
+            }
+            if (policy.solver)
                 solution.solveSeconds = secondsSince(begin);
-                return solution;
-            }
-            solution.iterations = solver.iterations();
-            solution.breakpoints = solver.totalBreakpoints();
-            for (std::size_t node = 0; node < tdg.numNodes(); ++node)
-            {
-                const auto &travel = solver.travelTime(node);
-                EdgeProfile profile;
-                profile.times = travel.times();
-                for (double value : travel.values())
-                    profile.values.push_back(std::isfinite(value) ? std::optional<double>(value) : std::nullopt);
-                solution.travelTimes.push_back(std::move(profile));
-            }
-            const auto start = static_cast<std::size_t>(graph.startNode());
-            if (window)
-                solution.departure = solver.bestDeparture(start, window->first, window->second).departure;
-            const TdspPath path = solver.path(start, solution.departure);
-            solution.solveSeconds = secondsSince(begin);
-            if (path.nodes.empty())
-                return solution;
-            solution.reachable = true;
-            for (std::size_t k = 0; k < path.nodes.size(); ++k)
-            {
-                solution.nodes.push_back(static_cast<int>(path.nodes[k]));
-                solution.times.push_back(path.times[k]);
-            }
-            solution.travelTime = solution.times.back() - solution.times.front();
             return solution;
         }
+
+        std::vector<DiscreteSolution> solveDiscreteAt(const FlowGraph &graph, const std::vector<double> &departures,
+                                                      const StopRequest &stop)
+        {
+            const auto begin = std::chrono::steady_clock::now();
+            const TimeDependentGraph tdg = toTimeDependentGraph(graph);
+            SolvedPolicy policy = solvePolicy(tdg, stop);
+            policy.shared.solveSeconds = policy.solver ? secondsSince(begin) : 0.0;
+            std::vector<DiscreteSolution> solutions;
+            for (double departure : departures)
+            {
+                DiscreteSolution solution = policy.shared;
+                solution.departure = departure;
+                if (!solution.stopped)
+                    follow(*policy.solver, graph, solution);
+                solutions.push_back(std::move(solution));
+            }
+            return solutions;
+        }
+
         long lineStretch(const FlowGraphNode &node, const Eigen::Vector3d &p, long stretches)
         {
             if (!node.hasLine || stretches < 1)
@@ -108,7 +157,8 @@ namespace ompl
             return profile.values[static_cast<std::size_t>(it - profile.times.begin()) - 1];
         }
 
-        double shortcutToGoal(const FlowGraph &graph, SynthesisBranch &branch, const EnvironmentPtr &environment)
+        double shortcutToGoal(const FlowGraph &graph, SynthesisBranch &branch, const EnvironmentPtr &environment,
+                              const StopRequest &stop)
         {
             if (graph.problem().vehicle.isGlider() || branch.legs.empty())
                 return 0.0;
@@ -130,7 +180,7 @@ namespace ompl
                 }
                 best = std::make_pair(k, *leg);
             };
-            for (std::size_t k = 0; k < branch.legs.size(); ++k)
+            for (std::size_t k = 0; k < branch.legs.size() && !(stop && stop()); ++k)
             {
                 const FlowVehicleState from{branch.legs[k].trajectory.front().p, branch.legs[k].startTime, true};
                 const auto centre = graph.shootFar(from, problem.goal, end() - from.t);

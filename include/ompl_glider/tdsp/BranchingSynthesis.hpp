@@ -2,7 +2,9 @@
 #define OMPL_GLIDER_TDSP_BRANCHING_SYNTHESIS_
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 #include "ompl_glider/tdsp/Synthesis.hpp"
 
 namespace ompl
@@ -43,9 +45,41 @@ namespace ompl
             best first by predicted arrival t' + T_s'(t') over crossings of any state line (roadmap: shots along every
             out-edge at the actual time); "schedule" follows Lambda line by line keeping the N arrivals closest to the
             schedule (roadmap: shots along Lambda). Either way the goal is reached by a final shot when the last
-            crossing is not already within its tolerance, and the fastest complete branch wins. */
+            crossing is not already within its tolerance, and the fastest complete branch wins. In policy mode
+            the search starts from \a known, a path that reaches the goal from this departure, when one is given,
+            instead of the schedule's path. */
         SynthesisResult synthesiseBranching(const FlowGraph &graph, const DiscreteSolution &discrete,
-                                            const SynthesisSettings &settings, const StopRequest &stop = StopRequest());
+                                            const SynthesisSettings &settings, const StopRequest &stop = StopRequest(),
+                                            const std::optional<SynthesisBranch> &known = std::nullopt);
+
+        /** \brief An ASV's path \a path (from the start) flown again from the start at \a departure: every leg's
+            heading held for the leg's duration, checked against the graph's bounds and environment, then finished at
+           the goal as a synthesis is (within tolerance, or one more shot). Nothing for a glider, or when the replay
+           leaves the domain or the forecast, hits an obstacle or cannot finish. Counts its integrations in \a
+            integrations. */
+        std::optional<SynthesisBranch> replayAt(const FlowGraph &graph, const SynthesisBranch &path, double departure,
+                                                std::size_t &integrations);
+
+        /** \brief One departure of synthesiseDepartures(): the discrete solution and the synthesis. */
+        struct DepartureSynthesis
+        {
+            /** \brief The policy followed from the start at this departure. */
+            DiscreteSolution discrete;
+            /** \brief Its continuous path (seconds: the wall time of this departure alone). */
+            SynthesisResult synthesis;
+        };
+
+        /** \brief Branching synthesis for many departures (ascending) on one graph: the policy is solved once
+            (solveDiscreteAt). In a steady flow every departure after the first that reached the goal gets that path
+            shifted in time, which is exact (the flow does not depend on time). In a time-varying flow each
+            departure's policy search (mode "policy") starts from the previous reached departure's path replayed at
+            its own departure (replayAt) instead of the schedule's path; it still expands every branch that promises
+            to arrive sooner, so the result only gets faster than the replay. Stops between departures when \a stop
+            turns true (the result then has fewer entries). */
+        std::vector<DepartureSynthesis> synthesiseDepartures(const FlowGraph &graph,
+                                                             const std::vector<double> &departures,
+                                                             const SynthesisSettings &settings,
+                                                             const StopRequest &stop = StopRequest());
 
     }  // namespace glider
 }  // namespace ompl

@@ -48,6 +48,12 @@ namespace ompl
                                        const std::optional<std::pair<double, double>> &window = std::nullopt,
                                        const StopRequest &stop = StopRequest());
 
+        /** \brief Solve the flow graph's policy once and follow it from the start node at every one of \a
+            departures: the same solutions as solveDiscrete at each, for one solve (solveSeconds, iterations and
+            travel times are the shared solve's). */
+        std::vector<DiscreteSolution> solveDiscreteAt(const FlowGraph &graph, const std::vector<double> &departures,
+                                                      const StopRequest &stop = StopRequest());
+
         /** \brief A partial continuous path during synthesis: where it is and how it got there. */
         struct SynthesisBranch
         {
@@ -87,8 +93,10 @@ namespace ompl
             shot straight to the goal, and the earliest arrival that also avoids \a environment (may be null)
             replaces the rest of the path. In a current uniform in space the fastest path holds one heading (Zermelo),
             which the shot from the start finds; elsewhere a shot can only cut corners, and a glider's sawtooth is
-            left alone. Returns the time saved (s). */
-        double shortcutToGoal(const FlowGraph &graph, SynthesisBranch &branch, const EnvironmentPtr &environment);
+            left alone. Polls \a stop between legs (cut short, the best shortcut found so far stands). Returns the time
+            saved (s). */
+        double shortcutToGoal(const FlowGraph &graph, SynthesisBranch &branch, const EnvironmentPtr &environment,
+                              const StopRequest &stop = StopRequest());
 
         /** \brief The pinned Plan of a synthesised path: a waypoint at every control change (state-line crossings
             and sawtooth inversions), one segment per leg, the joined trajectory, the EnergyModel energy over the
