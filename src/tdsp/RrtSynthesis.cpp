@@ -503,10 +503,20 @@ namespace ompl
                                             integrations, stopped);
                         if (stopped)
                             break;
+                        // One final shot per root (hundreds with many branches): the stop is polled before each.
                         if (target == graph.goalNode())
                             for (const auto &root : roots)
+                            {
+                                if (stop && stop())
+                                {
+                                    stopped = true;
+                                    break;
+                                }
                                 if (auto done = shootGoal(graph, root, environment, integrations))
                                     arrived.push_back(std::move(*done));
+                            }
+                        if (stopped)
+                            break;
                         if (arrived.empty() && blocked.empty())
                             blocked = graph.nodes()[static_cast<std::size_t>(fromNode)].name + " to " +
                                       graph.nodes()[static_cast<std::size_t>(target)].name;
