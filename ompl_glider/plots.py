@@ -9,6 +9,7 @@ Every function takes plain dicts as read from the files the command writes (docs
 - ``depth_profile_figure``: depth against time over the along-track current, with the seabed and the buoyancy
   inversions marked (the irregular sawtooth).
 - ``side_view_figure``: depth against x for planar (x-z) scenarios.
+- ``front_figure``: the energy-time front of an arrival deadline (energy against duration, the deadline marked).
 - ``tdsp_figure``: travel-time functions and policies of TDSP nodes against departure time (small multiples).
 - ``benchmark_figures``: Planner Arena database plots (solved share, time, cost; cost against time).
 
@@ -36,6 +37,7 @@ PATH = "#d7301f"
 ZONE = "#c51b7d"
 DIVE = "#2166ac"
 CLIMB = "#b2182b"
+REPLAY = "#7b3294"
 PINNED = ("solved", "planner", "objective", "waypoints", "segments", "trajectory")
 # Light end to mid blue only, so that black current arrows stay readable over the strongest currents.
 SPEED_CMAP = matplotlib.colors.LinearSegmentedColormap.from_list(
@@ -76,10 +78,11 @@ def load_flow_samples(path):
     return load_json(path)
 
 
-def trajectory_array(result):
-    """The trajectory as an (n, 4) array of t, x, y, z."""
-    traj = np.asarray(result.get("trajectory") or [], dtype=float)
-    if traj.size == 0:
+def trajectory_array(result, key="trajectory"):
+    """The trajectory as an (n, 4) array of t, x, y, z (the waypoints when it is empty); with another ``key``
+    (``replay_trajectory``) that track, empty when absent."""
+    traj = np.asarray(result.get(key) or [], dtype=float).reshape(-1, 4)
+    if traj.size == 0 and key == "trajectory":
         wps = result.get("waypoints") or []
         traj = np.array([[w["t"], w["x"], w["y"], w["z"]] for w in wps], dtype=float).reshape(-1, 4)
     return traj
@@ -283,6 +286,14 @@ def _draw_path(ax, result, units, until=None, label=True):
             px = np.interp(until, traj[:, 0], traj[:, 1]) / s
             py = np.interp(until, traj[:, 0], traj[:, 2]) / s
             ax.plot(px, py, "o", ms=7, mfc=PATH, mec="white", mew=1.5, zorder=8)
+    replay = trajectory_array(result, "replay_trajectory")
+    if len(replay):
+        # The plan flown open loop in the true (time-varying) forecast: where a pilot's vehicle would go.
+        shown = replay if until is None else replay[replay[:, 0] <= until]
+        ax.plot(shown[:, 1] / s, shown[:, 2] / s, color=REPLAY, lw=1.6, ls=(0, (5, 2)), zorder=6,
+                label="open-loop replay in the true flow" if label and until is None else None)
+        if until is None or len(shown) == len(replay):
+            ax.plot(replay[-1, 1] / s, replay[-1, 2] / s, "X", ms=8, mfc=REPLAY, mec="white", zorder=8)
     wps = result["waypoints"]
     segs = result["segments"]
     if result.get("vehicle") != "asv":
@@ -314,6 +325,9 @@ def _legend_handles(result, flow):
     handles = [Line2D([], [], color=PATH, lw=2.2, label="planned path"),
                Line2D([], [], ls="", marker="o", ms=8, mfc="#1a9641", mec="white", label="start"),
                Line2D([], [], ls="", marker="*", ms=13, mfc="#fdae61", mec="#444444", label="goal (tolerance)")]
+    if result.get("replay_trajectory"):
+        handles.append(Line2D([], [], color=REPLAY, lw=1.6, ls=(0, (5, 2)), marker="X", mfc=REPLAY, mec="white",
+                              markevery=[1], label="open-loop replay in the true flow (end)"))
     if result.get("vehicle") != "asv":
         handles += [Line2D([], [], ls="", marker="v", ms=6, mfc=DIVE, mec="white", label="node: dive"),
                     Line2D([], [], ls="", marker="^", ms=6, mfc=CLIMB, mec="white", label="node: climb")]
@@ -565,6 +579,36 @@ def side_view_figure(result, flow=None):
 
 # ------------------------------------------------------------------------------------------------ TDSP
 
+def front_figure(result):
+    """Energy against duration of the plans an arrival deadline tried (``energy_time_front``), the deadline and the
+    chosen plan marked: what arriving earlier costs."""
+    front = result.get("energy_time_front") or {}
+    points = front.get("points") or []
+    if not points:
+        raise PlotError("no energy_time_front in the result")
+    hours = np.array([p["duration_s"] for p in points]) / 3600.0
+    energy = np.array([p["energy_J"] for p in points]) / 1000.0
+    fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+    ax.step(hours, energy, where="post", color="#999999", lw=1.0, zorder=1)
+    ax.plot(hours, energy, "o", ms=7, mfc=PATH, mec="white", zorder=3, label="plans (time price in W)")
+    for h, e, p in zip(hours, energy, points):
+        ax.annotate("%.3g W" % p["price_w"], (h, e), textcoords="offset points", xytext=(6, 4), fontsize=8)
+    deadline = front.get("arrive_by_s")
+    departure = result.get("departure_time_s", 0.0)
+    if deadline is not None:
+        ax.axvline((deadline - departure) / 3600.0, color="#444444", ls="--", lw=1.0,
+                   label="arrival deadline (from this departure)")
+    if result.get("solved"):
+        ax.plot(result["duration_s"] / 3600.0, result["energy_J"] / 1000.0, "*", ms=16, mfc="#fdae61",
+                mec="#444444", zorder=4, label="chosen: least energy in time")
+    ax.set_xlabel("duration (h)")
+    ax.set_ylabel("energy (kJ)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(_title(result) + "\nenergy against duration: less time never costs less energy", fontsize=11)
+    return fig
+
+
 def _pf_steps(times, values, t_end):
     """Step-plot arrays of a left-closed PF (None = not traversable) up to t_end."""
     xs, ys = [], []
@@ -788,6 +832,8 @@ def plot_result(result, out_dir, flow=None, dpi=150):
         if not planar:
             written.append(_save(view_3d_figure(result, flow), out_dir, "view_3d.png", dpi))
         written.append(_save(depth_profile_figure(result, flow), out_dir, "depth_profile.png", dpi))
+    if (result.get("energy_time_front") or {}).get("points"):
+        written.append(_save(front_figure(result), out_dir, "pareto.png", dpi))
     return written
 
 

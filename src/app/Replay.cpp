@@ -41,12 +41,17 @@ namespace ompl
                     const Trajectory chained = integrateConstantVelocity(flow, water(segment), p, segment.startTime,
                                                                          segment.duration, settings);
                     for (const auto &sample : chained)
+                    {
                         if (!replay.grounded && !valid(sample.p))
                         {
                             replay.grounded = true;
                             replay.groundedAt = sample.t;
                             replay.groundedAt3d = sample.p;
                         }
+                        if (replay.track.empty() || sample.t >= replay.track.back().t + PlanReplay::trackSpacing ||
+                            &sample == &chained.back())
+                            replay.track.push_back(sample);
+                    }
                     p = chained.back().p;
                 }
                 catch (const OutOfDomainError &)

@@ -29,7 +29,7 @@ namespace ompl
             return PlannerRegistry::global().check(name);
         }
 
-        Plan solveMission(const Mission &mission)
+        Plan solveMission(const Mission &mission, PlanReplay *replayOut)
         {
             const PlannerRegistry &registry = PlannerRegistry::global();
             if (const std::string unknown = registry.check(mission.planner); !unknown.empty())
@@ -77,14 +77,17 @@ namespace ompl
                 plan.failureReason = "interrupted (SIGINT): " + plan.failureReason;
             if (mission.frozenFlowTime)
                 plan.stats["frozen_flow_time_s"] = *mission.frozenFlowTime;
-            // What a pilot would see: the segments flown open loop in the forecast as it evolves.
+            // What a pilot would see: the segments flown open loop in the forecast as it evolves (in a static
+            // flow that is the plan itself).
             if (plan.waypoints.size() > 1 && (mission.frozenFlowTime || mission.flow->isTimeVarying()))
             {
-                const PlanReplay replay = replayPlan(plan, *mission.flow, mission);
+                PlanReplay replay = replayPlan(plan, *mission.flow, mission);
                 plan.stats["replay_goal_distance_m"] = replay.goalDistance;
                 plan.stats["replay_grounded"] = replay.grounded ? 1.0 : 0.0;
                 if (replay.grounded)
                     plan.stats["replay_grounded_at_s"] = replay.groundedAt;
+                if (replayOut)
+                    *replayOut = std::move(replay);
             }
             const bool cutShort = interruptRequested() ||
                                   (plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0) ||

@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
+#include "ompl_glider/app/Tradeoff.hpp"
 #include "ompl_glider/io/Plots.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
@@ -153,6 +154,19 @@ namespace ompl
                 return out;
             }
 
+            /** The energy-time front of an arrival deadline, one line a plan. */
+            std::string frontSummary(const ResultExtras &extras)
+            {
+                if (extras.front.empty())
+                    return "";
+                std::string out = "  front       energy against duration (time price, energy, duration):\n";
+                for (const TradeoffPoint &p : extras.front)
+                    out += formatNumber("              %8.3g W", p.priceW) + formatNumber("  %12.1f J", p.energyJ) +
+                           formatNumber("  %8.2f h", p.durationS / 3600.0) +
+                           (extras.arriveBy && p.arrivalS <= *extras.arriveBy ? "  in time\n" : "  late\n");
+                return out;
+            }
+
             void runPlan(const PlanOptions &options)
             {
                 if (options.quiet)
@@ -187,9 +201,13 @@ namespace ompl
                     solve.params[kv.substr(0, eq)] = kv.substr(eq + 1);
                 }
                 const Mission mission = makeMission(scenario, solve);
-                const Plan plan = solveMission(mission);
+                const MissionOutcome outcome = planMission(mission);
+                const Plan &plan = outcome.plan;
                 const PlanCheckReport check = checkMissionPlan(plan, mission);
-                std::string report = planSummary(plan, check);
+                std::string report;
+                for (const std::string &note : outcome.notes)
+                    report += note + "\n";
+                report += planSummary(plan, check) + frontSummary(outcome.extras);
                 if (hasSawtoothBaselines(scenario))
                 {
                     const auto table = sawtoothBaselines(scenario);
@@ -210,7 +228,7 @@ namespace ompl
                     std::cout << "\n" << report << std::flush;
                 if (!options.out.empty())
                 {
-                    writeResultJson(plan, scenario, (out / "result.json").string());
+                    writeResultJson(plan, scenario, (out / "result.json").string(), outcome.extras);
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
                     // Pictures are a convenience: a missing Python or matplotlib never fails the plan, and an
                     // interrupted run stops at once rather than spend seconds drawing.

@@ -260,7 +260,7 @@ namespace ompl
             }
         }  // namespace
 
-        nlohmann::json planToJson(const Plan &plan, const Scenario *scenario)
+        nlohmann::json planToJson(const Plan &plan, const Scenario *scenario, const ResultExtras &extras)
         {
             const GeoFrame *geo = (scenario && scenario->geo) ? &*scenario->geo : nullptr;
             const bool asv = plan.vehicle == VehicleKind::Asv;
@@ -343,6 +343,53 @@ namespace ompl
                     trajectoryLonLat.push_back(lonLat(*geo, tp.p.x(), tp.p.y()));
             }
             j["trajectory"] = trajectory;
+            if (!extras.replay.empty())
+            {
+                json replay = json::array();
+                json replayLonLat = json::array();
+                for (std::size_t i = 0; i < extras.replay.size(); ++i)
+                {
+                    const TrajectoryPoint &tp = extras.replay[i];
+                    const std::string field = "replay_trajectory[" + std::to_string(i) + "]";
+                    replay.push_back({finite(tp.t, field), finite(tp.p.x(), field), finite(tp.p.y(), field),
+                                      finite(tp.p.z(), field)});
+                    if (geo)
+                        replayLonLat.push_back(lonLat(*geo, tp.p.x(), tp.p.y()));
+                }
+                j["replay_trajectory"] = replay;
+                if (geo)
+                    j["replay_trajectory_lonlat"] = replayLonLat;
+            }
+            if (extras.arriveBy || !extras.front.empty())
+            {
+                json points = json::array();
+                for (std::size_t i = 0; i < extras.front.size(); ++i)
+                {
+                    const TradeoffPoint &p = extras.front[i];
+                    const std::string field = "energy_time_front.points[" + std::to_string(i) + "]";
+                    points.push_back({{"price_w", finite(p.priceW, field + ".price_w")},
+                                      {"energy_J", finite(p.energyJ, field + ".energy_J")},
+                                      {"duration_s", finite(p.durationS, field + ".duration_s")},
+                                      {"arrival_s", finite(p.arrivalS, field + ".arrival_s")}});
+                }
+                j["energy_time_front"] = {{"points", points}};
+                if (extras.arriveBy)
+                    j["energy_time_front"]["arrive_by_s"] = finite(*extras.arriveBy, "energy_time_front.arrive_by_s");
+            }
+            if (!extras.departures.empty())
+            {
+                json trials = json::array();
+                for (std::size_t i = 0; i < extras.departures.size(); ++i)
+                {
+                    const DepartureTrial &d = extras.departures[i];
+                    const std::string field = "departures[" + std::to_string(i) + "]";
+                    trials.push_back({{"departure_time_s", finite(d.departureS, field + ".departure_time_s")},
+                                      {"solved", d.solved},
+                                      {"energy_J", finite(d.energyJ, field + ".energy_J")},
+                                      {"duration_s", finite(d.durationS, field + ".duration_s")}});
+                }
+                j["departures"] = trials;
+            }
 
             if (plan.discrete)
             {
@@ -580,9 +627,10 @@ namespace ompl
             return out;
         }
 
-        void writeResultJson(const Plan &plan, const Scenario &scenario, const std::string &path)
+        void writeResultJson(const Plan &plan, const Scenario &scenario, const std::string &path,
+                             const ResultExtras &extras)
         {
-            writeFileAtomically(path, planToJson(plan, &scenario).dump(2) + "\n");
+            writeFileAtomically(path, planToJson(plan, &scenario, extras).dump(2) + "\n");
             if (scenario.flow)
             {
                 const std::size_t slash = path.find_last_of('/');

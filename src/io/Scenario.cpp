@@ -646,7 +646,7 @@ namespace ompl
                 const auto &start = *startBlock;
                 const auto &goal = *goalBlock;
                 goal.allowOnly({"x", "y", "z", "lon", "lat", "tolerance_m", "any_depth", "glide_angle_deg",
-                                "heading_deg", "ballast"});
+                                "heading_deg", "ballast", "arrive_by_s"});
                 const bool asv = s.vehicle == VehicleKind::Asv;
                 const auto depthOf = [&](const YamlValue &block, bool optional)
                 {
@@ -666,6 +666,14 @@ namespace ompl
                 s.goal.position << readHorizontal(goal, s.geo), depthOf(goal, s.goal.anyDepth);
                 if (auto tolerance = goal.get("tolerance_m"))
                     s.goal.tolerance = tolerance->positive();
+                if (auto arriveBy = goal.get("arrive_by_s"))
+                {
+                    s.goal.arriveBy = arriveBy->number();
+                    const double earliest = s.departureWindow ? s.departureWindow->first : s.departureTime;
+                    if (!(*s.goal.arriveBy > earliest))
+                        arriveBy->fail("arrival deadline t = " + formatSignificant(*s.goal.arriveBy, 8) +
+                                       " s is not after the departure at t = " + formatSignificant(earliest, 8) + " s");
+                }
                 const Eigen::Vector2d towards = (s.goal.position - s.start.position).head<2>();
                 const double bearing = towards.norm() > 0.0 ? std::atan2(towards.y(), towards.x()) : 0.0;
                 s.start.attitude = attitude(start, -defaultGlide, bearing);

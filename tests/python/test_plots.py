@@ -159,3 +159,40 @@ def test_module_command_line(fixture_dir, tmp_path):
                           str(out)], env=env, capture_output=True, text=True, timeout=60)
     assert bad.returncode == 1
     assert bad.stderr.count("\n") == 1 and "missing.json" in bad.stderr
+
+
+def test_replay_track_is_drawn_beside_the_plan(fixture_result):
+    result = dict(fixture_result)
+    traj = np.asarray(result["trajectory"], dtype=float)
+    # The replay drifts 300 m north of the plan, growing along it, as a frozen plan flown in the true flow would.
+    drift = np.linspace(0.0, 300.0, len(traj))
+    replay = np.column_stack([traj[:, 0], traj[:, 1], traj[:, 2] + drift, traj[:, 3]])
+    result["replay_trajectory"] = replay.tolist()
+    fig = plots.top_view_figure(result, None)
+    ax = fig.axes[0]
+    lines = [line for line in ax.get_lines() if line.get_label() == "open-loop replay in the true flow"]
+    assert len(lines) == 1
+    x, y = lines[0].get_data()
+    assert np.allclose(y[-1] - y[0], (replay[-1, 2] - replay[0, 2]) / 1000.0)  # km axes
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "open-loop replay in the true flow (end)" in legend
+    # Without a replay (a static flow) nothing of it is drawn.
+    plain = plots.top_view_figure(fixture_result, None)
+    assert not [line for line in plain.axes[0].get_lines() if "replay" in str(line.get_label())]
+
+
+def test_energy_time_front_gives_pareto_png(tmp_path, fixture_result):
+    result = dict(fixture_result)
+    points = [{"price_w": 8.0, "energy_J": 5200.0, "duration_s": 3600.0, "arrival_s": 3600.0},
+              {"price_w": 2.0, "energy_J": 4100.0, "duration_s": 5400.0, "arrival_s": 5400.0},
+              {"price_w": 0.0, "energy_J": 3900.0, "duration_s": 7200.0, "arrival_s": 7200.0}]
+    result["energy_time_front"] = {"arrive_by_s": 6000.0, "points": points}
+    written = plots.plot_file(write(tmp_path / "result.json", result), str(tmp_path / "png"), dpi=DPI)
+    assert "pareto.png" in [os.path.basename(p) for p in written]
+    check_png([p for p in written if p.endswith("pareto.png")][0], min_width=400)
+    fig = plots.front_figure(result)
+    ax = fig.axes[0]
+    x, y = [line for line in ax.get_lines() if line.get_label() == "plans (time price in W)"][0].get_data()
+    assert np.allclose(x, [1.0, 1.5, 2.0]) and np.allclose(y, [5.2, 4.1, 3.9])
+    with pytest.raises(plots.PlotError):
+        plots.front_figure(fixture_result)

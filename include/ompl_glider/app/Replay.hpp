@@ -25,6 +25,11 @@ namespace ompl
             double groundedAt{0.0};
             /** \brief Where it first did (m). */
             Eigen::Vector3d groundedAt3d{Eigen::Vector3d::Zero()};
+            /** \brief The open-loop track, a point at least every trackSpacing seconds and at every segment's end
+                (for the plots). */
+            Trajectory track;
+            /** \brief Least time (s) between two points of track inside a segment. */
+            static constexpr double trackSpacing = 60.0;
         };
 
         /** \brief Replay \a plan in \a flow with \a settings (independent of the planner's): every segment from its

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 #include "ompl_glider/app/Mission.hpp"
+#include "ompl_glider/app/Replay.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/planners/PlanCheck.hpp"
 #include "ompl_glider/planners/Sawtooth.hpp"
@@ -28,8 +29,9 @@ namespace ompl
             frozen-flow comparison (Mission::frozenFlowTime) is replayed in the true flow (stats replay_*). An
             unknown planner, parameter or value, or a planner's refusal of the problem, throws InputError naming the
             scenario line. A plan that does not reach the goal comes back with solved false (approximate if it is
-            the best so far) and a failureReason. */
-        Plan solveMission(const Mission &mission);
+            the best so far) and a failureReason. \a replay (if not null) gets that replay (left empty in a static flow,
+            where it is the plan). */
+        Plan solveMission(const Mission &mission, PlanReplay *replay = nullptr);
 
         /** \brief solveMission(makeMission(scenario, options)). */
         Plan solveScenario(const Scenario &scenario, const SolveOptions &options = SolveOptions());

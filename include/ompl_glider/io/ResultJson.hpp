@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 #include "ompl_glider/steer/Plan.hpp"
 
 namespace ompl
@@ -12,11 +13,52 @@ namespace ompl
     {
         struct Scenario;
 
+        /** \brief One plan of an energy-against-duration sweep (a time price, docs/result-json.md). */
+        struct TradeoffPoint
+        {
+            /** \brief The time price lambda (W) the plan was made with: it minimised energy + lambda * duration. */
+            double priceW{0.0};
+            /** \brief Its true energy (J), with the vehicle's own hotel load. */
+            double energyJ{0.0};
+            /** \brief Its duration (s). */
+            double durationS{0.0};
+            /** \brief Its arrival time (s, scenario clock). */
+            double arrivalS{0.0};
+        };
+
+        /** \brief One departure of a best-departure search for energy. */
+        struct DepartureTrial
+        {
+            /** \brief Departure time (s, scenario clock). */
+            double departureS{0.0};
+            /** \brief Whether a plan reaching the goal (and any deadline) was found. */
+            bool solved{false};
+            /** \brief Its energy (J) (0 when not solved). */
+            double energyJ{0.0};
+            /** \brief Its duration (s) (0 when not solved). */
+            double durationS{0.0};
+        };
+
+        /** \brief What result.json records beside the plan: the open-loop replay track, the energy-time front of
+            an arrival deadline and the departures tried (docs/result-json.md). */
+        struct ResultExtras
+        {
+            /** \brief The plan's segments flown open loop in the true (time-varying) flow, [t, x, y, z]. */
+            Trajectory replay;
+            /** \brief The arrival deadline (s), if the scenario set one. */
+            std::optional<double> arriveBy;
+            /** \brief The energy-time front, by increasing duration and decreasing energy. */
+            std::vector<TradeoffPoint> front;
+            /** \brief The departures a best-departure search tried. */
+            std::vector<DepartureTrial> departures;
+        };
+
         /** \brief The pinned result.json document of a plan (docs/result-json.md). With a scenario it also records
             the scenario (name, path, source), the environment geometry the plots draw (bounds, islands, zones,
             seabed, start, goal) and, for a geographic scenario, the origin and lon/lat of every waypoint and
             trajectory point. Throws std::invalid_argument naming the field if the plan holds a non-finite number. */
-        nlohmann::json planToJson(const Plan &plan, const Scenario *scenario);
+        nlohmann::json planToJson(const Plan &plan, const Scenario *scenario,
+                                  const ResultExtras &extras = ResultExtras());
 
         /** \brief The plan recorded in a result.json document (derived fields such as lon/lat are ignored). Throws
             InputError "key 'k': problem" for a missing or mistyped field. */
@@ -42,7 +84,8 @@ namespace ompl
 
         /** \brief Write result.json to \a path atomically and, when the scenario has a flow, flow_samples.json in
             the same directory (the plots read it). Throws InputError naming the path on failure. */
-        void writeResultJson(const Plan &plan, const Scenario &scenario, const std::string &path);
+        void writeResultJson(const Plan &plan, const Scenario &scenario, const std::string &path,
+                             const ResultExtras &extras = ResultExtras());
 
         /** \brief A result.json read back: the plan and what the exporters need beyond it. */
         struct ResultFile

@@ -30,6 +30,8 @@ namespace ompl
             bool anyDepth{false};
             /** \brief Optional goal attitude (if any angle or ballast was given). */
             std::optional<Attitude> attitude;
+            /** \brief Arrival deadline (s, scenario clock): the least-energy plan arriving by it (goal.arrive_by_s). */
+            std::optional<double> arriveBy;
         };
 
         /** \brief The planner block. */

@@ -1,0 +1,267 @@
+#include "ompl_glider/app/Tradeoff.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include "ompl_glider/app/Replay.hpp"
+#include "ompl_glider/app/Solve.hpp"
+#include "ompl_glider/flow/GriddedFlow.hpp"
+#include "ompl_glider/util/Format.hpp"
+#include "ompl_glider/util/Interrupt.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            /** Growth of the time price while no plan arrives in time, how often it may grow, and the bisection
+                steps after: at most 1 + 6 + 4 solves per departure. */
+            constexpr double priceGrowth = 4.0;
+            constexpr int priceGrowthSteps = 6;
+            constexpr int priceBisections = 4;
+            /** Most departures a best-departure search plans. */
+            constexpr int maxDepartures = 9;
+
+            double arrival(const Plan &plan)
+            {
+                return plan.departureTime + plan.duration();
+            }
+
+            std::string hours(double seconds)
+            {
+                return formatNumber("t = %.0f s", seconds) + formatNumber(" (%.2f h)", seconds / 3600.0);
+            }
+
+            /** A plan and its replay. */
+            struct Solved
+            {
+                Plan plan;
+                PlanReplay replay;
+            };
+
+            /** solveMission with the hotel load raised by \a price (W), the plan's hotel energy recounted with the
+                true load (the other terms do not depend on it). */
+            Solved solvePriced(const Mission &mission, double price)
+            {
+                Mission priced = mission;
+                priced.energy.hotelW += price;
+                Solved s;
+                s.plan = solveMission(priced, &s.replay);
+                if (price > 0.0)
+                {
+                    const EnergyModel energy = mission.energyModel();
+                    s.plan.energy.hotel = 0.0;
+                    for (const PlanSegment &segment : s.plan.segments)
+                        s.plan.energy.hotel += energy.hotel(segment.duration).hotel;
+                    // The planner's bound is on the priced cost, not on the energy.
+                    s.plan.stats.erase("energy_lower_bound_J");
+                    s.plan.stats["time_price_w"] = price;
+                }
+                return s;
+            }
+
+            /** The least-energy plan of one departure arriving by the mission's deadline, and the front. */
+            struct DeadlineResult
+            {
+                Solved best;
+                std::vector<TradeoffPoint> front;
+                int solves{0};
+                double topPrice{0.0};
+            };
+
+            DeadlineResult planByDeadline(const Mission &mission)
+            {
+                DeadlineResult r;
+                const double deadline = *mission.goal.arriveBy;
+                const bool priced =
+                    mission.objective == ObjectiveKind::Energy && mission.vehicle == VehicleKind::Glider;
+                std::optional<Solved> onTime, fastest;
+                auto run = [&](double price)
+                {
+                    Solved s = solvePriced(mission, price);
+                    ++r.solves;
+                    r.topPrice = std::max(r.topPrice, price);
+                    if (!s.plan.solved)
+                        return false;
+                    r.front.push_back({price, s.plan.energy.total(), s.plan.duration(), arrival(s.plan)});
+                    const bool inTime = arrival(s.plan) <= deadline;
+                    if (!fastest || s.plan.duration() < fastest->plan.duration())
+                        fastest = s;
+                    if (inTime && (!onTime || s.plan.energy.total() < onTime->plan.energy.total()))
+                        onTime = s;
+                    return inTime;
+                };
+                Solved first = solvePriced(mission, 0.0);
+                ++r.solves;
+                if (!first.plan.solved)
+                {
+                    r.best = std::move(first);
+                    return r;
+                }
+                r.front.push_back({0.0, first.plan.energy.total(), first.plan.duration(), arrival(first.plan)});
+                fastest = first;
+                if (arrival(first.plan) <= deadline || !priced)
+                    onTime = arrival(first.plan) <= deadline ? std::optional<Solved>(first) : std::nullopt;
+                else
+                {
+                    // The price at which an hour costs what the plan's average power is: the scale of the trade.
+                    double late = 0.0;
+                    double early = std::max(mission.energy.hotelW, first.plan.energy.total() / first.plan.duration());
+                    bool found = false;
+                    for (int k = 0; k <= priceGrowthSteps && !interruptRequested(); ++k, early *= priceGrowth)
+                    {
+                        if ((found = run(early)))
+                            break;
+                        late = early;
+                    }
+                    for (int k = 0; found && k < priceBisections && !interruptRequested(); ++k)
+                    {
+                        const double mid = late > 0.0 ? std::sqrt(late * early) : early / priceGrowth;
+                        if (run(mid))
+                            early = mid;
+                        else
+                            late = mid;
+                    }
+                }
+                if (onTime)
+                    r.best = *onTime;
+                else
+                {
+                    r.best = *fastest;
+                    r.best.plan.solved = false;
+                    r.best.plan.approximate = true;
+                    r.best.plan.failureReason = "no plan arrives by " + hours(deadline) + "; the fastest takes " +
+                                                formatNumber("%.0f s", fastest->plan.duration()) +
+                                                formatNumber(" (%.2f h)", fastest->plan.duration() / 3600.0) +
+                                                ", arriving at " + hours(arrival(fastest->plan));
+                }
+                r.front = nondominated(std::move(r.front));
+                return r;
+            }
+
+            DepartureTrial trialOf(const Plan &plan)
+            {
+                return {plan.departureTime, plan.solved, plan.solved ? plan.energy.total() : 0.0,
+                        plan.solved ? plan.duration() : 0.0};
+            }
+        }  // namespace
+
+        std::vector<TradeoffPoint> nondominated(std::vector<TradeoffPoint> points)
+        {
+            std::sort(points.begin(), points.end(),
+                      [](const TradeoffPoint &a, const TradeoffPoint &b)
+                      { return a.durationS != b.durationS ? a.durationS < b.durationS : a.energyJ < b.energyJ; });
+            std::vector<TradeoffPoint> front;
+            for (const TradeoffPoint &p : points)
+                if (front.empty() || p.energyJ < front.back().energyJ)
+                    front.push_back(p);
+            return front;
+        }
+
+        std::vector<double> departureCandidates(const Mission &mission, std::string *why)
+        {
+            const auto [earliest, latest] = *mission.departureWindow;
+            const double width = latest - earliest;
+            auto say = [why](const std::string &text)
+            {
+                if (why)
+                    *why = text;
+            };
+            if (!mission.flow->isTimeVarying() || !(width > 0.0))
+            {
+                say(mission.flow->isTimeVarying() ? "a window of one instant"
+                                                  : "the flow is static, so every departure plans alike: the earliest");
+                return {earliest};
+            }
+            double step = width / (maxDepartures - 1);
+            std::string basis = "the window / " + std::to_string(maxDepartures - 1);
+            if (const auto *grid = dynamic_cast<const GriddedFlow *>(mission.flow.get());
+                grid && grid->times().size() > 1)
+            {
+                double fieldStep = std::numeric_limits<double>::infinity();
+                for (std::size_t i = 1; i < grid->times().size(); ++i)
+                    fieldStep = std::min(fieldStep, grid->times()[i] - grid->times()[i - 1]);
+                if (fieldStep >= step)
+                {
+                    step = fieldStep;
+                    basis = "the forecast's time step";
+                }
+                else
+                    basis += " (the forecast's " + formatNumber("%.0f s", fieldStep) + " step would give more than " +
+                             std::to_string(maxDepartures) + ")";
+            }
+            const int intervals = std::max(1, static_cast<int>(std::floor(width / step + 1e-9)));
+            std::vector<double> out;
+            for (int i = 0; i <= intervals; ++i)
+                out.push_back(earliest + step * i);
+            if (latest - out.back() > 1e-6 * std::max(1.0, width))
+                out.push_back(latest);
+            say(std::to_string(out.size()) + " departures " + formatNumber("%.0f s", step) + " apart (" + basis + ")");
+            return out;
+        }
+
+        MissionOutcome planMission(const Mission &mission)
+        {
+            MissionOutcome outcome;
+            const bool window = mission.departureWindow && mission.objective == ObjectiveKind::Energy;
+            if (!window && !mission.goal.arriveBy)
+            {
+                PlanReplay replay;
+                outcome.plan = solveMission(mission, &replay);
+                outcome.extras.replay = std::move(replay.track);
+                return outcome;
+            }
+            std::vector<double> departures{mission.departureTime};
+            if (window)
+            {
+                std::string why;
+                departures = departureCandidates(mission, &why);
+                outcome.notes.push_back("departures " + why);
+            }
+            std::optional<Solved> best;
+            for (const double departure : departures)
+            {
+                if (interruptRequested())
+                    break;
+                Mission one = mission;
+                one.departureTime = departure;
+                if (window)
+                    one.departureWindow.reset();
+                Solved s;
+                if (mission.goal.arriveBy)
+                {
+                    DeadlineResult r = planByDeadline(one);
+                    outcome.notes.push_back(formatNumber("deadline   departing at t = %.0f s: ", departure) +
+                                            std::to_string(r.solves) + " solves at time prices up to " +
+                                            formatNumber("%.3g W", r.topPrice) + "; " +
+                                            (r.best.plan.solved ? "arrives in time" : r.best.plan.failureReason));
+                    // The front belongs to the departure that wins.
+                    if (!best || (r.best.plan.solved &&
+                                  (!best->plan.solved || r.best.plan.energy.total() < best->plan.energy.total())))
+                        outcome.extras.front = r.front;
+                    s = std::move(r.best);
+                }
+                else
+                    s = solvePriced(one, 0.0);
+                if (window)
+                    outcome.extras.departures.push_back(trialOf(s.plan));
+                const bool better = !best || (s.plan.solved && !best->plan.solved) ||
+                                    (s.plan.solved == best->plan.solved &&
+                                     (s.plan.solved ? s.plan.energy.total() < best->plan.energy.total()
+                                                    : s.plan.duration() < best->plan.duration()));
+                if (better)
+                    best = std::move(s);
+            }
+            if (!best)
+                best = solvePriced(mission, 0.0);
+            outcome.plan = std::move(best->plan);
+            outcome.extras.replay = std::move(best->replay.track);
+            outcome.extras.arriveBy = mission.goal.arriveBy;
+            if (window)
+                outcome.notes.push_back(formatNumber("departure  t = %.0f s chosen: the least energy of the window",
+                                                     outcome.plan.departureTime));
+            return outcome;
+        }
+    }  // namespace glider
+}  // namespace ompl
