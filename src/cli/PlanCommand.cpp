@@ -116,13 +116,18 @@ namespace ompl
                         (plan.stats.count("first_solution_time_s")
                              ? formatNumber(", first solution after %.2f s\n", stat("first_solution_time_s"))
                              : std::string("\n"));
-                    const double bound = stat("energy_lower_bound_J");
-                    out += "  bound       energy >= " + formatNumber("%.1f J", bound) +
-                           " (hotel load at the top ground speed, the pumping the depth band and the flattest glide "
-                           "force)" +
-                           (plan.solved && bound > 0.0
-                                ? formatNumber("; plan / bound = %.3f\n", plan.energy.total() / bound)
-                                : std::string("\n"));
+                    // A deadline plan's planner bound is on its priced cost, so it has none (time_price_w).
+                    if (plan.stats.count("energy_lower_bound_J"))
+                    {
+                        const double bound = stat("energy_lower_bound_J");
+                        out +=
+                            "  bound       energy >= " + formatNumber("%.1f J", bound) +
+                            " (hotel load at the top ground speed, the pumping the depth band and the flattest glide "
+                            "force)" +
+                            (plan.solved && bound > 0.0
+                                 ? formatNumber("; plan / bound = %.3f\n", plan.energy.total() / bound)
+                                 : std::string("\n"));
+                    }
                 }
                 if (plan.discrete)
                 {
