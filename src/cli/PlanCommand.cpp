@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
+#include "ompl_glider/app/Tradeoff.hpp"
 #include "ompl_glider/io/Plots.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
@@ -115,13 +116,18 @@ namespace ompl
                         (plan.stats.count("first_solution_time_s")
                              ? formatNumber(", first solution after %.2f s\n", stat("first_solution_time_s"))
                              : std::string("\n"));
-                    const double bound = stat("energy_lower_bound_J");
-                    out += "  bound       energy >= " + formatNumber("%.1f J", bound) +
-                           " (hotel load at the top ground speed, the pumping the depth band and the flattest glide "
-                           "force)" +
-                           (plan.solved && bound > 0.0
-                                ? formatNumber("; plan / bound = %.3f\n", plan.energy.total() / bound)
-                                : std::string("\n"));
+                    // A deadline plan's planner bound is on its priced cost, so it has none (time_price_w).
+                    if (plan.stats.count("energy_lower_bound_J"))
+                    {
+                        const double bound = stat("energy_lower_bound_J");
+                        out +=
+                            "  bound       energy >= " + formatNumber("%.1f J", bound) +
+                            " (hotel load at the top ground speed, the pumping the depth band and the flattest glide "
+                            "force)" +
+                            (plan.solved && bound > 0.0
+                                 ? formatNumber("; plan / bound = %.3f\n", plan.energy.total() / bound)
+                                 : std::string("\n"));
+                    }
                 }
                 if (plan.discrete)
                 {
@@ -150,6 +156,19 @@ namespace ompl
                 if (plan.waypoints.size() > 1)
                     out += "  consistency " + check.summary() +
                            formatNumber(" (worst landing error %.3g m)\n", check.worstLandingError);
+                return out;
+            }
+
+            /** The energy-time front of an arrival deadline, one line a plan. */
+            std::string frontSummary(const ResultExtras &extras)
+            {
+                if (extras.front.empty())
+                    return "";
+                std::string out = "  front       energy against duration (time price, energy, duration):\n";
+                for (const TradeoffPoint &p : extras.front)
+                    out += formatNumber("              %8.3g W", p.priceW) + formatNumber("  %12.1f J", p.energyJ) +
+                           formatNumber("  %8.2f h", p.durationS / 3600.0) +
+                           (extras.arriveBy && p.arrivalS <= *extras.arriveBy ? "  in time\n" : "  late\n");
                 return out;
             }
 
@@ -187,9 +206,13 @@ namespace ompl
                     solve.params[kv.substr(0, eq)] = kv.substr(eq + 1);
                 }
                 const Mission mission = makeMission(scenario, solve);
-                const Plan plan = solveMission(mission);
+                const MissionOutcome outcome = planMission(mission);
+                const Plan &plan = outcome.plan;
                 const PlanCheckReport check = checkMissionPlan(plan, mission);
-                std::string report = planSummary(plan, check);
+                std::string report;
+                for (const std::string &note : outcome.notes)
+                    report += note + "\n";
+                report += planSummary(plan, check) + frontSummary(outcome.extras);
                 if (hasSawtoothBaselines(scenario))
                 {
                     const auto table = sawtoothBaselines(scenario);
@@ -210,7 +233,7 @@ namespace ompl
                     std::cout << "\n" << report << std::flush;
                 if (!options.out.empty())
                 {
-                    writeResultJson(plan, scenario, (out / "result.json").string());
+                    writeResultJson(plan, scenario, (out / "result.json").string(), outcome.extras);
                     writeFileAtomically((out / "summary.txt").string(), summary + "\n" + report);
                     // Pictures are a convenience: a missing Python or matplotlib never fails the plan, and an
                     // interrupted run stops at once rather than spend seconds drawing.
