@@ -1516,15 +1516,20 @@ namespace ompl
                     stopReason = "at the lower bound";
                     break;
                 }
-                // Without a chain it never stops early: a first batch sparser than the edges' reach (counts set by
-                // hand on a wide domain) shows no progress until later batches fill it in, and a goal the mission
-                // layer cannot prove unreachable may yet be reached. With a chain, stop once stall_batches batches in a row brought nothing and the graph has grown by
+                // Without a chain, two batches that bring the search no nearer are evidence enough that more samples
+                // will not reach the goal (a wall, a current too strong), and each costs more than the last.
+                // With a chain, stop once stall_batches batches in a row brought nothing and the graph has grown by
                 // stall_growth since the last improvement: a sampling planner's cost falls with the logarithm of its
                 // samples, so a fixed count of batches, an ever smaller share of a growing graph, would stop ever
                 // earlier in its convergence.
                 if (stallBatches_ > 0 && best && stall >= stallBatches_ &&
                     static_cast<double>(im.positions_.size()) >=
                         (1.0 + stallGrowth_) * static_cast<double>(positionsAtImprovement))
+                {
+                    stopReason = "converged";
+                    break;
+                }
+                if (stallBatches_ > 0 && !best && stall >= std::min(stallBatches_, 2u))
                 {
                     stopReason = "converged";
                     break;
