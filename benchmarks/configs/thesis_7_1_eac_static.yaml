@@ -14,7 +14,7 @@ objective: energy
 planner:
   name: TrimFMT
   seed: 1
-  params: {sampler: random, num_positions: 150, frozen: true}
+  params: {frozen: true}           # the samples and edges TrimFMT derives from the scenario
 benchmark:
   planners: [TrimFMT, ompl::geometric::RRTstar, ompl::geometric::PRMstar, ompl::geometric::FMT, ompl::geometric::BITstar, ompl::control::SST, ompl::control::RRT, ompl::control::KPIECE1]
   runs: 10
