@@ -28,9 +28,14 @@ namespace ompl
                 return plan.departureTime + plan.duration();
             }
 
+            std::string secondsAndHours(double seconds)
+            {
+                return formatNumber("%.0f s", seconds) + formatNumber(" (%.2f h)", seconds / 3600.0);
+            }
+
             std::string hours(double seconds)
             {
-                return formatNumber("t = %.0f s", seconds) + formatNumber(" (%.2f h)", seconds / 3600.0);
+                return "t = " + secondsAndHours(seconds);
             }
 
             /** A plan and its replay. */
@@ -77,9 +82,10 @@ namespace ompl
                 const bool priced =
                     mission.objective == ObjectiveKind::Energy && mission.vehicle == VehicleKind::Glider;
                 std::optional<Solved> onTime, fastest;
-                auto run = [&](double price)
+                // Counts a solve and keeps it on the front, as the fastest and as the cheapest in time; true when it
+                // arrives in time.
+                auto record = [&](Solved s, double price)
                 {
-                    Solved s = solvePriced(mission, price);
                     ++r.solves;
                     r.topPrice = std::max(r.topPrice, price);
                     if (!s.plan.solved)
@@ -92,18 +98,15 @@ namespace ompl
                         onTime = s;
                     return inTime;
                 };
+                auto run = [&](double price) { return record(solvePriced(mission, price), price); };
                 Solved first = solvePriced(mission, 0.0);
-                ++r.solves;
                 if (!first.plan.solved)
                 {
+                    ++r.solves;
                     r.best = std::move(first);
                     return r;
                 }
-                r.front.push_back({0.0, first.plan.energy.total(), first.plan.duration(), arrival(first.plan)});
-                fastest = first;
-                if (arrival(first.plan) <= deadline || !priced)
-                    onTime = arrival(first.plan) <= deadline ? std::optional<Solved>(first) : std::nullopt;
-                else
+                if (!record(first, 0.0) && priced)
                 {
                     // The price at which an hour costs what the plan's average power is: the scale of the trade.
                     double late = 0.0;
@@ -132,9 +135,7 @@ namespace ompl
                     r.best.plan.solved = false;
                     r.best.plan.approximate = true;
                     r.best.plan.failureReason = "no plan arrives by " + hours(deadline) + "; the fastest takes " +
-                                                formatNumber("%.0f s", fastest->plan.duration()) +
-                                                formatNumber(" (%.2f h)", fastest->plan.duration() / 3600.0) +
-                                                ", arriving at " + hours(arrival(fastest->plan));
+                                                secondsAndHours(fastest->plan.duration()) + ", arriving at " + hours(arrival(fastest->plan));
                 }
                 r.front = nondominated(std::move(r.front));
                 return r;
