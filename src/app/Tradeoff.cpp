@@ -135,7 +135,8 @@ namespace ompl
                     r.best.plan.solved = false;
                     r.best.plan.approximate = true;
                     r.best.plan.failureReason = "no plan arrives by " + hours(deadline) + "; the fastest takes " +
-                                                secondsAndHours(fastest->plan.duration()) + ", arriving at " + hours(arrival(fastest->plan));
+                                                secondsAndHours(fastest->plan.duration()) + ", arriving at " +
+                                                hours(arrival(fastest->plan));
                 }
                 r.front = nondominated(std::move(r.front));
                 return r;
