@@ -36,10 +36,9 @@ namespace ob = ompl::base;
 
 namespace
 {
-    double stat(const Plan &plan, const char *key)
+    double stat(const Plan &plan, PlanStat key)
     {
-        const auto it = plan.stats.find(key);
-        return it == plan.stats.end() ? 0.0 : it->second;
+        return plan.stats.get(key, 0.0);
     }
 
     struct Thesis
@@ -185,14 +184,14 @@ namespace
                 if (!rrt && mode == "policy")
                 {
                     baseSigma = plan.duration();
-                    baseSynthesis = stat(plan, "synthesis_time_s");
+                    baseSynthesis = stat(plan, PlanStat::SynthesisTime);
                 }
                 std::printf("   %-28s %-7d %-9.2f %-9.3f %-9.3f %-11.3f %-9.3f %-9.2f%s%s\n",
                             (std::string(rrt ? "HierarchicalRRT" : "PFTDSP") + " (" + mode + ")").c_str(),
-                            plan.solved ? 1 : 0, stat(plan, "build_time_s"),
+                            plan.solved ? 1 : 0, stat(plan, PlanStat::BuildTime),
                             plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration(),
-                            stat(plan, "synthesis_time_s"), baseSigma > 0.0 ? plan.duration() / baseSigma : 0.0,
-                            baseSynthesis > 0.0 ? stat(plan, "synthesis_time_s") / baseSynthesis : 0.0,
+                            stat(plan, PlanStat::SynthesisTime), baseSigma > 0.0 ? plan.duration() / baseSigma : 0.0,
+                            baseSynthesis > 0.0 ? stat(plan, PlanStat::SynthesisTime) / baseSynthesis : 0.0,
                             plan.solved ? "" : "  ", plan.solved ? "" : plan.failureReason.c_str());
             }
         }
@@ -288,31 +287,34 @@ int main(int argc, char **argv)
                     plan.solved ? "solved" : ("FAILED: " + plan.failureReason).c_str(),
                     plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration());
         std::printf("  graph %.0f nodes %.0f edges %.0f partitions %.0f pieces, %.0f integrations\n",
-                    stat(plan, "graph_nodes"), stat(plan, "graph_edges"), stat(plan, "graph_partitions"),
-                    stat(plan, "graph_pieces"), stat(plan, "graph_integrations"));
+                    stat(plan, PlanStat::GraphNodes), stat(plan, PlanStat::GraphEdges),
+                    stat(plan, PlanStat::GraphPartitions), stat(plan, PlanStat::GraphPieces),
+                    stat(plan, PlanStat::GraphIntegrations));
         std::printf(
             "  build %.3f s (%.0f of %.0f partitions)   solve %.4f s (%.0f iterations)   synthesis %.3f s   "
             "total %.3f s\n",
-            stat(plan, "build_time_s"), stat(plan, "graph_partitions_evaluated"), stat(plan, "graph_partitions"),
-            stat(plan, "tdsp_solve_time_s"), stat(plan, "tdsp_iterations"), stat(plan, "synthesis_time_s"),
-            stat(plan, "solve_time_s"));
+            stat(plan, PlanStat::BuildTime), stat(plan, PlanStat::GraphPartitionsEvaluated),
+            stat(plan, PlanStat::GraphPartitions), stat(plan, PlanStat::TdspSolveTime),
+            stat(plan, PlanStat::TdspIterations), stat(plan, PlanStat::SynthesisTime), stat(plan, PlanStat::SolveTime));
         std::printf(
             "  every partition, Newton at the asked tolerance (shot_rough_fraction 0, until_settled 0): %s, "
             "T_Lambda %.3f s, T_sigma %.3f s, build %.3f s, %.0f integrations, synthesis %.3f s, total %.3f s: "
             "now %.1fx faster end to end (build %.1fx), T_sigma x%.4f\n",
             roundOne.solved ? "solved" : ("FAILED: " + roundOne.failureReason).c_str(),
             roundOne.discrete ? roundOne.discrete->travelTimeS : 0.0, roundOne.duration(),
-            stat(roundOne, "build_time_s"), stat(roundOne, "graph_integrations"), stat(roundOne, "synthesis_time_s"),
-            stat(roundOne, "solve_time_s"), stat(roundOne, "solve_time_s") / std::max(1e-9, stat(plan, "solve_time_s")),
-            stat(roundOne, "build_time_s") / std::max(1e-9, stat(plan, "build_time_s")),
+            stat(roundOne, PlanStat::BuildTime), stat(roundOne, PlanStat::GraphIntegrations),
+            stat(roundOne, PlanStat::SynthesisTime), stat(roundOne, PlanStat::SolveTime),
+            stat(roundOne, PlanStat::SolveTime) / std::max(1e-9, stat(plan, PlanStat::SolveTime)),
+            stat(roundOne, PlanStat::BuildTime) / std::max(1e-9, stat(plan, PlanStat::BuildTime)),
             roundOne.solved ? plan.duration() / roundOne.duration() : 0.0);
         std::printf(
             "  previous version: %s, T_sigma %.3f s, build %.3f s, %.0f integrations, total %.3f s: now %.1fx "
             "faster end to end (build %.1fx), T_sigma x%.4f\n",
             previous.solved ? "solved" : ("FAILED: " + previous.failureReason).c_str(), previous.duration(),
-            stat(previous, "build_time_s"), stat(previous, "graph_integrations"), stat(previous, "solve_time_s"),
-            stat(previous, "solve_time_s") / std::max(1e-9, stat(plan, "solve_time_s")),
-            stat(previous, "build_time_s") / std::max(1e-9, stat(plan, "build_time_s")),
+            stat(previous, PlanStat::BuildTime), stat(previous, PlanStat::GraphIntegrations),
+            stat(previous, PlanStat::SolveTime),
+            stat(previous, PlanStat::SolveTime) / std::max(1e-9, stat(plan, PlanStat::SolveTime)),
+            stat(previous, PlanStat::BuildTime) / std::max(1e-9, stat(plan, PlanStat::BuildTime)),
             previous.solved ? plan.duration() / previous.duration() : 0.0);
         if (const auto it = thesis.find(scenario.name); it != thesis.end() && it->second.seconds > 0.0)
             std::printf("  thesis (MATLAB, i5 laptop / 3.1 GHz): %s %.2f s\n", it->second.what, it->second.seconds);
@@ -320,8 +322,8 @@ int main(int argc, char **argv)
         SolveOptions single = options;
         single.params["threads"] = "1";
         const Plan one = solveScenario(scenario, single);
-        std::printf("  build on 1 thread %.3f s: all threads are %.2fx faster\n", stat(one, "build_time_s"),
-                    stat(one, "build_time_s") / std::max(1e-9, stat(plan, "build_time_s")));
+        std::printf("  build on 1 thread %.3f s: all threads are %.2fx faster\n", stat(one, PlanStat::BuildTime),
+                    stat(one, PlanStat::BuildTime) / std::max(1e-9, stat(plan, PlanStat::BuildTime)));
 
         SolveOptions schedule = options;
         schedule.params["synthesis"] = "schedule";
@@ -330,9 +332,9 @@ int main(int argc, char **argv)
             "  thesis schedule synthesis: %s, T_sigma %.3f s in %.3f s (policy synthesis: T_sigma x%.4f, "
             "time x%.2f)\n",
             thesisSynthesis.solved ? "solved" : ("failed: " + thesisSynthesis.failureReason).c_str(),
-            thesisSynthesis.duration(), stat(thesisSynthesis, "synthesis_time_s"),
+            thesisSynthesis.duration(), stat(thesisSynthesis, PlanStat::SynthesisTime),
             thesisSynthesis.solved ? plan.duration() / thesisSynthesis.duration() : 0.0,
-            stat(plan, "synthesis_time_s") / std::max(1e-9, stat(thesisSynthesis, "synthesis_time_s")));
+            stat(plan, PlanStat::SynthesisTime) / std::max(1e-9, stat(thesisSynthesis, PlanStat::SynthesisTime)));
     }
     return 0;
 }

@@ -126,13 +126,14 @@ namespace
         pftdsp->solve(ob::timedPlannerTerminationCondition(1200.0));
         const double seconds = now() - begin;
         const Plan &plan = pftdsp->plan();
-        auto stat = [&](const char *key) { return plan.stats.count(key) ? plan.stats.at(key) : 0.0; };
+        auto stat = [&](PlanStat key) { return plan.stats.get(key, 0.0); };
         std::printf(
             "   PFTDSP (%s): solved %d, T_Lambda %.3f s, T_sigma %.3f s, graph %.0f nodes %.0f edges, wall %.3f s "
             "(build %.3f, policy %.3f, synthesis %.3f)\n",
             settings.empty() ? "defaults" : settings.c_str(), plan.solved ? 1 : 0,
-            plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration(), stat("graph_nodes"), stat("graph_edges"),
-            seconds, stat("build_time_s"), stat("tdsp_solve_time_s"), stat("synthesis_time_s"));
+            plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration(), stat(PlanStat::GraphNodes),
+            stat(PlanStat::GraphEdges), seconds, stat(PlanStat::BuildTime), stat(PlanStat::TdspSolveTime),
+            stat(PlanStat::SynthesisTime));
         const Eigen::Vector3d goal(c.goal.x(), c.goal.y(), 0.0);
         if (plan.solved)
         {
@@ -155,14 +156,15 @@ namespace
     void allDepartures(const PftdspRun &run, const FlowGraphProblem &problem, const TimeExpandedSettings &level,
                        double baselineSeconds)
     {
-        auto stat = [&](const char *key) { return run.plan.stats.count(key) ? run.plan.stats.at(key) : 0.0; };
-        const double policy = stat("build_time_s") + stat("tdsp_solve_time_s");
+        auto stat = [&](PlanStat key) { return run.plan.stats.get(key, 0.0); };
+        const double policy = stat(PlanStat::BuildTime) + stat(PlanStat::TdspSolveTime);
         std::printf(
             "   policy for all departures (graph %.3f s + solve %.4f s) = %.3f s = %.2fx one baseline query "
             "(%.3f s)\n",
-            stat("build_time_s"), stat("tdsp_solve_time_s"), policy, policy / baselineSeconds, baselineSeconds);
+            stat(PlanStat::BuildTime), stat(PlanStat::TdspSolveTime), policy, policy / baselineSeconds,
+            baselineSeconds);
         const auto &graph = *run.planner->graph();
-        const double span = 0.5 * run.plan.stats.at("graph_horizon_s");
+        const double span = 0.5 * run.plan.stats.get(PlanStat::GraphHorizon);
         std::vector<double> departures;
         for (int k = 0; k < 100; ++k)
             departures.push_back(span * k / 100.0);
@@ -305,7 +307,7 @@ namespace
             std::printf(
                 "   %4dx%-5d %-8.4f %-6d %-10.3f %-10.3f %-8.3f %-9.2e %-8.3f %-6zu %-6zu %-10zu %-9.3f %-9.3f%s%s\n",
                 s.cellsX, s.cellsY, s.timeStep, s.moveRadius, result.travelTime, result.executedTime,
-                result.reached ? plan.stats.at("replay_miss_m") : -1.0, worst, chain, result.shots,
+                result.reached ? plan.stats.get(PlanStat::ReplayMiss) : -1.0, worst, chain, result.shots,
                 result.openLoopMoves, result.settled, result.searchSeconds, seconds, equal ? " <- equal time" : "",
                 plan.solved ? "" : (" (" + plan.failureReason + ")").c_str());
             if (equal)
@@ -413,7 +415,7 @@ namespace
             const double begin = now();
             rrt->solve(ob::timedPlannerTerminationCondition(scenario.planner.timeLimit));
             report("HierarchicalRRT", rrt->plan(), now() - begin);
-            std::printf("   (RRT synthesis alone: %.3f s of it)\n", rrt->plan().stats.at("synthesis_time_s"));
+            std::printf("   (RRT synthesis alone: %.3f s of it)\n", rrt->plan().stats.get(PlanStat::SynthesisTime));
         }
         for (const std::string mode : {"policy", "schedule"})
         {

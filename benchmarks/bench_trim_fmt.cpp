@@ -21,10 +21,9 @@ namespace
 {
     const std::string kScenarios = std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/";
 
-    double stat(const Plan &plan, const char *key)
+    double stat(const Plan &plan, PlanStat key)
     {
-        const auto it = plan.stats.find(key);
-        return it == plan.stats.end() ? 0.0 : it->second;
+        return plan.stats.get(key, 0.0);
     }
 
     struct Run
@@ -55,12 +54,13 @@ namespace
         for (int np : {100, 200, 400, 800})
         {
             const Run r = run(s, {{"num_positions", std::to_string(np)}, {"max_batches", "1"}});
-            const double t = stat(r.plan, "solve_time_s");
+            const double t = stat(r.plan, PlanStat::SolveTime);
             if (base == 0.0)
                 base = t;
-            std::printf("| %d | %.0f | %s | %.2f | %d | %.0f | %.2f | %.0f | %.2f |\n", np, stat(r.plan, "samples"),
-                        r.plan.solved ? "yes" : "no", r.plan.energy.total(), r.plan.inversions(), stat(r.plan, "shots"),
-                        t, stat(r.plan, "shots") / t, t / base);
+            std::printf("| %d | %.0f | %s | %.2f | %d | %.0f | %.2f | %.0f | %.2f |\n", np,
+                        stat(r.plan, PlanStat::Samples), r.plan.solved ? "yes" : "no", r.plan.energy.total(),
+                        r.plan.inversions(), stat(r.plan, PlanStat::Shots), t, stat(r.plan, PlanStat::Shots) / t,
+                        t / base);
             std::fflush(stdout);
         }
     }
@@ -76,10 +76,10 @@ namespace
         {
             const Run r =
                 run(s, {{"num_positions", "400"}, {"max_batches", "1"}, {"max_edge_duration_s", std::to_string(d)}});
-            const double pruned = stat(r.plan, "pruned"), shots = stat(r.plan, "shots");
-            std::printf("| %.0f | %.0f | %.0f | %.0f | %.3f | %s | %.2f | %.2f |\n", d, stat(r.plan, "candidate_pairs"),
-                        pruned, shots, pruned / (pruned + shots), r.plan.solved ? "yes" : "no", r.plan.energy.total(),
-                        stat(r.plan, "solve_time_s"));
+            const double pruned = stat(r.plan, PlanStat::Pruned), shots = stat(r.plan, PlanStat::Shots);
+            std::printf("| %.0f | %.0f | %.0f | %.0f | %.3f | %s | %.2f | %.2f |\n", d,
+                        stat(r.plan, PlanStat::CandidatePairs), pruned, shots, pruned / (pruned + shots),
+                        r.plan.solved ? "yes" : "no", r.plan.energy.total(), stat(r.plan, PlanStat::SolveTime));
             std::fflush(stdout);
         }
     }
@@ -104,7 +104,7 @@ namespace
                 r.plan.waypoints.size() == first.waypoints.size() && r.plan.energy.total() == first.energy.total();
             for (std::size_t i = 0; same && i < r.plan.waypoints.size(); ++i)
                 same = r.plan.waypoints[i].state.position == first.waypoints[i].state.position;
-            std::printf("| %d | %.2f | %.0f | %.4f | %.2f | %s |\n", n, r.wall, stat(r.plan, "shots"),
+            std::printf("| %d | %.2f | %.0f | %.4f | %.2f | %s |\n", n, r.wall, stat(r.plan, PlanStat::Shots),
                         r.plan.energy.total(), one / r.wall, same ? "yes" : "NO");
             std::fflush(stdout);
         }
@@ -131,8 +131,8 @@ namespace
                 s.planner.seed = static_cast<unsigned long>(seed);
                 const Run r = run(s, {}, budget);
                 std::printf("| %.0f | %d | %.4f | %.4f | %.0f | %.0f | %.0f | %.2f |\n", budget, seed,
-                            r.plan.energy.total(), r.plan.energy.total() / bound, stat(r.plan, "batches"),
-                            stat(r.plan, "positions"), stat(r.plan, "shots"), r.wall);
+                            r.plan.energy.total(), r.plan.energy.total() / bound, stat(r.plan, PlanStat::Batches),
+                            stat(r.plan, PlanStat::Positions), stat(r.plan, PlanStat::Shots), r.wall);
                 std::fflush(stdout);
             }
     }
@@ -148,11 +148,11 @@ namespace
         for (int n : {2})
         {
             const Run r = run(s, {{"threads", std::to_string(n)}}, s.planner.timeLimit);
-            const double t = stat(r.plan, "solve_time_s");
+            const double t = stat(r.plan, PlanStat::SolveTime);
             std::printf("| %d | %.0f | %.0f | %.0f | %.0f | %s | %.1f | %.2f | %d | %.1f | %.0f |\n", n,
-                        stat(r.plan, "samples"), stat(r.plan, "positions"), stat(r.plan, "shots"),
-                        stat(r.plan, "pruned"), r.plan.solved ? "yes" : "no", r.plan.energy.total(),
-                        r.plan.duration() / 3600.0, r.plan.inversions(), t, thesis / t);
+                        stat(r.plan, PlanStat::Samples), stat(r.plan, PlanStat::Positions),
+                        stat(r.plan, PlanStat::Shots), stat(r.plan, PlanStat::Pruned), r.plan.solved ? "yes" : "no",
+                        r.plan.energy.total(), r.plan.duration() / 3600.0, r.plan.inversions(), t, thesis / t);
             std::fflush(stdout);
         }
     }

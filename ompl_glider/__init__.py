@@ -15,7 +15,7 @@ __version__ = "0.1.0"
 if _os.environ.get("OMPL_GLIDER_CORE_DIR"):
     __path__.append(_os.path.join(_os.environ["OMPL_GLIDER_CORE_DIR"], "ompl_glider"))
 
-_CORE_NAMES = ("load_scenario", "plan", "solve_tdsp", "planners", "Scenario")
+_CORE_NAMES = ("load_scenario", "plan", "solve_tdsp", "planners", "plan_stats", "run_columns", "Scenario")
 
 
 def __getattr__(name):

@@ -156,6 +156,16 @@ def _title(result):
     return head
 
 
+def _stat(result, name):
+    """The planner statistic ``name`` of a result.json (docs/result-json.md lists them), None when not reported. Every
+    statistic the plots read goes through here (tests/python/test_plots.py checks the names against the table)."""
+    return (result.get("stats") or {}).get(name)
+
+
+def _metres(value):
+    return ("%.2f km" % (value / 1000)) if value >= 5000 else ("%.0f m" % value)
+
+
 def _summary(result):
     parts = []
     energy = result.get("energy_J")
@@ -166,13 +176,17 @@ def _summary(result):
                                   ("%.1f min" % (duration / 60)) if duration >= 600 else ("%.1f s" % duration)))
     distance = result.get("distance_m")
     if distance is not None:
-        parts.append("distance %s" % (("%.2f km" % (distance / 1000)) if distance >= 5000 else ("%.0f m" % distance)))
+        parts.append("distance %s" % _metres(distance))
     if result.get("vehicle") != "asv":
         n = result.get("inversions", 0)
         parts.append("%d inversion%s" % (n, "" if n == 1 else "s"))
     discrete = result.get("discrete")
     if discrete:
         parts.append("T_Λ %.2f s (discrete) vs T_σ %.2f s" % (discrete["travel_time_s"], duration))
+    miss = _stat(result, "replay_goal_distance_m")
+    if miss is not None:
+        parts.append("open-loop replay ends %s from the goal%s" % (
+            _metres(miss), ", aground" if _stat(result, "replay_grounded") else ""))
     return " · ".join(parts)
 
 
@@ -707,6 +721,10 @@ RUN_COLUMNS = {
 }
 # The run column that measures each objective (the experiment parameter `objective`).
 OBJECTIVE_COLUMN = {"energy": "energy", "time": "travel_time"}
+# The columns of OMPL's own that the summary reads: ompl::tools::Benchmark writes them for every run.
+OMPL_RUN_COLUMNS = ("solved", "time")
+# What the cost panel falls back to in a database without the glider columns (another tool's benchmark).
+FOREIGN_COST_COLUMNS = ("best_cost", "solution_length")
 
 
 def _column(columns, *names):
@@ -730,16 +748,15 @@ def benchmark_figures(db_path):
     if not {"runs", "plannerConfigs", "experiments"} <= tables:
         raise PlotError("%s: not a Planner Arena database (needs tables experiments, plannerConfigs, runs)" % db_path)
     columns = [r[1] for r in con.execute("PRAGMA table_info(runs)")]
-    solved_c = _column(columns, "solved")
-    time_c = _column(columns, "time")
+    solved_c, time_c = (_column(columns, name) for name in OMPL_RUN_COLUMNS)
     exp_columns = [r[1] for r in con.execute("PRAGMA table_info(experiments)")]
     objective_c = _column(exp_columns, "objective")
     figures = []
     for exp_id, exp_name in con.execute("SELECT id, name FROM experiments ORDER BY id").fetchall():
         objective = (con.execute('SELECT "%s" FROM experiments WHERE id = ?' % objective_c, (exp_id,)).fetchone()[0]
                      if objective_c else None)
-        cost_c = _column(columns, OBJECTIVE_COLUMN.get(objective, "energy"), "travel_time", "best_cost",
-                         "solution_length")
+        cost_c = _column(columns, OBJECTIVE_COLUMN.get(objective, OBJECTIVE_COLUMN["energy"]),
+                         OBJECTIVE_COLUMN["time"], *FOREIGN_COST_COLUMNS)
         planners = con.execute("SELECT DISTINCT p.id, p.name FROM plannerConfigs p JOIN runs r ON r.plannerid = p.id "
                                "WHERE r.experimentid = ? ORDER BY p.id", (exp_id,)).fetchall()
         if not planners:

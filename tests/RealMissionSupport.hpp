@@ -36,13 +36,14 @@ namespace realMission
             BOOST_REQUIRE(!plan.waypoints.empty());
             BOOST_TEST((plan.waypoints.back().state.position - scenario.goal.position).norm() <=
                        scenario.goal.tolerance);
-            BOOST_REQUIRE(plan.stats.count("energy_lower_bound_J"));
-            BOOST_TEST(plan.energy.total() >= plan.stats.at("energy_lower_bound_J"));
-            auto stat = [&](const char *name) { return plan.stats.count(name) ? plan.stats.at(name) : -1.0; };
+            BOOST_REQUIRE(plan.stats.has(PlanStat::EnergyLowerBound));
+            BOOST_TEST(plan.energy.total() >= plan.stats.get(PlanStat::EnergyLowerBound));
+            auto stat = [&](PlanStat name) { return plan.stats.get(name, -1.0); };
             BOOST_TEST_MESSAGE(file << (own ? " own params" : " no params") << " seed " << seed << ": energy "
                                     << plan.energy.total() << " J, plan/bound "
-                                    << plan.energy.total() / stat("energy_lower_bound_J") << ", first solution "
-                                    << stat("first_solution_time_s") << " s, solve " << stat("solve_time_s") << " s");
+                                    << plan.energy.total() / stat(PlanStat::EnergyLowerBound) << ", first solution "
+                                    << stat(PlanStat::FirstSolutionTime) << " s, solve " << stat(PlanStat::SolveTime)
+                                    << " s");
         }
         return plan;
     }

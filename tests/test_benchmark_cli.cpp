@@ -136,6 +136,20 @@ BOOST_AUTO_TEST_CASE(logs_load_into_ompl_benchmark_statistics_with_the_glider_co
             quoted(OMPL_GLIDER_SOURCE_DIR) + " " + quoted(db));
     BOOST_REQUIRE_MESSAGE(plotted.status == 0, plotted.output);
     BOOST_CHECK_EQUAL(plotted.output, expected + "\nenergy (J)\n");
+    // Every runs column plots.py reads by name (the glider ones, each objective's, OMPL's own) is one this benchmark
+    // wrote (tests/python/test_plots.py checks that plots.py reads the runs table by no other name).
+    const Result read =
+        run("MPLBACKEND=Agg /usr/bin/python3 -c \"import sys; sys.path.insert(0, sys.argv[1]); from ompl_glider "
+            "import plots; print('\\n'.join(sorted(set(plots.RUN_COLUMNS) | "
+            "set(plots.OBJECTIVE_COLUMN.values()) | set(plots.OMPL_RUN_COLUMNS))))\" " +
+            quoted(OMPL_GLIDER_SOURCE_DIR));
+    BOOST_REQUIRE_MESSAGE(read.status == 0, read.output);
+    std::istringstream readNames(read.output);
+    std::size_t readCount = 0;
+    for (std::string name; std::getline(readNames, name); ++readCount)
+        BOOST_CHECK_MESSAGE(columns.find("\n" + name + "\n") != std::string::npos,
+                            "plots.py reads runs column '" << name << "', which the benchmark does not write");
+    BOOST_CHECK_EQUAL(readCount, ompl::glider::runColumns().size() + 2);
     const Result cli = run("cd " + quoted(OMPL_GLIDER_SOURCE_DIR) +
                            " && MPLBACKEND=Agg /usr/bin/python3 -m ompl_glider "
                            "plot " +

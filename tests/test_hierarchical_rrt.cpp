@@ -90,7 +90,7 @@ namespace
         const Eigen::Vector3d end = testsupport::replayChain(plan, flow, 0.5, GliderModel(), 1e-3);
         BOOST_CHECK_LE((end.head<2>() - goal).norm(), tolerance + chainSlack);
         BOOST_REQUIRE(plan.discrete);
-        BOOST_CHECK_CLOSE(plan.duration(), plan.stats.at("t_sigma_s"), 1e-9);
+        BOOST_CHECK_CLOSE(plan.duration(), plan.stats.get(PlanStat::TSigma), 1e-9);
     }
 
     /** Distance from a point to a segment. */
@@ -237,8 +237,8 @@ namespace
             BOOST_REQUIRE_EQUAL(planner->solve(ob::timedPlannerTerminationCondition(60.0)),
                                 ob::PlannerStatus::EXACT_SOLUTION);
             const Plan &plan = planner->plan();
-            BOOST_TEST_MESSAGE("build " << plan.stats.at("build_time_s") << " s, synthesis "
-                                        << plan.stats.at("synthesis_time_s") << " s");
+            BOOST_TEST_MESSAGE("build " << plan.stats.get(PlanStat::BuildTime) << " s, synthesis "
+                                        << plan.stats.get(PlanStat::SynthesisTime) << " s");
             BOOST_CHECK_EQUAL(plan.planner, "HierarchicalRRT");
             BOOST_REQUIRE(plan.solved);
             BOOST_CHECK_LE(testsupport::replayError(plan, flow, 0.0, model, 1e-3), 1e-3);

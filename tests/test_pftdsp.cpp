@@ -69,7 +69,7 @@ namespace
         Eigen::Vector3d miss = end - goal;
         miss.z() = 0.0;
         BOOST_CHECK_LE(miss.norm(), tolerance + 1e-2);
-        BOOST_CHECK_CLOSE(plan.duration(), plan.stats.at("t_sigma_s"), 1e-9);
+        BOOST_CHECK_CLOSE(plan.duration(), plan.stats.get(PlanStat::TSigma), 1e-9);
         BOOST_REQUIRE(plan.discrete);
         BOOST_CHECK_EQUAL(plan.discrete->nodes.size(), plan.discrete->scheduleS.size());
         BOOST_CHECK_CLOSE(plan.discrete->travelTimeS,
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(uniform_flow_time_within_three_percent_and_never_below)
         BOOST_CHECK_LE(plan.duration(), 1.03 * optimum);
         checkConsistent(plan, *flow, 0.5, Eigen::Vector3d(8.3, 2.4, 0.0), 0.05);
         // A static flow gives one-piece profiles.
-        BOOST_CHECK_EQUAL(plan.stats.at("graph_partitions"), 1.0);
+        BOOST_CHECK_EQUAL(plan.stats.get(PlanStat::GraphPartitions), 1.0);
     }
 }
 
@@ -128,7 +128,7 @@ BOOST_AUTO_TEST_CASE(time_varying_flow_plan_is_consistent_and_keeps_to_its_sched
     BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan &plan = c.planner->plan();
     checkConsistent(plan, *flow, 0.5, Eigen::Vector3d(8.5, 2.0, 0.0), 0.5);
-    BOOST_CHECK_GT(plan.stats.at("graph_pieces"), plan.stats.at("graph_edges"));
+    BOOST_CHECK_GT(plan.stats.get(PlanStat::GraphPieces), plan.stats.get(PlanStat::GraphEdges));
     // The continuous path stays near the discrete schedule (which measures from line midpoints, so it may be
     // optimistic or pessimistic by a share of a region's crossing).
     BOOST_TEST_MESSAGE("turning flow: T_Lambda " << plan.discrete->travelTimeS << " T_sigma " << plan.duration());
@@ -152,7 +152,7 @@ BOOST_AUTO_TEST_CASE(best_departure_is_the_policy_minimum)
     c.planner->params().setParam("departure_window_s", "0,20");
     BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
     const Plan best = c.planner->plan();
-    const double t0 = best.stats.at("best_departure_s");
+    const double t0 = best.stats.get(PlanStat::BestDeparture);
     BOOST_CHECK_GE(t0, 0.0);
     BOOST_CHECK_LE(t0, 20.0);
     BOOST_CHECK_EQUAL(best.departureTime, t0);
@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(a_query_evaluates_only_the_partitions_its_answer_needs)
             BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
             const Plan &plan = c.planner->plan();
             checkConsistent(plan, *flow, 0.5, Eigen::Vector3d(8.5, 2.0, 0.0), 0.5);
-            const double evaluated = plan.stats.at("graph_partitions_evaluated");
+            const double evaluated = plan.stats.get(PlanStat::GraphPartitionsEvaluated);
             BOOST_TEST_MESSAGE("window '" << window << "', until_settled " << untilSettled << ": " << evaluated
                                           << " of 40 partitions, T_Lambda " << plan.discrete->travelTimeS);
             if (untilSettled == "0")

@@ -214,7 +214,7 @@ BOOST_AUTO_TEST_CASE(downstream_code_adds_its_own_planner)
     const PlanCheckReport report =
         checkPlan(plan, *mission.flow, mission.glider, mission.energyModel(), mission.checkTarget());
     BOOST_CHECK_MESSAGE(report.ok(), report.summary());
-    BOOST_CHECK_EQUAL(plan.stats.at("shots"), static_cast<double>(inputs.context.cache->misses()));
+    BOOST_CHECK_EQUAL(plan.stats.get(PlanStat::Shots), static_cast<double>(inputs.context.cache->misses()));
 }
 
 BOOST_AUTO_TEST_CASE(a_planner_added_to_the_global_registry_plans_a_scenario_with_no_other_edit)
@@ -257,7 +257,7 @@ BOOST_AUTO_TEST_CASE(ours_and_a_control_planner_give_consistent_plans)
             BOOST_REQUIRE(planner->solve(30.0) == ob::PlannerStatus::EXACT_SOLUTION);
             const Plan plan = registry.at(name).plan(*planner, inputs);
             BOOST_REQUIRE(plan.solved);
-            BOOST_CHECK_GT(plan.stats.at("shots"), 0.0);
+            BOOST_CHECK_GT(plan.stats.get(PlanStat::Shots), 0.0);
             BOOST_CHECK_GT(plan.energy.total(), 0.0);
             const PlanCheckReport report =
                 checkPlan(plan, *mission.flow, mission.glider, mission.energyModel(), mission.checkTarget());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/util/Error.hpp"
@@ -54,7 +55,7 @@ namespace
         plan.energy.movingMass = 1.0 / 3.0;
         plan.energy.heading = 0.1;
         plan.energy.hotel = 1200.0;
-        plan.stats = {{"solve_time_s", 1.25}, {"samples", 500}, {"shots", 12345}};
+        plan.stats = {{PlanStat::SolveTime, 1.25}, {PlanStat::Samples, 500}, {PlanStat::Shots, 12345}};
         return plan;
     }
 
@@ -233,7 +234,7 @@ BOOST_AUTO_TEST_CASE(non_finite_numbers_are_refused_by_name)
         BOOST_CHECK(std::string(e.what()).find("segments[1].to") != std::string::npos);
     }
     plan = gliderPlan();
-    plan.stats["best_cost"] = std::numeric_limits<double>::infinity();
+    plan.stats.set(PlanStat::SolveTime, std::numeric_limits<double>::infinity());
     BOOST_CHECK_THROW(planToJson(plan, nullptr), std::invalid_argument);
 }
 
@@ -350,4 +351,74 @@ BOOST_AUTO_TEST_CASE(glider_segments_record_pitch_and_energy_from_the_model)
     // Pumping 2 kg out at 150 m happens where segment 0's full-tank trim meets waypoint 1's empty tank.
     BOOST_CHECK_GE(j["segments"][0]["energy_J"].get<double>() + j["segments"][1]["energy_J"].get<double>(),
                    1200.0 + 9.81 * 150.0 * 2.0 * 0.999);
+}
+
+BOOST_AUTO_TEST_CASE(stats_keys_are_the_plan_stat_table_and_unknown_ones_are_refused)
+{
+    std::set<std::string> names;
+    for (const PlanStatInfo &info : planStats())
+    {
+        BOOST_CHECK_MESSAGE(names.insert(info.name).second, "two statistics named " << info.name);
+        BOOST_CHECK(planStatNamed(info.name) == info.stat);
+    }
+    BOOST_CHECK(!planStatNamed("best_cost"));
+
+    json j = planToJson(gliderPlan(), nullptr);
+    j["stats"]["best_cost"] = 1.0;
+    try
+    {
+        planFromJson(j);
+        BOOST_FAIL("expected an InputError");
+    }
+    catch (const InputError &e)
+    {
+        BOOST_CHECK(std::string(e.what()).find("'stats.best_cost'") != std::string::npos);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(docs_list_every_statistic_with_its_unit_and_meaning)
+{
+    // docs/result-json.md's table under "### stats" is the PlanStat table, row for row.
+    std::ifstream doc(std::string(OMPL_GLIDER_SOURCE_DIR) + "/docs/result-json.md");
+    BOOST_REQUIRE(doc);
+    std::string line, listed;
+    bool inSection = false;
+    while (std::getline(doc, line))
+    {
+        if (line.rfind("#", 0) == 0)
+            inSection = line == "### stats";
+        else if (inSection && line.rfind("| `", 0) == 0)
+            listed += line + "\n";
+    }
+    std::string expected;
+    for (const PlanStatInfo &info : planStats())
+        expected += std::string("| `") + info.name + "` | " + info.unit + " | " + info.description + " |\n";
+    BOOST_CHECK_MESSAGE(listed == expected, "docs/result-json.md's stats table should read:\n" << expected);
+}
+
+BOOST_AUTO_TEST_CASE(plan_stats_hold_one_value_per_statistic_in_table_order)
+{
+    PlanStats stats{{PlanStat::Shots, 3.0}, {PlanStat::SolveTime, 1.5}, {PlanStat::Shots, 4.0}};
+    BOOST_CHECK(stats.has(PlanStat::Shots) && !stats.has(PlanStat::Samples));
+    BOOST_CHECK_EQUAL(stats.get(PlanStat::Shots), 4.0);
+    BOOST_CHECK_EQUAL(stats.get(PlanStat::Samples, -1.0), -1.0);
+    BOOST_CHECK_THROW(stats.get(PlanStat::Samples), std::out_of_range);
+    const auto entries = stats.entries();
+    BOOST_REQUIRE_EQUAL(entries.size(), 2u);
+    BOOST_CHECK(entries[0].first == PlanStat::SolveTime && entries[1].first == PlanStat::Shots);
+
+    PlanStats other{{PlanStat::Shots, 9.0}, {PlanStat::Samples, 7.0}};
+    PlanStats kept = stats;
+    kept.addMissing(other);
+    BOOST_CHECK_EQUAL(kept.get(PlanStat::Shots), 4.0);
+    BOOST_CHECK_EQUAL(kept.get(PlanStat::Samples), 7.0);
+    PlanStats updated = stats;
+    updated.update(other);
+    BOOST_CHECK_EQUAL(updated.get(PlanStat::Shots), 9.0);
+    BOOST_CHECK(updated != kept);
+    updated.erase(PlanStat::Shots);
+    kept.erase(PlanStat::Shots);
+    BOOST_CHECK(updated == kept);
+    kept.clear();
+    BOOST_CHECK(kept.empty());
 }

@@ -99,7 +99,7 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
                     // Cut short, the plan is never passed off as a solution that reaches the goal.
                     if (!plan.solved)
                         BOOST_TEST(!plan.failureReason.empty());
-                    BOOST_TEST(plan.stats.at("time_limit_s") == limit);
+                    BOOST_TEST(plan.stats.get(ompl::glider::PlanStat::TimeLimit) == limit);
                 }
             }
     }

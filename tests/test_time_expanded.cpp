@@ -178,7 +178,8 @@ BOOST_AUTO_TEST_CASE(obstacles_and_the_planner_interface)
     BOOST_REQUIRE(planner->result().reached);
     const Plan &plan = planner->result().plan;
     BOOST_TEST_MESSAGE("zone: search " << planner->result().travelTime << " executed " << plan.duration() << " miss "
-                                       << plan.stats.at("replay_miss_m") << " settled " << planner->result().settled);
+                                       << plan.stats.get(PlanStat::ReplayMiss) << " settled "
+                                       << planner->result().settled);
     BOOST_CHECK_EQUAL(status, ob::PlannerStatus::EXACT_SOLUTION);
     BOOST_CHECK(query.pdef->hasSolution());
     double clearance = std::numeric_limits<double>::infinity();

@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(a_deadline_before_the_least_energy_arrival_costs_energy_and
     BOOST_REQUIRE_MESSAGE(plan.solved, plan.failureReason);
     BOOST_TEST_MESSAGE("unconstrained " << unconstrained.energy.total() << " J in " << unconstrained.duration()
                                         << " s; by " << deadline << " s: " << plan.energy.total() << " J in "
-                                        << plan.duration() << " s at " << plan.stats.at("time_price_w") << " W");
+                                        << plan.duration() << " s at " << plan.stats.get(PlanStat::TimePrice) << " W");
     BOOST_TEST(arrival(plan) <= deadline);
     BOOST_TEST(plan.energy.total() >= unconstrained.energy.total());
     // The energy is the true one: the independent check recomputes it with the scenario's own hotel load.

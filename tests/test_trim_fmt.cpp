@@ -150,7 +150,7 @@ BOOST_AUTO_TEST_CASE(same_seed_same_plan_for_any_thread_count)
         BOOST_TEST(a.waypoints[i].t == b.waypoints[i].t);
     }
     BOOST_TEST(a.energy.total() == b.energy.total());
-    BOOST_TEST(one->statistics().at("shots") == two->statistics().at("shots"));
+    BOOST_TEST(one->statistics().get(PlanStat::Shots) == two->statistics().get(PlanStat::Shots));
 
     params["seed"] = "8";
     auto other = problem.planner(params);
@@ -220,7 +220,7 @@ BOOST_AUTO_TEST_CASE(termination_returns_best_so_far_flagged_approximate)
         int calls = 0;
         ompl::base::PlannerTerminationCondition ptc([&calls, limit] { return ++calls > limit; });
         const auto status = planner->solve(ptc);
-        BOOST_TEST(planner->statistics().at("interrupted") == 1.0);
+        BOOST_TEST(planner->statistics().get(PlanStat::Interrupted) == 1.0);
         BOOST_REQUIRE(planner->solution());
         if (limit == 525)
         {

@@ -54,7 +54,7 @@ planner: {name: TrimFMT, time_limit_s: 300, seed: 1, params: {sampler: random)" 
         const PlanCheckReport check = checkScenarioPlan(plan, scenario);
         BOOST_TEST(check.ok(), check.summary());
         // Never below the bound the planner itself reports, which holds for every plan by construction.
-        BOOST_TEST(plan.energy.total() >= plan.stats.at("energy_lower_bound_J") - 1e-9);
+        BOOST_TEST(plan.energy.total() >= plan.stats.get(PlanStat::EnergyLowerBound) - 1e-9);
     }
 }  // namespace
 
@@ -87,8 +87,8 @@ BOOST_AUTO_TEST_CASE(the_reported_bound_is_the_pumping_bound_in_still_water)
     requireConsistent(plan, s);
     const double unpaired = 1.0 + 1.0 / std::tan(s.gliderModel().glideAngleMin());
     const double physical = inversionLowerBound(s.gliderModel(), s.energy, 1000.0 - unpaired);
-    BOOST_TEST(plan.stats.at("energy_lower_bound_J") <= physical);
-    BOOST_TEST(plan.stats.at("energy_lower_bound_J") > 0.98 * physical);
+    BOOST_TEST(plan.stats.get(PlanStat::EnergyLowerBound) <= physical);
+    BOOST_TEST(plan.stats.get(PlanStat::EnergyLowerBound) > 0.98 * physical);
 }
 
 BOOST_AUTO_TEST_CASE(default_geometry_in_still_water_and_weak_currents)

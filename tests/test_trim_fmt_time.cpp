@@ -91,11 +91,10 @@ namespace
         return m.energyModel().coefficients().hotelW * failing;
     }
 
-    double stat(const Plan &plan, const std::string &key)
+    double stat(const Plan &plan, PlanStat key)
     {
-        const auto it = plan.stats.find(key);
-        BOOST_REQUIRE_MESSAGE(it != plan.stats.end(), "no stat " << key);
-        return it->second;
+        BOOST_REQUIRE_MESSAGE(plan.stats.has(key), "no stat " << planStatName(key));
+        return plan.stats.get(key);
     }
 
     /** A constant current that claims to vary in time, so that the planner keys its shots by departure time. */
@@ -120,7 +119,7 @@ BOOST_AUTO_TEST_CASE(time_aware_plan_holds_in_the_tide)
     BOOST_REQUIRE(m.flow->isTimeVarying());
     const Plan plan = solveMission(m);
     BOOST_REQUIRE_MESSAGE(plan.solved, plan.failureReason);
-    BOOST_TEST(stat(plan, "time_aware") == 1.0);
+    BOOST_TEST(stat(plan, PlanStat::TimeAware) == 1.0);
 
     const PlanCheckReport check = checkMissionPlan(plan, m);
     BOOST_TEST(check.ok(), check.summary());
@@ -134,8 +133,8 @@ BOOST_AUTO_TEST_CASE(time_aware_plan_holds_in_the_tide)
     }
     const double miss = (openLoop(plan, *m.flow, m.glider) - m.goal.position).norm();
     BOOST_TEST(miss <= m.goal.tolerance + 1.0);
-    BOOST_TEST(stat(plan, "replay_goal_distance_m") <= m.goal.tolerance + 1.0);
-    BOOST_TEST(stat(plan, "replay_grounded") == 0.0);
+    BOOST_TEST(stat(plan, PlanStat::ReplayGoalDistance) <= m.goal.tolerance + 1.0);
+    BOOST_TEST(stat(plan, PlanStat::ReplayGrounded) == 0.0);
 
     const double bound = energyLowerBound(m);
     BOOST_TEST_MESSAGE("time-aware: " << plan.energy.total() << " J over " << plan.duration() << " s; bound " << bound
@@ -149,7 +148,7 @@ BOOST_AUTO_TEST_CASE(frozen_plan_misses_in_the_tide_by_the_drift_it_ignored)
     const Mission m = mission(tide(), {{"frozen", "true"}});
     const Plan plan = solveMission(m);
     BOOST_REQUIRE_MESSAGE(plan.solved, plan.failureReason);
-    BOOST_TEST(stat(plan, "time_aware") == 0.0);
+    BOOST_TEST(stat(plan, PlanStat::TimeAware) == 0.0);
     // It holds in the flow it was planned in ...
     const PlanCheckReport check = checkMissionPlan(plan, m);
     BOOST_TEST(check.ok(), check.summary());
@@ -163,7 +162,7 @@ BOOST_AUTO_TEST_CASE(frozen_plan_misses_in_the_tide_by_the_drift_it_ignored)
     BOOST_TEST_MESSAGE("frozen: " << plan.energy.total() << " J over " << duration << " s; replayed miss " << miss
                                   << " m");
     BOOST_TEST(miss > 20.0 * m.goal.tolerance);
-    BOOST_TEST(stat(plan, "replay_goal_distance_m") == miss, boost::test_tools::tolerance(0.01));
+    BOOST_TEST(stat(plan, PlanStat::ReplayGoalDistance) == miss, boost::test_tools::tolerance(0.01));
 }
 
 BOOST_AUTO_TEST_CASE(time_aware_equals_frozen_when_the_flow_does_not_change)
@@ -175,8 +174,8 @@ BOOST_AUTO_TEST_CASE(time_aware_equals_frozen_when_the_flow_does_not_change)
     const Plan aware = solveMission(claims);
     BOOST_REQUIRE(frozen.solved);
     BOOST_REQUIRE(aware.solved);
-    BOOST_TEST(stat(aware, "time_aware") == 1.0);
-    BOOST_TEST(stat(frozen, "time_aware") == 0.0);
+    BOOST_TEST(stat(aware, PlanStat::TimeAware) == 1.0);
+    BOOST_TEST(stat(frozen, PlanStat::TimeAware) == 0.0);
     BOOST_TEST(aware.energy.total() == frozen.energy.total(), boost::test_tools::tolerance(1e-9));
     BOOST_REQUIRE_EQUAL(aware.waypoints.size(), frozen.waypoints.size());
     for (std::size_t i = 0; i < aware.waypoints.size(); ++i)

@@ -64,7 +64,7 @@ namespace ompl
                 plan.planner = name;
                 plan.objective = inputs.mission->objective;
                 plan.vehicle = inputs.mission->vehicle;
-                plan.stats["shots"] = static_cast<double>(shots);
+                plan.stats.set(PlanStat::Shots, static_cast<double>(shots));
                 return plan;
             }
 
@@ -77,15 +77,14 @@ namespace ompl
                 plan.vehicle = inputs.mission->vehicle;
                 plan.departureTime = inputs.mission->departureTime;
                 plan.failureReason = reason;
-                plan.stats["shots"] = static_cast<double>(shots);
+                plan.stats.set(PlanStat::Shots, static_cast<double>(shots));
                 return plan;
             }
 
             Plan trimFmtPlan(const ompl::base::Planner &planner, const PlannerInputs &inputs)
             {
                 const auto &fmt = dynamic_cast<const TrimFMT &>(planner);
-                const auto stat = fmt.statistics().find("shots");
-                const std::size_t shots = stat != fmt.statistics().end() ? static_cast<std::size_t>(stat->second) : 0;
+                const auto shots = static_cast<std::size_t>(fmt.statistics().get(PlanStat::Shots, 0.0));
                 Plan plan;
                 if (!fmt.refusal().empty())
                     plan = noPlan(inputs, planner.getName(), shots, fmt.refusal());
@@ -100,16 +99,14 @@ namespace ompl
                     const TrimFMTSolution &chain = *fmt.solution();
                     plan = chainPlan(planned, chain.nodes, chain.legs, chain.exact, planner.getName(), shots);
                 }
-                for (const auto &[key, value] : fmt.statistics())
-                    plan.stats.emplace(key, value);
+                plan.stats.addMissing(fmt.statistics());
                 if (plan.approximate)
                 {
-                    const auto interrupted = fmt.statistics().find("interrupted");
                     if (interruptRequested())
                         plan.failureReason =
                             "interrupted (SIGINT) before the search reached the goal; the plan ends "
                             "at the connected node nearest the goal";
-                    else if (interrupted != fmt.statistics().end() && interrupted->second > 0.0)
+                    else if (fmt.statistics().get(PlanStat::Interrupted, 0.0) > 0.0)
                         plan.failureReason =
                             "the time limit ended the search before it reached the goal; the plan "
                             "ends at the connected node nearest the goal";
@@ -124,11 +121,8 @@ namespace ompl
             Plan flowGraphPlan(const ompl::base::Planner &planner, const PlannerInputs & /*inputs*/)
             {
                 Plan plan = dynamic_cast<const FlowGraphPlanner &>(planner).plan();
-                double shots = 0.0;
-                for (const char *key : {"graph_integrations", "synthesis_integrations"})
-                    if (const auto it = plan.stats.find(key); it != plan.stats.end())
-                        shots += it->second;
-                plan.stats["shots"] = shots;
+                plan.stats.set(PlanStat::Shots, plan.stats.get(PlanStat::GraphIntegrations, 0.0) +
+                                                    plan.stats.get(PlanStat::SynthesisIntegrations, 0.0));
                 plan.planner = planner.getName();
                 return plan;
             }

@@ -51,7 +51,7 @@ namespace ompl
                 plan.planner = mission.planner;
                 plan.objective = mission.objective;
                 plan.vehicle = mission.vehicle;
-                plan.stats["time_limit_s"] = mission.timeLimit;
+                plan.stats.set(PlanStat::TimeLimit, mission.timeLimit);
                 plan.failureReason = "goal unreachable: " + proof;
                 return plan;
             }
@@ -70,27 +70,26 @@ namespace ompl
             plan.planner = mission.planner;
             plan.objective = mission.objective;
             plan.vehicle = mission.vehicle;
-            plan.stats["time_limit_s"] = mission.timeLimit;
-            if (!plan.stats.count("solve_time_s"))
-                plan.stats["solve_time_s"] = elapsed() - setup;
+            plan.stats.set(PlanStat::TimeLimit, mission.timeLimit);
+            if (!plan.stats.has(PlanStat::SolveTime))
+                plan.stats.set(PlanStat::SolveTime, elapsed() - setup);
             if (!plan.solved && interruptRequested() && plan.failureReason.rfind("interrupted", 0) != 0)
                 plan.failureReason = "interrupted (SIGINT): " + plan.failureReason;
             if (mission.frozenFlowTime)
-                plan.stats["frozen_flow_time_s"] = *mission.frozenFlowTime;
+                plan.stats.set(PlanStat::FrozenFlowTime, *mission.frozenFlowTime);
             // What a pilot would see: the segments flown open loop in the forecast as it evolves (in a static
             // flow that is the plan itself).
             if (plan.waypoints.size() > 1 && (mission.frozenFlowTime || mission.flow->isTimeVarying()))
             {
                 PlanReplay replay = replayPlan(plan, *mission.flow, mission);
-                plan.stats["replay_goal_distance_m"] = replay.goalDistance;
-                plan.stats["replay_grounded"] = replay.grounded ? 1.0 : 0.0;
+                plan.stats.set(PlanStat::ReplayGoalDistance, replay.goalDistance);
+                plan.stats.set(PlanStat::ReplayGrounded, replay.grounded ? 1.0 : 0.0);
                 if (replay.grounded)
-                    plan.stats["replay_grounded_at_s"] = replay.groundedAt;
+                    plan.stats.set(PlanStat::ReplayGroundedAt, replay.groundedAt);
                 if (replayOut)
                     *replayOut = std::move(replay);
             }
-            const bool cutShort = interruptRequested() ||
-                                  (plan.stats.count("interrupted") && plan.stats.at("interrupted") > 0.0) ||
+            const bool cutShort = interruptRequested() || plan.stats.get(PlanStat::Interrupted, 0.0) > 0.0 ||
                                   elapsed() >= mission.timeLimit;
             // Only a search that ran to completion says anything about reachability.
             if (!plan.solved && !cutShort)
@@ -115,10 +114,9 @@ namespace ompl
             const bool trims = !plan.discrete && plan.vehicle == VehicleKind::Glider;
             const FlowFieldPtr planned = [&]() -> FlowFieldPtr
             {
-                if (const auto frozenAt = plan.stats.find("frozen_flow_time_s"); frozenAt != plan.stats.end())
-                    return frozenFlow(mission.flow, frozenAt->second);
-                const auto aware = plan.stats.find("time_aware");
-                if (!trims || (aware != plan.stats.end() && aware->second > 0.0))
+                if (plan.stats.has(PlanStat::FrozenFlowTime))
+                    return frozenFlow(mission.flow, plan.stats.get(PlanStat::FrozenFlowTime));
+                if (!trims || plan.stats.get(PlanStat::TimeAware, 0.0) > 0.0)
                     return mission.flow;
                 return planningFlow(mission);
             }();

@@ -60,8 +60,8 @@ namespace ompl
                     for (const PlanSegment &segment : s.plan.segments)
                         s.plan.energy.hotel += energy.hotel(segment.duration).hotel;
                     // The planner's bound is on the priced cost, not on the energy.
-                    s.plan.stats.erase("energy_lower_bound_J");
-                    s.plan.stats["time_price_w"] = price;
+                    s.plan.stats.erase(PlanStat::EnergyLowerBound);
+                    s.plan.stats.set(PlanStat::TimePrice, price);
                 }
                 return s;
             }

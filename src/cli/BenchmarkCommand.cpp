@@ -82,7 +82,8 @@ namespace ompl
                 try
                 {
                     const Plan plan = registry.at(planner->getName()).plan(*planner, inputs);
-                    run[runProperty(RunColumn::Shots)] = std::to_string(static_cast<long long>(plan.stats.at("shots")));
+                    run[runProperty(RunColumn::Shots)] =
+                        std::to_string(static_cast<long long>(plan.stats.get(PlanStat::Shots)));
                     if (plan.waypoints.size() < 2)
                     {
                         // Benchmark silences the planners' own messages during a run; a refusal (an estimate over

@@ -75,51 +75,48 @@ namespace ompl
                 out += "  distance    " + formatNumber("%.1f m", plan.length()) + " along the trajectory\n";
                 out += "  inversions  " + std::to_string(plan.inversions()) + "\n";
                 out += "  waypoints   " + std::to_string(plan.waypoints.size()) + "\n";
-                auto stat = [&plan](const char *key)
-                {
-                    const auto it = plan.stats.find(key);
-                    return it == plan.stats.end() ? 0.0 : it->second;
-                };
-                if (plan.stats.count("te_cells_x"))
-                    out += "  lattice     " + formatNumber("%.0f x ", stat("te_cells_x")) +
-                           formatNumber("%.0f cells, ", stat("te_cells_y")) +
-                           formatNumber("%.3g s buckets, ", stat("te_time_step_s")) +
-                           formatNumber("%.0f labels settled; ", stat("te_settled")) +
-                           formatNumber("search estimate %.3f s, ", stat("te_travel_time_s")) +
-                           formatNumber("executed %.3f s ", stat("te_executed_time_s")) +
-                           formatNumber("(%.0f moves shot, ", stat("te_shots")) +
-                           formatNumber("%.0f open loop); ", stat("te_open_loop_moves")) +
-                           formatNumber("%.2f s\n", stat("solve_time_s"));
+                auto stat = [&plan](PlanStat key) { return plan.stats.get(key, 0.0); };
+                if (plan.stats.has(PlanStat::TeCellsX))
+                    out += "  lattice     " + formatNumber("%.0f x ", stat(PlanStat::TeCellsX)) +
+                           formatNumber("%.0f cells, ", stat(PlanStat::TeCellsY)) +
+                           formatNumber("%.3g s buckets, ", stat(PlanStat::TeTimeStep)) +
+                           formatNumber("%.0f labels settled; ", stat(PlanStat::TeSettled)) +
+                           formatNumber("search estimate %.3f s, ", stat(PlanStat::TeTravelTime)) +
+                           formatNumber("executed %.3f s ", stat(PlanStat::TeExecutedTime)) +
+                           formatNumber("(%.0f moves shot, ", stat(PlanStat::TeShots)) +
+                           formatNumber("%.0f open loop); ", stat(PlanStat::TeOpenLoopMoves)) +
+                           formatNumber("%.2f s\n", stat(PlanStat::SolveTime));
                 else if (!plan.discrete)
-                    out += "  search      " + formatNumber("%.0f samples", stat("samples")) +
-                           formatNumber(" at %.0f positions, ", stat("positions")) +
-                           formatNumber("%.0f shots", stat("shots")) +
-                           formatNumber(" (%.0f feasible), ", stat("shots_feasible")) +
-                           formatNumber("%.0f pairs pruned by reach, ", stat("pruned")) +
-                           formatNumber("%.0f collision checks, ", stat("collision_checks")) +
-                           formatNumber("%.2f s", stat("solve_time_s")) +
-                           formatNumber(" on %.0f threads\n", stat("threads"));
-                if (plan.stats.count("chosen_max_edge_duration_s"))
+                    out += "  search      " + formatNumber("%.0f samples", stat(PlanStat::Samples)) +
+                           formatNumber(" at %.0f positions, ", stat(PlanStat::Positions)) +
+                           formatNumber("%.0f shots", stat(PlanStat::Shots)) +
+                           formatNumber(" (%.0f feasible), ", stat(PlanStat::ShotsFeasible)) +
+                           formatNumber("%.0f pairs pruned by reach, ", stat(PlanStat::Pruned)) +
+                           formatNumber("%.0f collision checks, ", stat(PlanStat::CollisionChecks)) +
+                           formatNumber("%.2f s", stat(PlanStat::SolveTime)) +
+                           formatNumber(" on %.0f threads\n", stat(PlanStat::Threads));
+                if (plan.stats.has(PlanStat::ChosenMaxEdgeDuration))
                 {
-                    out +=
-                        "  settings    " + formatNumber("edges up to %.0f s", stat("chosen_max_edge_duration_s")) +
-                        formatNumber(" (reach %.0f m), ", stat("chosen_reach_m")) +
-                        formatNumber("first batch %.0f positions", stat("chosen_first_batch")) +
-                        formatNumber(" %.0f m apart", stat("chosen_spacing_m")) +
-                        formatNumber(" on %.0f depth levels", stat("chosen_depth_levels")) +
-                        (stat("chosen_corridor_width_m") > 0.0
-                             ? formatNumber(" in a %.0f m corridor along the route, ", stat("chosen_corridor_width_m"))
-                             : std::string(", ")) +
-                        formatNumber("%.0f more per batch; ", stat("chosen_batch_positions")) +
-                        formatNumber("economical glide %.2f deg; ", stat("chosen_economical_glide_deg")) +
-                        formatNumber("%.0f batches", stat("batches")) +
-                        (plan.stats.count("first_solution_time_s")
-                             ? formatNumber(", first solution after %.2f s\n", stat("first_solution_time_s"))
-                             : std::string("\n"));
+                    out += "  settings    " +
+                           formatNumber("edges up to %.0f s", stat(PlanStat::ChosenMaxEdgeDuration)) +
+                           formatNumber(" (reach %.0f m), ", stat(PlanStat::ChosenReach)) +
+                           formatNumber("first batch %.0f positions", stat(PlanStat::ChosenFirstBatch)) +
+                           formatNumber(" %.0f m apart", stat(PlanStat::ChosenSpacing)) +
+                           formatNumber(" on %.0f depth levels", stat(PlanStat::ChosenDepthLevels)) +
+                           (stat(PlanStat::ChosenCorridorWidth) > 0.0
+                                ? formatNumber(" in a %.0f m corridor along the route, ",
+                                               stat(PlanStat::ChosenCorridorWidth))
+                                : std::string(", ")) +
+                           formatNumber("%.0f more per batch; ", stat(PlanStat::ChosenBatchPositions)) +
+                           formatNumber("economical glide %.2f deg; ", stat(PlanStat::ChosenEconomicalGlide)) +
+                           formatNumber("%.0f batches", stat(PlanStat::Batches)) +
+                           (plan.stats.has(PlanStat::FirstSolutionTime)
+                                ? formatNumber(", first solution after %.2f s\n", stat(PlanStat::FirstSolutionTime))
+                                : std::string("\n"));
                     // A deadline plan's planner bound is on its priced cost, so it has none (time_price_w).
-                    if (plan.stats.count("energy_lower_bound_J"))
+                    if (plan.stats.has(PlanStat::EnergyLowerBound))
                     {
-                        const double bound = stat("energy_lower_bound_J");
+                        const double bound = stat(PlanStat::EnergyLowerBound);
                         out +=
                             "  bound       energy >= " + formatNumber("%.1f J", bound) +
                             " (hotel load at the top ground speed, the pumping the depth band and the flattest glide "
@@ -135,24 +132,25 @@ namespace ompl
                            ", T_sigma " + formatNumber("%.3f s", plan.duration()) +
                            formatNumber(" from t0 = %.3f s", plan.departureTime) + ", " +
                            std::to_string(plan.discrete->nodes.size()) + " nodes\n";
-                    out += "  graph       " + formatNumber("%.0f nodes, ", stat("graph_nodes")) +
-                           formatNumber("%.0f edges, ", stat("graph_edges")) +
-                           formatNumber("%.0f partitions; ", stat("graph_partitions")) +
-                           formatNumber("build %.2f s, ", stat("build_time_s")) +
-                           formatNumber("solve %.3f s, ", stat("tdsp_solve_time_s")) +
-                           formatNumber("synthesis %.2f s\n", stat("synthesis_time_s"));
+                    out += "  graph       " + formatNumber("%.0f nodes, ", stat(PlanStat::GraphNodes)) +
+                           formatNumber("%.0f edges, ", stat(PlanStat::GraphEdges)) +
+                           formatNumber("%.0f partitions; ", stat(PlanStat::GraphPartitions)) +
+                           formatNumber("build %.2f s, ", stat(PlanStat::BuildTime)) +
+                           formatNumber("solve %.3f s, ", stat(PlanStat::TdspSolveTime)) +
+                           formatNumber("synthesis %.2f s\n", stat(PlanStat::SynthesisTime));
                 }
-                if (plan.stats.count("replay_goal_distance_m"))
-                    out += "  replay      open loop in the true time-varying flow from the departure: ends " +
-                           formatNumber("%.1f m from the goal", stat("replay_goal_distance_m")) +
-                           (stat("replay_grounded") > 0.0
-                                ? formatNumber(", aground at t = %.1f s", stat("replay_grounded_at_s"))
-                                : std::string(", never aground")) +
-                           (plan.stats.count("time_aware")
-                                ? (stat("time_aware") > 0.0 ? std::string(" (planned in that flow)")
-                                                            : std::string(" (planned in a frozen snapshot of it)"))
-                                : std::string()) +
-                           "\n";
+                if (plan.stats.has(PlanStat::ReplayGoalDistance))
+                    out +=
+                        "  replay      open loop in the true time-varying flow from the departure: ends " +
+                        formatNumber("%.1f m from the goal", stat(PlanStat::ReplayGoalDistance)) +
+                        (stat(PlanStat::ReplayGrounded) > 0.0
+                             ? formatNumber(", aground at t = %.1f s", stat(PlanStat::ReplayGroundedAt))
+                             : std::string(", never aground")) +
+                        (plan.stats.has(PlanStat::TimeAware)
+                             ? (stat(PlanStat::TimeAware) > 0.0 ? std::string(" (planned in that flow)")
+                                                                : std::string(" (planned in a frozen snapshot of it)"))
+                             : std::string()) +
+                        "\n";
                 if (plan.waypoints.size() > 1)
                     out += "  consistency " + check.summary() +
                            formatNumber(" (worst landing error %.3g m)\n", check.worstLandingError);

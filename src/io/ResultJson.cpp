@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include "ompl_glider/io/Scenario.hpp"
@@ -284,8 +285,8 @@ namespace ompl
             j["distance_m"] = finite(plan.length(), "distance_m");
             j["inversions"] = plan.inversions();
             json stats = json::object();
-            for (const auto &[key, value] : plan.stats)
-                stats[key] = finite(value, "stats." + key);
+            for (const auto &[stat, value] : plan.stats.entries())
+                stats[planStatName(stat)] = finite(value, "stats." + planStatName(stat));
             j["stats"] = stats;
 
             json waypoints = json::array();
@@ -452,8 +453,13 @@ namespace ompl
             if (!stats.is_object())
                 throw InputError("key 'stats': expected an object");
             for (auto it = stats.begin(); it != stats.end(); ++it)
+            {
+                const std::optional<PlanStat> stat = planStatNamed(it.key());
+                if (!stat)
+                    throw InputError("key 'stats." + it.key() + "': not a planner statistic (docs/result-json.md)");
                 if (it.value().is_number())
-                    plan.stats[it.key()] = it.value().get<double>();
+                    plan.stats.set(*stat, it.value().get<double>());
+            }
 
             const bool asv = plan.vehicle == VehicleKind::Asv;
             for (const json &w : array(j, "waypoints"))

@@ -394,7 +394,7 @@ namespace ompl
             if (!graph_->stats().complete)
             {
                 plan_.failureReason = "stopped by the termination condition while building the graph";
-                plan_.stats["build_time_s"] = buildSeconds;
+                plan_.stats.set(PlanStat::BuildTime, buildSeconds);
                 return ompl::base::PlannerStatus::TIMEOUT;
             }
             discrete_ = solveDiscrete(*graph_, departure_, window_, stop);
@@ -403,27 +403,27 @@ namespace ompl
                 plan_.failureReason = discrete_.stopped
                                           ? "stopped by the termination condition while solving the policy"
                                           : "the goal cannot be reached on the graph from this departure";
-                plan_.stats["build_time_s"] = buildSeconds;
-                plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
+                plan_.stats.set(PlanStat::BuildTime, buildSeconds);
+                plan_.stats.set(PlanStat::TdspSolveTime, discrete_.solveSeconds);
                 return discrete_.stopped ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
             }
             SynthesisResult synthesis = synthesise(*graph_, discrete_, stop);
             const double shortcut =
                 shortcut_ && synthesis.reached ? shortcutToGoal(*graph_, synthesis.best, environment_, stop) : 0.0;
             plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());
-            plan_.stats["shortcut_gain_s"] = shortcut;
+            plan_.stats.set(PlanStat::ShortcutGain, shortcut);
             plan_.failureReason = synthesis.failure;
-            plan_.stats["build_time_s"] = buildSeconds;
-            plan_.stats["graph_partitions_evaluated"] = static_cast<double>(graph_->stats().partitionsEvaluated);
-            plan_.stats["tdsp_solve_time_s"] = discrete_.solveSeconds;
-            plan_.stats["synthesis_time_s"] = synthesis.seconds;
-            plan_.stats["synthesis_integrations"] = static_cast<double>(synthesis.integrations);
-            plan_.stats["synthesis_stages"] = static_cast<double>(synthesis.stages);
-            for (const auto &[key, value] : synthesis.stats)
-                plan_.stats[key] = value;
-            plan_.stats["solve_time_s"] = secondsSince(begin);
+            plan_.stats.set(PlanStat::BuildTime, buildSeconds);
+            plan_.stats.set(PlanStat::GraphPartitionsEvaluated,
+                            static_cast<double>(graph_->stats().partitionsEvaluated));
+            plan_.stats.set(PlanStat::TdspSolveTime, discrete_.solveSeconds);
+            plan_.stats.set(PlanStat::SynthesisTime, synthesis.seconds);
+            plan_.stats.set(PlanStat::SynthesisIntegrations, static_cast<double>(synthesis.integrations));
+            plan_.stats.set(PlanStat::SynthesisStages, static_cast<double>(synthesis.stages));
+            plan_.stats.update(synthesis.stats);
+            plan_.stats.set(PlanStat::SolveTime, secondsSince(begin));
             if (window_)
-                plan_.stats["best_departure_s"] = discrete_.departure;
+                plan_.stats.set(PlanStat::BestDeparture, discrete_.departure);
 
             if (plan_.waypoints.size() < 2)
                 return ptc.eval() ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;

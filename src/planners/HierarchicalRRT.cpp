@@ -122,8 +122,8 @@ namespace ompl
             chosen.seconds = rrt.seconds + branching.seconds;
             chosen.integrations = rrt.integrations + branching.integrations;
             chosen.stats = rrt.stats;
-            chosen.stats["rrt_reached"] = rrt.reached ? 1.0 : 0.0;
-            chosen.stats["branching_won"] = better ? 1.0 : 0.0;
+            chosen.stats.set(PlanStat::RrtReached, rrt.reached ? 1.0 : 0.0);
+            chosen.stats.set(PlanStat::BranchingWon, better ? 1.0 : 0.0);
             if (better)
                 chosen.failure.clear();
             return chosen;

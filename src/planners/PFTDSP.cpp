@@ -60,7 +60,7 @@ namespace ompl
                                            const StopRequest &stop)
         {
             SynthesisResult result = synthesiseBranching(graph, discrete, branchingSettings(), stop);
-            result.stats["branches"] = branchingSettings().branches;
+            result.stats.set(PlanStat::Branches, branchingSettings().branches);
             return result;
         }
     }  // namespace glider

@@ -295,11 +295,11 @@ namespace ompl
                 }
                 const double miss = distanceTo(goal);
                 result.executedTime = plan.duration();
-                plan.stats["replay_miss_m"] = miss;
-                plan.stats["te_executed_time_s"] = result.executedTime;
-                plan.stats["te_shots"] = static_cast<double>(result.shots);
-                plan.stats["te_open_loop_moves"] = static_cast<double>(result.openLoopMoves);
-                plan.stats["te_shortcuts"] = static_cast<double>(result.shortcuts);
+                plan.stats.set(PlanStat::ReplayMiss, miss);
+                plan.stats.set(PlanStat::TeExecutedTime, result.executedTime);
+                plan.stats.set(PlanStat::TeShots, static_cast<double>(result.shots));
+                plan.stats.set(PlanStat::TeOpenLoopMoves, static_cast<double>(result.openLoopMoves));
+                plan.stats.set(PlanStat::TeShortcuts, static_cast<double>(result.shortcuts));
                 plan.solved = plan.failureReason.empty() && miss <= problem.goalTolerance;
                 plan.approximate = !plan.solved;
                 if (!plan.solved && plan.failureReason.empty())
@@ -466,24 +466,24 @@ namespace ompl
             plan.objective = ObjectiveKind::Time;
             plan.vehicle = VehicleKind::Asv;
             plan.departureTime = departure;
-            plan.stats["te_settled"] = static_cast<double>(result.settled);
-            plan.stats["te_cells_x"] = nx;
-            plan.stats["te_cells_y"] = ny;
-            plan.stats["te_time_step_s"] = dt;
-            plan.stats["te_move_radius"] = settings.moveRadius;
-            plan.stats["te_search_time_s"] = result.searchSeconds;
+            plan.stats.set(PlanStat::TeSettled, static_cast<double>(result.settled));
+            plan.stats.set(PlanStat::TeCellsX, nx);
+            plan.stats.set(PlanStat::TeCellsY, ny);
+            plan.stats.set(PlanStat::TeTimeStep, dt);
+            plan.stats.set(PlanStat::TeMoveRadius, settings.moveRadius);
+            plan.stats.set(PlanStat::TeSearchTime, result.searchSeconds);
             if (!std::isfinite(goalArrival))
             {
                 if (result.failure.empty())
                     result.failure = "the goal cannot be reached within the horizon on this grid";
                 plan.failureReason = result.failure;
                 result.seconds = result.searchSeconds;
-                plan.stats["solve_time_s"] = result.seconds;
+                plan.stats.set(PlanStat::SolveTime, result.seconds);
                 return result;
             }
             result.reached = true;
             result.travelTime = goalArrival - departure;
-            plan.stats["te_travel_time_s"] = result.travelTime;
+            plan.stats.set(PlanStat::TeTravelTime, result.travelTime);
 
             // The moves from the start: back from the goal through the labels.
             std::vector<Move> moves;
@@ -494,7 +494,7 @@ namespace ompl
             std::reverse(moves.begin(), moves.end());
             execute(problem, departure, moves, std::min(dx, dy), settings.horizon, settings.shortcut, stop, result);
             result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-            plan.stats["solve_time_s"] = result.seconds;
+            plan.stats.set(PlanStat::SolveTime, result.seconds);
             return result;
         }
 
@@ -577,7 +577,7 @@ namespace ompl
                 if (settings.moveRadius <= 0)
                     settings.moveRadius = defaults.latticeMoveRadius;
                 result_ = planTimeExpanded(*query, departure_, settings, [&ptc] { return ptc.eval(); });
-                result_.plan.stats["te_horizon_s"] = settings.horizon;
+                result_.plan.stats.set(PlanStat::TeHorizon, settings.horizon);
             }
             catch (const std::exception &e)
             {

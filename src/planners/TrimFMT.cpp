@@ -1568,34 +1568,34 @@ namespace ompl
                 im.interrupted_ = true;
 
             const double seconds = elapsed();
-            stats_ = {{"samples", static_cast<double>(sampled)},
-                      {"positions", static_cast<double>(im.positions_.size())},
-                      {"batches", static_cast<double>(batches)},
-                      {"iterations", static_cast<double>(im.iterations_)},
-                      {"candidate_pairs", static_cast<double>(im.to_.size())},
-                      {"pruned", static_cast<double>(im.pruned_)},
-                      {"shots", static_cast<double>(im.shots_)},
-                      {"shots_feasible", static_cast<double>(im.shotsFeasible_)},
-                      {"cache_hits", static_cast<double>(im.cacheHits_)},
-                      {"collision_checks", static_cast<double>(im.collisionChecks_)},
-                      {"collisions", static_cast<double>(im.collisions_)},
-                      {"threads", static_cast<double>(im.pool_.size())},
-                      {"interrupted", im.interrupted_ ? 1.0 : 0.0},
-                      {"time_aware", timeAware ? 1.0 : 0.0},
-                      {"retime_failures", static_cast<double>(im.retimeFailures_)},
-                      {"chosen_time_step_s", timeAware ? c.timeStep : 0.0},
-                      {"energy_lower_bound_J", lowerBound_},
-                      {"chosen_economical_glide_deg", c.economicalGlide * 180.0 / M_PI},
-                      {"chosen_spacing_m", c.spacing},
-                      {"chosen_depth_levels", static_cast<double>(c.depthLevels.size())},
-                      {"chosen_max_edge_duration_s", c.maxEdgeDuration},
-                      {"chosen_first_batch", static_cast<double>(c.firstBatch)},
-                      {"chosen_batch_positions", static_cast<double>(c.batchPositions)},
-                      {"chosen_reach_m", c.reachHorizontal},
-                      {"chosen_corridor_width_m", c.corridorWidth},
-                      {"solve_time_s", seconds}};
+            stats_ = {{PlanStat::Samples, static_cast<double>(sampled)},
+                      {PlanStat::Positions, static_cast<double>(im.positions_.size())},
+                      {PlanStat::Batches, static_cast<double>(batches)},
+                      {PlanStat::Iterations, static_cast<double>(im.iterations_)},
+                      {PlanStat::CandidatePairs, static_cast<double>(im.to_.size())},
+                      {PlanStat::Pruned, static_cast<double>(im.pruned_)},
+                      {PlanStat::Shots, static_cast<double>(im.shots_)},
+                      {PlanStat::ShotsFeasible, static_cast<double>(im.shotsFeasible_)},
+                      {PlanStat::CacheHits, static_cast<double>(im.cacheHits_)},
+                      {PlanStat::CollisionChecks, static_cast<double>(im.collisionChecks_)},
+                      {PlanStat::Collisions, static_cast<double>(im.collisions_)},
+                      {PlanStat::Threads, static_cast<double>(im.pool_.size())},
+                      {PlanStat::Interrupted, im.interrupted_ ? 1.0 : 0.0},
+                      {PlanStat::TimeAware, timeAware ? 1.0 : 0.0},
+                      {PlanStat::RetimeFailures, static_cast<double>(im.retimeFailures_)},
+                      {PlanStat::ChosenTimeStep, timeAware ? c.timeStep : 0.0},
+                      {PlanStat::EnergyLowerBound, lowerBound_},
+                      {PlanStat::ChosenEconomicalGlide, c.economicalGlide * 180.0 / M_PI},
+                      {PlanStat::ChosenSpacing, c.spacing},
+                      {PlanStat::ChosenDepthLevels, static_cast<double>(c.depthLevels.size())},
+                      {PlanStat::ChosenMaxEdgeDuration, c.maxEdgeDuration},
+                      {PlanStat::ChosenFirstBatch, static_cast<double>(c.firstBatch)},
+                      {PlanStat::ChosenBatchPositions, static_cast<double>(c.batchPositions)},
+                      {PlanStat::ChosenReach, c.reachHorizontal},
+                      {PlanStat::ChosenCorridorWidth, c.corridorWidth},
+                      {PlanStat::SolveTime, seconds}};
             if (firstSolution >= 0.0)
-                stats_["first_solution_time_s"] = firstSolution;
+                stats_.set(PlanStat::FirstSolutionTime, firstSolution);
 
             const bool exact = best.has_value();
             if (best)

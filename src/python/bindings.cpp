@@ -7,16 +7,19 @@
 #include <nlohmann/json.hpp>
 #include <ompl/util/Console.h>
 #include "ompl_glider/app/PlannerRegistry.hpp"
+#include "ompl_glider/app/RunColumns.hpp"
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/TdspJson.hpp"
+#include "ompl_glider/steer/PlanStats.hpp"
 #include "ompl_glider/tdsp/PfTdspSolver.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Progress.hpp"
 
 namespace py = pybind11;
+using namespace pybind11::literals;
 using namespace ompl::glider;
 
 namespace
@@ -42,6 +45,16 @@ namespace
             result["trajectory_lonlat"] =
                 np.attr("asarray")(result["trajectory_lonlat"], "float64").attr("reshape")(-1, 2);
         return result;
+    }
+
+    // A table of the C++ side (statistics, benchmark columns) as a list of dicts, one a row.
+    template <typename Row, typename ToDict>
+    py::list rowsToPython(const std::vector<Row> &rows, const ToDict &toDict)
+    {
+        py::list out;
+        for (const Row &row : rows)
+            out.append(toDict(row));
+        return out;
     }
 
     struct PyScenario
@@ -122,6 +135,30 @@ PYBIND11_MODULE(_core, m)
     m.def(
         "planners", [] { return PlannerRegistry::global().names(); },
         "Names of the planners plan() can run: every planner of the registry.");
+
+    m.def(
+        "plan_stats",
+        []
+        {
+            return rowsToPython(
+                planStats(), [](const PlanStatInfo &info)
+                { return py::dict("name"_a = info.name, "unit"_a = info.unit, "description"_a = info.description); });
+        },
+        "Every statistic a plan's 'stats' may hold, in a fixed order: [{name, unit, description}] "
+        "(docs/result-json.md).");
+
+    m.def(
+        "run_columns",
+        []
+        {
+            return rowsToPython(runColumns(),
+                                [](const RunColumnInfo &info) {
+                                    return py::dict("name"_a = databaseColumn(info.column), "type"_a = info.type,
+                                                    "description"_a = info.description);
+                                });
+        },
+        "The columns `ompl_glider benchmark` adds to every run, by their database names: [{name, type, "
+        "description}].");
 
     m.def(
         "plan",

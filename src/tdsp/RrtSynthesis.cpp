@@ -579,9 +579,9 @@ namespace ompl
                 result.failure = "no branch reaches the goal within its tolerance";
             result.integrations = integrations;
             result.seconds = secondsSince(begin);
-            result.stats["branches"] = settings.branches;
-            result.stats["rrt_samples"] = settings.samplesPerStage;
-            result.stats["rrt_edge_duration_s"] = settings.maxEdgeDuration;
+            result.stats.set(PlanStat::Branches, settings.branches);
+            result.stats.set(PlanStat::RrtSamples, settings.samplesPerStage);
+            result.stats.set(PlanStat::RrtEdgeDuration, settings.maxEdgeDuration);
             return result;
         }
     }  // namespace glider

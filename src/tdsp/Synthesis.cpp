@@ -249,32 +249,32 @@ namespace ompl
             schedule.scheduleS = discrete.times;
             schedule.travelTimeS = discrete.travelTime;
             plan.discrete = schedule;
-            plan.stats["t_lambda_s"] = discrete.travelTime;
-            plan.stats["t_sigma_s"] = plan.duration();
-            plan.stats["tdsp_iterations"] = static_cast<double>(discrete.iterations);
-            plan.stats["tdsp_breakpoints"] = static_cast<double>(discrete.breakpoints);
-            plan.stats["graph_nodes"] = static_cast<double>(graph.nodes().size());
-            plan.stats["graph_edges"] = static_cast<double>(graph.edges().size());
-            plan.stats["graph_partitions"] = static_cast<double>(graph.partitionTimes().size());
-            plan.stats["graph_pieces"] = static_cast<double>(graph.stats().piecesAfterMerge);
-            plan.stats["graph_merge_tolerance_s"] = graph.stats().mergeTolerance;
-            plan.stats["graph_time_resolution_s"] = graph.stats().timeResolution;
+            plan.stats.set(PlanStat::TLambda, discrete.travelTime);
+            plan.stats.set(PlanStat::TSigma, plan.duration());
+            plan.stats.set(PlanStat::TdspIterations, static_cast<double>(discrete.iterations));
+            plan.stats.set(PlanStat::TdspBreakpoints, static_cast<double>(discrete.breakpoints));
+            plan.stats.set(PlanStat::GraphNodes, static_cast<double>(graph.nodes().size()));
+            plan.stats.set(PlanStat::GraphEdges, static_cast<double>(graph.edges().size()));
+            plan.stats.set(PlanStat::GraphPartitions, static_cast<double>(graph.partitionTimes().size()));
+            plan.stats.set(PlanStat::GraphPieces, static_cast<double>(graph.stats().piecesAfterMerge));
+            plan.stats.set(PlanStat::GraphMergeTolerance, graph.stats().mergeTolerance);
+            plan.stats.set(PlanStat::GraphTimeResolution, graph.stats().timeResolution);
             // Each edge time is rounded up to the lattice by less than one step: the exact functions' T_Lambda along
             // the same nodes is at most this much shorter.
-            plan.stats["t_lambda_rounding_bound_s"] =
-                static_cast<double>(discrete.nodes.empty() ? 0 : discrete.nodes.size() - 1) *
-                graph.stats().timeResolution;
-            plan.stats["graph_integrations"] = static_cast<double>(graph.stats().integrations);
-            plan.stats["graph_horizon_s"] = graph.settings().horizon;
-            plan.stats["graph_max_edge_duration_s"] = graph.settings().maxEdgeDuration;
-            plan.stats["graph_shot_tolerance_m"] = graph.settings().shooter.tolerance;
+            plan.stats.set(PlanStat::TLambdaRoundingBound,
+                           static_cast<double>(discrete.nodes.empty() ? 0 : discrete.nodes.size() - 1) *
+                               graph.stats().timeResolution);
+            plan.stats.set(PlanStat::GraphIntegrations, static_cast<double>(graph.stats().integrations));
+            plan.stats.set(PlanStat::GraphHorizon, graph.settings().horizon);
+            plan.stats.set(PlanStat::GraphMaxEdgeDuration, graph.settings().maxEdgeDuration);
+            plan.stats.set(PlanStat::GraphShotTolerance, graph.settings().shooter.tolerance);
             if (graph.kind() == "grid")
             {
-                plan.stats["graph_cells_x"] = graph.settings().cellsX;
-                plan.stats["graph_cells_y"] = graph.settings().cellsY;
+                plan.stats.set(PlanStat::GraphCellsX, graph.settings().cellsX);
+                plan.stats.set(PlanStat::GraphCellsY, graph.settings().cellsY);
             }
             if (graph.kind() == "prm")
-                plan.stats["prm_radius_m"] = graph.stats().radius;
+                plan.stats.set(PlanStat::PrmRadius, graph.stats().radius);
             return plan;
         }
 

@@ -1,4 +1,5 @@
 """The figures of a plan, a TDSP solution and a benchmark database, drawn from hand-made fixtures."""
+import ast
 import os
 import sqlite3
 import subprocess
@@ -196,3 +197,47 @@ def test_energy_time_front_gives_pareto_png(tmp_path, fixture_result):
     assert np.allclose(x, [1.0, 1.5, 2.0]) and np.allclose(y, [5.2, 4.1, 3.9])
     with pytest.raises(plots.PlotError):
         plots.front_figure(fixture_result)
+
+
+def _calls(function):
+    """The calls of plots.function in plots.py's source."""
+    with open(plots.__file__) as f:
+        tree = ast.parse(f.read())
+    return [node for node in ast.walk(tree)
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == function]
+
+
+def test_every_statistic_the_plots_read_is_a_plan_statistic():
+    core = pytest.importorskip("ompl_glider._core", reason="ompl_glider._core not built")
+    known = {row["name"] for row in core.plan_stats()}
+    read = set()
+    for call in _calls("_stat"):
+        name = call.args[1]
+        assert isinstance(name, ast.Constant) and isinstance(name.value, str), (
+            "plots.py line %d: a statistic read by a computed name" % call.lineno)
+        read.add(name.value)
+    assert read, "plots.py reads no statistic through _stat"
+    assert read <= known, "not in PlanStat's table: %s" % sorted(read - known)
+    # Nothing reads result["stats"] around _stat.
+    with open(plots.__file__) as f:
+        assert f.read().count('"stats"') == 1
+
+
+def test_benchmark_runs_columns_are_read_only_by_their_declared_names():
+    # tests/test_benchmark_cli.cpp checks these declared names against a real benchmark database.
+    for call in _calls("_column"):
+        if isinstance(call.args[0], ast.Name) and call.args[0].id == "columns":
+            literals = [a.value for a in call.args[1:] if isinstance(a, ast.Constant)]
+            assert not literals, "plots.py line %d: runs column %s read by a literal" % (call.lineno, literals)
+    core = pytest.importorskip("ompl_glider._core", reason="ompl_glider._core not built")
+    assert set(plots.RUN_COLUMNS) == {row["name"] for row in core.run_columns()}
+    assert set(plots.OBJECTIVE_COLUMN.values()) <= set(plots.RUN_COLUMNS)
+
+
+def test_the_summary_reports_where_the_replay_ends(fixture_result):
+    result = dict(fixture_result, stats=dict(fixture_result["stats"], replay_goal_distance_m=412.0, replay_grounded=0))
+    assert "open-loop replay ends 412 m from the goal" in plots._summary(result)
+    assert "aground" not in plots._summary(result)
+    result["stats"]["replay_grounded"] = 1
+    assert plots._summary(result).endswith("412 m from the goal, aground")
+    assert "replay" not in plots._summary(fixture_result)

@@ -50,7 +50,7 @@ namespace ompl
             std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &, const PlannerInputs &)>;
 
         /** \brief The Plan of a planner's last solve() (solved false and no waypoints when it found none), with
-            stats["shots"] the number of trajectories it integrated. */
+            stats PlanStat::Shots the number of trajectories it integrated. */
         using PlanExtractor = std::function<Plan(const ompl::base::Planner &, const PlannerInputs &)>;
 
         /** \brief The control-side equivalent of ompl::base::PlannerAllocator. */

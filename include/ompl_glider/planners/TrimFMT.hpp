@@ -4,12 +4,12 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <ompl/base/Planner.h>
 #include <string>
 #include <vector>
+#include "ompl_glider/steer/PlanStats.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
 
@@ -218,7 +218,7 @@ namespace ompl
                 energy_lower_bound_J, the chosen settings (chosen_*), threads, interrupted, time_aware (1 when shots
                 departed at their start's arrival time in a time-varying flow), retime_failures (found chains that no
                 longer flew at their true times), solve_time_s. */
-            const std::map<std::string, double> &statistics() const { return stats_; }
+            const PlanStats &statistics() const { return stats_; }
 
         private:
             struct Impl;
@@ -255,7 +255,7 @@ namespace ompl
             /** \brief Best energy so far, read by Benchmark's progress thread. */
             std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
             std::atomic<unsigned int> batchesDone_{0};
-            std::map<std::string, double> stats_;
+            PlanStats stats_;
             std::unique_ptr<Impl> impl_;
         };
     }  // namespace glider

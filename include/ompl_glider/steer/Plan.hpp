@@ -1,7 +1,6 @@
 #ifndef OMPL_GLIDER_STEER_PLAN_
 #define OMPL_GLIDER_STEER_PLAN_
 
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +8,7 @@
 #include "ompl_glider/model/ProblemKind.hpp"
 #include "ompl_glider/model/VehicleState.hpp"
 #include "ompl_glider/steer/Integrate.hpp"
+#include "ompl_glider/steer/PlanStats.hpp"
 
 namespace ompl
 {
@@ -74,8 +74,8 @@ namespace ompl
             Trajectory trajectory;
             /** \brief Energy over the whole chain under the pinned EnergyModel. */
             EnergyBreakdown energy;
-            /** \brief Planner statistics (solve_time_s, samples, shots, ...). */
-            std::map<std::string, double> stats;
+            /** \brief Planner statistics (solve time, samples, shots, ...). */
+            PlanStats stats;
             /** \brief Why the plan failed, when it did. */
             std::string failureReason;
             /** \brief Discrete schedule, for PF-TDSP based planners. */

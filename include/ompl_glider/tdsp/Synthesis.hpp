@@ -2,7 +2,6 @@
 #define OMPL_GLIDER_TDSP_SYNTHESIS_
 
 #include <chrono>
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -79,7 +78,7 @@ namespace ompl
             /** \brief Wall time (s). */
             double seconds{0.0};
             /** \brief Method-specific figures the plan's stats report (e.g. samples per stage). */
-            std::map<std::string, double> stats;
+            PlanStats stats;
         };
 
         /** \brief Which of \a stretches equal stretches of \a node's state line the point \a p lies across (0 for
