@@ -2,7 +2,8 @@
 // ground track is its still-water track plus the current's integral, which gives closed-form oracles:
 // - the time-aware plan, every segment re-integrated here with a fixed-step RK4 from its start time, lands on its
 //   'to', and flown open loop from the departure it ends at the goal;
-// - its energy is not below the hotel load of the shortest flight that can reach the goal (derived below);
+// - its energy is not below the hotel load of the shortest flight that can reach the goal plus the pumping that
+//   the least vertical travel of that glide forces (derived below);
 // - the frozen plan (the flow seen at the departure, held) flown open loop in the tide misses the goal by exactly
 //   the integral of the difference between the tide and its departure value over the flight.
 // And in a flow that only claims to vary, the time-aware search gives the frozen one's plan.
@@ -74,21 +75,36 @@ namespace
         return kAmplitude * kPeriod / (2.0 * pi) * std::sin(2.0 * pi * duration / kPeriod);
     }
 
-    /** A lower bound on the energy of any plan of the tide mission. A flight of duration T moves the glider by
-        its water-relative displacement plus the tide's drift C(T); the water-relative horizontal displacement is at
-        most V T, V the glider's top horizontal speed through the water, so reaching within r of a goal D away needs
-        |D - C(T)| - r <= V T. Every plan pays at least the hotel load for its duration, and every other energy term
-        is non-negative, so E >= hotel * T_min, T_min the least T that satisfies the inequality. The scan's step
-        bounds T_min from below by taking the last duration that still fails. */
+    /** A lower bound on the energy of any plan of the tide mission, the sum of one bound per energy term (every
+        term is non-negative, so the moving-mass and heading terms are bounded by 0):
+        - hotel: a flight of duration T moves the glider by its water-relative displacement plus the tide's drift
+          C(T); the water-relative horizontal displacement is at most V T, V the glider's top horizontal speed
+          through the water, so reaching within r of a goal D away needs |D - C(T)| - r <= V T. Every plan pays
+          the hotel load for its duration, so hotel >= W_hotel T_min, T_min the least T that satisfies the
+          inequality (the scan's step bounds T_min from below by taking the last duration that still fails).
+        - pumping: the tide is horizontal, so depth changes and glide angles are the water's. The water-relative
+          horizontal path is at least L = D - r - max C = D - r - A P / (2 pi), and at |gamma| >= gamma_min it
+          needs at least L tan(gamma_min) of vertical travel. The end is within r of the start's depth z0, so the
+          dives descend at least (L tan(gamma_min) - r) / 2 in all. A dive ends on a climb only by pumping the
+          whole tank out (a dive needs full ballast, a climb empty) at its bottom, at least its own descent deep;
+          only the last dive may end at the goal unpaid, and it descends at most z0 + r (from the surface at
+          worst). So buoyancy >= eta_pump g m_bmax ((L tan(gamma_min) - r) / 2 - (z0 + r)). */
     double energyLowerBound(const Mission &m)
     {
         const double distance = (m.goal.position - m.start.position).head<2>().norm();
         const double speed = m.glider.maxHorizontalSpeed();
+        const double r = m.goal.tolerance;
         const double step = 0.1;
         double failing = 0.0;
-        for (double t = step; std::abs(distance - tideDrift(t)) - m.goal.tolerance > speed * t; t += step)
+        for (double t = step; std::abs(distance - tideDrift(t)) - r > speed * t; t += step)
             failing = t;
-        return m.energyModel().coefficients().hotelW * failing;
+        const EnergyCoefficients &c = m.energyModel().coefficients();
+        const double hotel = c.hotelW * failing;
+        const double water = distance - r - kAmplitude * kPeriod / (2.0 * pi);
+        const double descent = 0.5 * (water * std::tan(m.glider.glideAngleMin()) - r) - (m.start.position.z() + r);
+        const double pumping = c.etaPump * m.glider.params().g * m.glider.params().mbMax * std::max(0.0, descent);
+        BOOST_TEST_MESSAGE("lower bound: hotel " << hotel << " J, pumping " << pumping << " J");
+        return hotel + pumping;
     }
 
     double stat(const Plan &plan, const std::string &key)

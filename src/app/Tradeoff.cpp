@@ -142,6 +142,18 @@ namespace ompl
                 return r;
             }
 
+            /** Whether the plan chosen arrives by the deadline, for the summary. */
+            std::string deadlineVerdict(const Plan &plan, double deadline)
+            {
+                const std::string head = "arrive by  " + hours(deadline) + ": ";
+                if (plan.waypoints.empty())
+                    return head + "NOT MET, no plan";
+                if (!plan.solved)
+                    return head + "NOT MET; " + plan.failureReason;
+                return head + "met, arriving at " + hours(arrival(plan)) + ", " +
+                       secondsAndHours(deadline - arrival(plan)) + " early";
+            }
+
             DepartureTrial trialOf(const Plan &plan)
             {
                 return {plan.departureTime, plan.solved, plan.solved ? plan.energy.total() : 0.0,
@@ -260,6 +272,8 @@ namespace ompl
             outcome.plan = std::move(best->plan);
             outcome.extras.replay = std::move(best->replay.track);
             outcome.extras.arriveBy = mission.goal.arriveBy;
+            if (mission.goal.arriveBy)
+                outcome.notes.push_back(deadlineVerdict(outcome.plan, *mission.goal.arriveBy));
             if (window)
                 outcome.notes.push_back(formatNumber("departure  t = %.0f s chosen: the least energy of the window",
                                                      outcome.plan.departureTime));

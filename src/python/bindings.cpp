@@ -9,6 +9,7 @@
 #include "ompl_glider/app/PlannerRegistry.hpp"
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
+#include "ompl_glider/app/Tradeoff.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/TdspJson.hpp"
@@ -141,7 +142,7 @@ PYBIND11_MODULE(_core, m)
                 options.timeLimit = timeLimit.cast<double>();
             for (const auto &item : params)
                 options.params[py::str(item.first).cast<std::string>()] = py::str(item.second).cast<std::string>();
-            Plan plan;
+            MissionOutcome outcome;
             nlohmann::json result, samples;
             {
                 py::gil_scoped_release release;
@@ -158,7 +159,8 @@ PYBIND11_MODULE(_core, m)
                 };
                 try
                 {
-                    plan = solveScenario(scenario, options);
+                    // The CLI's entry: the deadline, the departure window, the replay and the front alike.
+                    outcome = planMission(makeMission(scenario, options));
                 }
                 catch (...)
                 {
@@ -166,15 +168,15 @@ PYBIND11_MODULE(_core, m)
                     throw;
                 }
                 restore();
-                result = planToJson(plan, &scenario);
+                result = planToJson(outcome.plan, &scenario, outcome.extras);
                 if (flowSamples && scenario.flow)
-                    samples = flowSamplesToJson(plan, scenario);
+                    samples = flowSamplesToJson(outcome.plan, scenario);
                 if (!outDir.is_none())
                 {
                     py::gil_scoped_acquire acquire;
                     const std::string dir = py::module_::import("os").attr("fspath")(outDir).cast<std::string>();
                     py::gil_scoped_release again;
-                    writeResultJson(plan, scenario, dir + "/result.json");
+                    writeResultJson(outcome.plan, scenario, dir + "/result.json", outcome.extras);
                 }
             }
             py::dict out = withArrays(toPython(result).cast<py::dict>());
@@ -185,8 +187,10 @@ PYBIND11_MODULE(_core, m)
         py::arg("scenario"), py::arg("planner") = py::none(), py::arg("time_limit") = py::none(),
         py::arg("params") = py::dict(), py::arg("out_dir") = py::none(), py::arg("flow_samples") = true,
         py::arg("quiet") = true,
-        "Plan a scenario with its planner (or `planner`), returning the result.json dict (docs/result-json.md) "
-        "with trajectory as an (n x 4) NumPy array [t, x, y, z] and, with flow_samples, the flow_samples.json "
+        "Plan a scenario with its planner (or `planner`) as `ompl_glider plan` does (goal.arrive_by_s, "
+        "departure_window_s, the replay in the true flow and the energy-time front included), returning the "
+        "result.json dict (docs/result-json.md) with trajectory as an (n x 4) NumPy array [t, x, y, z] and, with "
+        "flow_samples, the flow_samples.json "
         "dict the plots draw. With out_dir, also writes result.json and flow_samples.json there.");
 
     m.def(
