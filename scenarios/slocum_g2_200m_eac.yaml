@@ -1,6 +1,6 @@
 # A Slocum G2 with the 200 m pump on the bundled demo forecast and bathymetry: 21 km south-west from off Newcastle
-# with the East Australian Current (0.78 m/s towards 237 deg at the start, twice the Slocum's speed, so the goal
-# lies down the current), energy-optimal, between 20 m and 180 m deep. Every key is documented
+# with the East Australian Current (1.15 m/s towards 230 deg at the start, three times the Slocum's horizontal
+# speed, so the goal, towards 238 deg, lies down the current), energy-optimal, between 20 m and 180 m deep. Every key is documented
 # in docs/scenario.md; the vehicle in docs/model.md.
 name: slocum-g2-200m-eac
 description: >-

@@ -4,7 +4,8 @@
 //   unconstrained least energy, passes the independent consistency check with the true hotel load, and the front is
 //   monotone (less time never costs less energy);
 // - a deadline no glider can meet (shorter than the distance over the top ground speed): a one-line refusal naming
-//   the fastest plan, which is itself no faster than that physical bound;
+//   the fastest plan, which is itself no faster than that physical bound, and the summary's deadline line says so
+//   (a met deadline's line says it is met);
 // - the best departure in a window: the least energy of the same departures planned one by one (brute force), and
 //   the departure whose flight the tide helps most (closed form).
 #define BOOST_TEST_MODULE tradeoff
@@ -56,6 +57,15 @@ namespace
         return plan.departureTime + plan.duration();
     }
 
+    /** True if one of the outcome's summary notes starts with \a head and contains \a part. */
+    bool hasNote(const MissionOutcome &outcome, const std::string &head, const std::string &part)
+    {
+        for (const std::string &note : outcome.notes)
+            if (note.rfind(head, 0) == 0 && note.find(part) != std::string::npos)
+                return true;
+        return false;
+    }
+
     void requireMonotone(const std::vector<TradeoffPoint> &front)
     {
         for (std::size_t i = 1; i < front.size(); ++i)
@@ -94,6 +104,8 @@ BOOST_AUTO_TEST_CASE(a_deadline_before_the_least_energy_arrival_costs_energy_and
     for (const TradeoffPoint &p : front)
         if (p.arrivalS <= deadline)
             BOOST_TEST(p.energyJ >= plan.energy.total() - 1e-9);
+    // The summary says the deadline is met.
+    BOOST_TEST(hasNote(outcome, "arrive by  t = ", ": met, arriving at t = "));
 }
 
 BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)
@@ -109,6 +121,9 @@ BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)
     BOOST_TEST(outcome.plan.failureReason.find('\n') == std::string::npos);
     BOOST_TEST(outcome.plan.duration() >= fastest);
     requireMonotone(outcome.extras.front);
+    // The summary (summary.txt prints the notes) says it is not met, and why.
+    BOOST_TEST(hasNote(outcome, "arrive by  t = ", ": NOT MET; no plan arrives by t = "));
+    BOOST_TEST(hasNote(outcome, "arrive by  t = ", outcome.plan.failureReason));
 }
 
 BOOST_AUTO_TEST_CASE(the_best_departure_is_the_cheapest_of_the_window_and_rides_the_tide)

@@ -43,8 +43,8 @@ def test_python_plans_like_the_cli(tmp_path):
     free_text = SCENARIO.replace("departure_window_s: [0, 6000]\n", "").replace(", arrive_by_s: %s", "")
     free = og.plan(og.load_scenario(_write(tmp_path / "free.yaml", free_text)))
     assert free["solved"]
-    deadline = 6000 + 0.85 * free["duration_s"]
-    path = _write(tmp_path / "parity.yaml", SCENARIO % ("%.1f" % deadline))
+    deadline = round(6000 + 0.85 * free["duration_s"], 1)
+    path = _write(tmp_path / "parity.yaml", SCENARIO % deadline)
 
     cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
     run = subprocess.run([CLI, "plan", path, "--out", str(cli_dir), "--no-plots", "--quiet"],
@@ -58,7 +58,7 @@ def test_python_plans_like_the_cli(tmp_path):
 
     # What the mission layer adds is there ...
     assert len(cli["departures"]) == 9
-    assert cli["energy_time_front"]["arrive_by_s"] == pytest.approx(deadline)
+    assert cli["energy_time_front"]["arrive_by_s"] == deadline
     assert len(cli["energy_time_front"]["points"]) >= 1
     assert len(cli["replay_trajectory"]) >= 2
     assert cli["solved"], cli.get("failure_reason")
