@@ -32,5 +32,5 @@ goal: {lon: 152.0, lat: -34.03, z: 50, tolerance_m: 2000}
 objective: energy
 planner:                        # no params: TrimFMT derives its samples and edges from the vehicle, the depth band
   name: TrimFMT                 # and the current, and prints what it chose
-  time_limit_s: 120
+  time_limit_s: 110             # so that the whole run (forecast, plan, checks, replay, plots) stays under 2 min
   seed: 1
