@@ -13,9 +13,11 @@
 
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
+#include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/app/Tradeoff.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/util/Format.hpp"
 
 using namespace ompl::glider;
 
@@ -104,8 +106,11 @@ BOOST_AUTO_TEST_CASE(a_deadline_before_the_least_energy_arrival_costs_energy_and
     for (const TradeoffPoint &p : front)
         if (p.arrivalS <= deadline)
             BOOST_TEST(p.energyJ >= plan.energy.total() - 1e-9);
-    // The summary says the deadline is met.
+    // The summary says the deadline is met, and the scenario's summary names it.
     BOOST_TEST(hasNote(outcome, "arrive by  t = ", ": met, arriving at t = "));
+    const std::string summary = summarizeScenario(loadScenarioFromString(
+        scenarioText("{type: none}", ", arrive_by_s: " + std::to_string(deadline), ""), "tradeoff.yaml", "."));
+    BOOST_TEST(summary.find(formatNumber("arrive by t = %.0f s", deadline)) != std::string::npos, summary);
 }
 
 BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)

@@ -205,8 +205,9 @@ namespace ompl
                 out << "           " << attitude(s, *s.goal.attitude) << "\n";
             out << "           " << feasibility(s, s.goal.position, s.goal.anyDepth) << "\n";
             if (s.goal.arriveBy)
-                out << "           arrive by t = " << formatNumber("%.0f s", *s.goal.arriveBy) << " ("
-                    << duration(*s.goal.arriveBy) << "; goal.arrive_by_s: the least-energy plan arriving in time)\n";
+                out << "           arrive by t = " << formatNumber("%.0f s", *s.goal.arriveBy)
+                    << formatNumber(" (%.2f h)", *s.goal.arriveBy / 3600.0)
+                    << ": goal.arrive_by_s, the least-energy plan arriving in time\n";
             const Eigen::Vector2d leg = (s.goal.position - s.start.position).head<2>();
             out << "           " << length(leg.norm()) << " from the start towards compass "
                 << formatNumber("%.1f", compass(std::atan2(leg.y(), leg.x()))) << " deg\n";
