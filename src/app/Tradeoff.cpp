@@ -146,8 +146,6 @@ namespace ompl
             std::string deadlineVerdict(const Plan &plan, double deadline)
             {
                 const std::string head = "arrive by  " + hours(deadline) + ": ";
-                if (plan.waypoints.empty())
-                    return head + "NOT MET, no plan";
                 if (!plan.solved)
                     return head + "NOT MET; " + plan.failureReason;
                 return head + "met, arriving at " + hours(arrival(plan)) + ", " +

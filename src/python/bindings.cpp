@@ -190,8 +190,8 @@ PYBIND11_MODULE(_core, m)
         "Plan a scenario with its planner (or `planner`) as `ompl_glider plan` does (goal.arrive_by_s, "
         "departure_window_s, the replay in the true flow and the energy-time front included), returning the "
         "result.json dict (docs/result-json.md) with trajectory as an (n x 4) NumPy array [t, x, y, z] and, with "
-        "flow_samples, the flow_samples.json "
-        "dict the plots draw. With out_dir, also writes result.json and flow_samples.json there.");
+        "flow_samples, the flow_samples.json dict the plots draw. With out_dir, also writes result.json and "
+        "flow_samples.json there.");
 
     m.def(
         "solve_tdsp",
