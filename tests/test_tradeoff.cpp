@@ -4,7 +4,8 @@
 //   unconstrained least energy, passes the independent consistency check with the true hotel load, and the front is
 //   monotone (less time never costs less energy);
 // - a deadline no glider can meet (shorter than the distance over the top ground speed): a one-line refusal naming
-//   the fastest plan, which is itself no faster than that physical bound;
+//   the fastest plan, which is itself no faster than that physical bound, and the summary's deadline line says so
+//   (a met deadline's line says it is met);
 // - the best departure in a window: the least energy of the same departures planned one by one (brute force), and
 //   the departure whose flight the tide helps most (closed form).
 #define BOOST_TEST_MODULE tradeoff
@@ -12,9 +13,11 @@
 
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
+#include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/app/Tradeoff.hpp"
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/util/Format.hpp"
 
 using namespace ompl::glider;
 
@@ -56,6 +59,15 @@ namespace
         return plan.departureTime + plan.duration();
     }
 
+    /** True if one of the outcome's summary notes starts with \a head and contains \a part. */
+    bool hasNote(const MissionOutcome &outcome, const std::string &head, const std::string &part)
+    {
+        for (const std::string &note : outcome.notes)
+            if (note.rfind(head, 0) == 0 && note.find(part) != std::string::npos)
+                return true;
+        return false;
+    }
+
     void requireMonotone(const std::vector<TradeoffPoint> &front)
     {
         for (std::size_t i = 1; i < front.size(); ++i)
@@ -94,6 +106,11 @@ BOOST_AUTO_TEST_CASE(a_deadline_before_the_least_energy_arrival_costs_energy_and
     for (const TradeoffPoint &p : front)
         if (p.arrivalS <= deadline)
             BOOST_TEST(p.energyJ >= plan.energy.total() - 1e-9);
+    // The summary says the deadline is met, and the scenario's summary names it.
+    BOOST_TEST(hasNote(outcome, "arrive by  t = ", ": met, arriving at t = "));
+    const std::string summary = summarizeScenario(loadScenarioFromString(
+        scenarioText("{type: none}", ", arrive_by_s: " + std::to_string(deadline), ""), "tradeoff.yaml", "."));
+    BOOST_TEST(summary.find(formatNumber("arrive by t = %.0f s", deadline)) != std::string::npos, summary);
 }
 
 BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)
@@ -109,6 +126,9 @@ BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)
     BOOST_TEST(outcome.plan.failureReason.find('\n') == std::string::npos);
     BOOST_TEST(outcome.plan.duration() >= fastest);
     requireMonotone(outcome.extras.front);
+    // The summary (summary.txt prints the notes) says it is not met, and why.
+    BOOST_TEST(hasNote(outcome, "arrive by  t = ", ": NOT MET; no plan arrives by t = "));
+    BOOST_TEST(hasNote(outcome, "arrive by  t = ", outcome.plan.failureReason));
 }
 
 BOOST_AUTO_TEST_CASE(the_best_departure_is_the_cheapest_of_the_window_and_rides_the_tide)
