@@ -11,6 +11,7 @@
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
+#include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 using namespace ompl::glider;
@@ -328,4 +329,23 @@ BOOST_AUTO_TEST_CASE(every_phase_keeps_tight_time_limits)
             BOOST_CHECK_MESSAGE(plan.failureReason.find(phase.reason) != std::string::npos,
                                 phase.phase << ": '" << plan.failureReason << "'");
         }
+}
+
+BOOST_AUTO_TEST_CASE(every_setting_declares_a_range)
+{
+    // Each declared parameter tells a user (and OMPL's tools) the values it takes.
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(0.1, 0.0, 0.0));
+    AsvCase c(flow, 0.5, {9, 3}, {0.7, 0.6}, {8.3, 2.4}, 0.05);
+    FlowGraphVehicle vehicle;
+    vehicle.kind = VehicleKind::Asv;
+    vehicle.asvSpeed = 0.5;
+    const std::vector<std::shared_ptr<ob::Planner>> planners{
+        c.planner, std::make_shared<HierarchicalRRT>(c.si, flow, nullptr, vehicle),
+        std::make_shared<TimeExpandedDijkstra>(c.si, flow, nullptr, 0.5)};
+    for (const auto &planner : planners)
+    {
+        BOOST_TEST_REQUIRE(!planner->params().getParams().empty());
+        for (const auto &[name, param] : planner->params().getParams())
+            BOOST_TEST(!param->getRangeSuggestion().empty(), planner->getName() << " parameter " << name);
+    }
 }

@@ -52,6 +52,11 @@ namespace ompl
                     branchingSettings().maxStageDuration = v;
                 },
                 [this] { return branchingSettings().maxStageDuration; });
+            p["branches"].setRangeSuggestion("1:1:10000");
+            p["synthesis"].setRangeSuggestion("policy,schedule");
+            p["heuristic_weight"].setRangeSuggestion("1.:0.1:100.");
+            p["max_expansions"].setRangeSuggestion("1:1000:2147483647");
+            p["max_stage_duration_s"].setRangeSuggestion("1e-6:60.:31536000.");
         }
 
         PFTDSP::~PFTDSP() = default;
