@@ -600,11 +600,23 @@ namespace ompl
                 for (std::size_t k = 0; k < graph.nodes_.size(); ++k)
                     if (static_cast<int>(k) != graph.goal_ && !graph.nodes_[k].regions.empty())
                         sources.push_back(static_cast<int>(k));
-                // Lines on the boundary of the goal's regions lead to an added goal node by a final shot.
+                // Lines on the boundary of the goal's regions and of the regions around them lead to an added goal
+                // node by a final shot. In a current stronger than the vessel every line of the goal's own region
+                // can lie downstream of the goal (7.2: from day 3.5 the eddy's edge sweeps the vessel south-west past
+                // it from each of them), while a line one region upstream still reaches it.
                 std::vector<int> goalFeeders;
                 if (graph.nodes_[graph.goal_].name == "goal")
                 {
-                    const auto &goalRegions = graph.nodes_[graph.goal_].regions;
+                    std::vector<int> goalRegions;
+                    for (int r : graph.nodes_[graph.goal_].regions)
+                        for (int dy = -1; dy <= 1; ++dy)
+                            for (int dx = -1; dx <= 1; ++dx)
+                            {
+                                const int ix = graph.regions_[static_cast<std::size_t>(r)].ix + dx;
+                                const int iy = graph.regions_[static_cast<std::size_t>(r)].iy + dy;
+                                if (ix >= 0 && iy >= 0 && ix < s.cellsX && iy < s.cellsY)
+                                    goalRegions.push_back(iy * s.cellsX + ix);
+                            }
                     for (int k : sources)
                     {
                         const auto &regions = graph.nodes_[k].regions;
