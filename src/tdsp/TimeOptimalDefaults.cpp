@@ -134,7 +134,11 @@ namespace ompl
             if (s.forecastStep)
                 width = std::min(width, 0.5 * *s.forecastStep);
             d.partitions = s.timeVarying ? std::clamp(static_cast<int>(std::ceil(d.horizon / width)), 1, 120) : 1;
-            d.maxEdgeDuration = 4.0 * cellSize / s.slowestGroundSpeed;
+            // At most a quarter of the time the trip may take: without a forecast end that is what four cells at
+            // the slowest ground speed come to anyway (a cell is at most an eighth of the distance); a forecast that
+            // ends sooner (7.2: 15 days, against 34 for four of its cells at a quarter of V in a current that
+            // outruns the vessel) shortens it, and with it the propagations that loiter in a box (eddies).
+            d.maxEdgeDuration = std::min(4.0 * cellSize / s.slowestGroundSpeed, 0.25 * (d.horizon - departures));
             d.shotTolerance = std::min(0.25 * problem.goalTolerance, cellSize / 20.0);
             d.rrtEdgeDuration = 2.0 * crossing;
 

@@ -66,7 +66,7 @@ namespace ompl
             /** \brief Grid rows. */
             int cellsY{16};
             /** \brief Longest control held for one edge or synthesis stage (s): twice the time to cross an edge's
-                two-cell box at the slowest ground speed. */
+                two-cell box at the slowest ground speed, at most a quarter of the horizon after the departures. */
             double maxEdgeDuration{0.0};
             /** \brief Shot tolerance (m): a quarter of the goal radius, at most a twentieth of a cell. */
             double shotTolerance{0.0};
