@@ -4,9 +4,10 @@
 //     buckets halved, one more ring of move headings per level) until its executed plan, which arrives, takes no
 //     longer than 1% over PFTDSP's T_sigma; the wall times of the two are compared at that level, in this run. Then
 //     the other way round: for every level the baseline solves, the smallest graph of a ladder (fewer headings and
-//     partitions, or fewer cells) whose T_sigma comes within 1% of the baseline's executed time; its policy for
-//     every departure (build + solve, every partition evaluated) against one query of that level, and 100
-//     departures through it against 100 queries, with the mean travel time of each.
+//     partitions, or fewer cells) whose T_sigma comes within 1% of the baseline's executed time; for the two coarsest
+//     levels, its policy for every departure (build + solve, every partition evaluated) against one query of that
+//     level, and 100 departures through it (synthesiseDepartures) against 100 queries, with the mean travel time of
+//     each. The full-resolution reference graph is compared by its policy alone (its syntheses take tens of seconds).
 //  2. HierarchicalRRT against branching synthesis (PFTDSP's policy and schedule modes) on scenario 7.3
 //     (scenarios/thesis_7_3_rrt_obstacles.yaml): travel time, wall time and clearance from the obstacles.
 // Usage: bench_time_expanded [--quick]   (--quick: coarser PFTDSP settings, for a smoke run)
@@ -147,13 +148,14 @@ namespace
     }
 
     /** Issue 16: PFTDSP's product is the policy for every departure. Its cost (graph and policy) against one
-        baseline query at equal travel time, and 100 departures (every 1% of the first half of the horizon) through
-        the policy (synthesiseDepartures: one solve, then each departure's synthesis, shifted in a steady flow and
-        started from the previous departure's path in a time-varying one; all 100 run and timed) against 100
-        baseline queries (10 of them timed and scaled by 10). Every departure's plan is re-integrated; the mean
-        travel times are over the 10 departures both ran. */
+        baseline query at equal travel time, and \a count departures (evenly over the first half of the horizon)
+        through the policy (synthesiseDepartures: one solve, then each departure's synthesis, shifted in a steady flow
+        and started from the previous departure's path in a time-varying one; all of them run and timed) against
+        \a count baseline queries (10 of them timed and scaled by count / 10). Every departure's plan is
+        re-integrated; the mean travel times are over the 10 departures both ran. With \a count 0, only the policy
+        against one query. */
     void allDepartures(const PftdspRun &run, const FlowGraphProblem &problem, const TimeExpandedSettings &level,
-                       double baselineSeconds)
+                       double baselineSeconds, int count)
     {
         auto stat = [&](const char *key) { return run.plan.stats.count(key) ? run.plan.stats.at(key) : 0.0; };
         const double policy = stat("build_time_s") + stat("tdsp_solve_time_s");
@@ -161,11 +163,15 @@ namespace
             "   policy for all departures (graph %.3f s + solve %.4f s) = %.3f s = %.2fx one baseline query "
             "(%.3f s)\n",
             stat("build_time_s"), stat("tdsp_solve_time_s"), policy, policy / baselineSeconds, baselineSeconds);
+        if (count == 0)
+            return;
         const auto &graph = *run.planner->graph();
         const double span = 0.5 * run.plan.stats.at("graph_horizon_s");
         std::vector<double> departures;
-        for (int k = 0; k < 100; ++k)
-            departures.push_back(span * k / 100.0);
+        for (int k = 0; k < count; ++k)
+            departures.push_back(span * k / count);
+        const std::size_t stride = static_cast<std::size_t>(count / 10);
+        const double scale = count / 10.0;
         double begin = now();
         const std::vector<DepartureSynthesis> all =
             synthesiseDepartures(graph, departures, run.planner->branchingSettings());
@@ -184,13 +190,13 @@ namespace
             const auto [landing, chain] = reintegrate(plan, *problem.flow, problem.vehicle.asvSpeed, problem.goal);
             worst = std::max(worst, landing);
             chainWorst = std::max(chainWorst, chain);
-            if (k % 10 == 0)
+            if (k % stride == 0)
             {
                 ++solved;
                 pftdspTime += travel;
             }
         }
-        for (std::size_t k = 0; k < departures.size(); k += 10)
+        for (std::size_t k = 0; k < departures.size(); k += stride)
         {
             begin = now();
             const TimeExpandedResult result = planTimeExpanded(problem, departures[k], level);
@@ -200,13 +206,13 @@ namespace
                 baselineTime += result.executedTime;
         }
         std::printf(
-            "   100 departures in [0, %.3g] s: PFTDSP graph + 100 departures = %.3f + %.3f s (%d/100 solved, mean "
-            "T_sigma %.3f s over all, %.3f s over the 10 the baseline ran, %d/10 solved), baseline 100 queries ~ %.3f "
+            "   %d departures in [0, %.3g] s: PFTDSP graph + %d departures = %.3f + %.3f s (%d/%d solved, mean "
+            "T_sigma %.3f s over all, %.3f s over the 10 the baseline ran, %d/10 solved), baseline %d queries ~ %.3f "
             "s (%d/10 solved, mean T_exec %.3f s): ratio %.3f (PFTDSP / baseline); every plan re-integrated: worst "
             "segment landing %.2e m, chain ends at most %.3f m from the goal\n",
-            span, policy, pftdsp, allSolved, allSolved > 0 ? allTime / allSolved : 0.0,
-            solved > 0 ? pftdspTime / solved : 0.0, solved, 10.0 * baseline, baselineSolved,
-            baselineSolved > 0 ? baselineTime / baselineSolved : 0.0, (policy + pftdsp) / (10.0 * baseline), worst,
+            count, span, count, policy, pftdsp, allSolved, count, allSolved > 0 ? allTime / allSolved : 0.0,
+            solved > 0 ? pftdspTime / solved : 0.0, solved, count, scale * baseline, baselineSolved,
+            baselineSolved > 0 ? baselineTime / baselineSolved : 0.0, (policy + pftdsp) / (scale * baseline), worst,
             chainWorst);
     }
 
@@ -221,7 +227,9 @@ namespace
 
     /** Equal final travel time the other way round: for each level the baseline solves, the smallest graph of the
         case's ladder whose T_sigma comes within 1% of the baseline's executed time (PFTDSP needs no more than that
-        to match the baseline), its policy for every departure against that level's query, and 100 departures. */
+        to match the baseline); for the two coarsest of them, its policy for every departure against that level's
+        query, and 100 departures against 100 queries (the finer levels' 10 timed queries took 12 s and 233 s on the
+        vortices, and the baseline only gets dearer as it refines). */
     void smallestMatchingGraph(const EqualTimeCase &c, const FlowGraphProblem &problem,
                                const std::vector<BaselineLevel> &levels)
     {
@@ -231,6 +239,7 @@ namespace
         std::vector<PftdspRun> ladder;
         for (const auto &extra : c.ladder)
             ladder.push_back(runPftdsp(c, extra));
+        int compared = 0;
         for (const auto &level : levels)
         {
             if (!level.solved)
@@ -250,7 +259,8 @@ namespace
             std::printf("ladder graph %zu: T_sigma %.3f s (%+.2f%%)\n",
                         static_cast<std::size_t>(match - ladder.begin()) + 1, match->plan.duration(),
                         100.0 * (match->plan.duration() / level.executedTime - 1.0));
-            allDepartures(*match, problem, level.settings, level.seconds);
+            if (compared++ < 2)
+                allDepartures(*match, problem, level.settings, level.seconds, 100);
         }
     }
 
@@ -316,7 +326,9 @@ namespace
                     "wall %.3f s vs %.3f s: ratio %.2e (Dijkstra / PFTDSP)\n",
                     s.cellsX, s.cellsY, s.timeStep, s.moveRadius, result.executedTime, target,
                     100.0 * (result.executedTime / target - 1.0), seconds, pftdspSeconds, seconds / pftdspSeconds);
-                allDepartures(run, problem, s, seconds);
+                // The policy only: each departure's synthesis on the full-resolution graph takes tens of seconds (10
+                // of them, 362 s on a loaded machine); the comparisons at 100 departures are the ladder's below.
+                allDepartures(run, problem, s, seconds, 0);
             }
         }
         if (!matched)
