@@ -283,7 +283,13 @@ int main(int argc, char **argv)
         roundOneOptions.params = {{"shot_rough_fraction", "0"}, {"until_settled", "0"}};
         const Plan previous = solveScenario(scenario, previousOptions);
         const Plan roundOne = solveScenario(scenario, roundOneOptions);
+        // CPU time of all threads as well as wall time: on a shared machine the wall time says little about 2 idle
+        // cores, the CPU time bounds it (wall on 2 cores >= CPU / 2).
+        const std::clock_t cpuBegin = std::clock();
+        const auto wallBegin = std::chrono::steady_clock::now();
         const Plan plan = solveScenario(scenario, options);
+        const double wall = seconds(wallBegin);
+        const double cpu = static_cast<double>(std::clock() - cpuBegin) / CLOCKS_PER_SEC;
         std::printf("\n%s: %s, T_Lambda %.3f s, T_sigma %.3f s\n", scenario.name.c_str(),
                     plan.solved ? "solved" : ("FAILED: " + plan.failureReason).c_str(),
                     plan.discrete ? plan.discrete->travelTimeS : 0.0, plan.duration());
@@ -296,6 +302,7 @@ int main(int argc, char **argv)
             stat(plan, "build_time_s"), stat(plan, "graph_partitions_evaluated"), stat(plan, "graph_partitions"),
             stat(plan, "tdsp_solve_time_s"), stat(plan, "tdsp_iterations"), stat(plan, "synthesis_time_s"),
             stat(plan, "solve_time_s"));
+        std::printf("  solveScenario: wall %.3f s, CPU %.3f s over all threads\n", wall, cpu);
         std::printf(
             "  every partition, Newton at the asked tolerance (shot_rough_fraction 0, until_settled 0): %s, "
             "T_Lambda %.3f s, T_sigma %.3f s, build %.3f s, %.0f integrations, synthesis %.3f s, total %.3f s: "
