@@ -51,6 +51,10 @@ namespace ompl
         bool parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)> &task,
                          const StopRequest &stop)
         {
+            // Once stopped, no pool: starting and joining its workers waits for the scheduler twice, which on a
+            // loaded machine takes longer than a stop may (0.15-0.38 s with two busy loops on two cores).
+            if (stop && stop())
+                return false;
             return parallelRun(n, threads, task, stop);
         }
 
