@@ -2,6 +2,7 @@
 #include <boost/test/unit_test.hpp>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -348,4 +349,44 @@ BOOST_AUTO_TEST_CASE(every_setting_declares_a_range)
         for (const auto &[name, param] : planner->params().getParams())
             BOOST_TEST(!param->getRangeSuggestion().empty(), planner->getName() << " parameter " << name);
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_goal_downstream_of_its_own_regions_lines_is_fed_from_the_regions_around_it)
+{
+    // A uniform current of 0.495 m/s towards the south-west, faster than the 0.3 m/s vessel: a point is reachable
+    // only inside a +-37 degree cone downstream of where the vessel is. The goal sits in the north-east corner of its
+    // region, so every line of that region lies outside the cone (downstream or across); the lines of the region
+    // north-east of it do not.
+    const Eigen::Vector2d w(-0.35, -0.35), start(8.5, 2.8), goal(4.9, 1.9);
+    const double speed = 0.3, tolerance = 0.02;
+    auto flow = std::make_shared<testsupport::UniformFlow>(Eigen::Vector3d(w.x(), w.y(), 0.0));
+    AsvCase c(flow, speed, {9, 3}, start, goal, tolerance);
+    c.planner->params().setParam("cells", "9,3");
+    c.planner->params().setParam("headings", "36");
+    BOOST_REQUIRE_EQUAL(c.solve(), ob::PlannerStatus::EXACT_SOLUTION);
+    const FlowGraph &graph = *c.planner->graph();
+    const int goalRegion = graph.regionAt(goal.x(), goal.y());
+    int feeders = 0;
+    for (const auto &edge : graph.edges())
+        if (edge.to == graph.goalNode())
+        {
+            const auto &regions = graph.nodes()[static_cast<std::size_t>(edge.from)].regions;
+            BOOST_CHECK(std::count(regions.begin(), regions.end(), goalRegion) == 0);
+            ++feeders;
+        }
+    BOOST_CHECK_GT(feeders, 0);
+    // In a uniform current the reachable set after T is the disc of radius V T round start + w T: the optimum is the
+    // first T at which it touches the goal disc.
+    auto touches = [&](double t) { return (goal - start - w * t).norm() <= speed * t + tolerance; };
+    double lo = 0.0, hi = 0.0;
+    while (!touches(hi))
+        hi += 1e-3;
+    lo = hi - 1e-3;
+    for (int i = 0; i < 60; ++i)
+        (touches(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+    const Plan &plan = c.planner->plan();
+    BOOST_TEST_MESSAGE("goal fed by " << feeders << " lines; T_sigma " << plan.duration() << ", optimum " << hi);
+    BOOST_CHECK_GE(plan.duration(), hi - 1e-6);
+    BOOST_CHECK_LE(plan.duration(), 1.03 * hi);
+    checkConsistent(plan, *flow, speed, Eigen::Vector3d(goal.x(), goal.y(), 0.0), tolerance);
 }
