@@ -337,6 +337,9 @@ namespace ompl
                                                     : settings.maxEdgeDuration;
                         if (!(duration > 0.0))
                             continue;
+                        // Each candidate integrates a whole edge (nine of them with the default extra headings).
+                        if (stop && stop())
+                            return;
                         ++integrations;
                         FlowHold held = graph.hold(from, {heading, glide}, duration, toTarget, &integrator);
                         if (held.failed || held.legs.empty())
