@@ -26,12 +26,20 @@ row() {  # name scenario-file [seed]
     "$cli" plan "$2" --out "$work/$1" --no-plots --quiet --time-limit "$limit" "${seed[@]}" >/dev/null 2>"$log" || rc=$?
     end=$(date +%s.%N)
     python3 - "$1" "$work/$1/result.json" "$rc" "$start" "$end" <<'PY'
-import json, sys
+import json, re, sys
 name, path, rc, start, end = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
 try:
     r = json.load(open(path))
 except OSError:
-    print(f"| {name} | no result (exit {rc}) | | | | | |")
+    # A goal the planner proves unreachable from the model (not from a failed search) is a refusal, its one line
+    # on stderr: show the bound.
+    log = open(path.replace("/result.json", ".log")).read()
+    proof = re.search(r"lies ([0-9.]+) m/s from every ground velocity.*?\(([0-9.]+) m/s", log)
+    if proof:
+        print(f"| {name} | infeasible: the current lies {proof.group(1)} m/s from every ground velocity into the "
+              f"goal region, top horizontal speed {proof.group(2)} m/s (exit {rc}) | | | | | |")
+    else:
+        print(f"| {name} | no result (exit {rc}) | | | | | |")
     sys.exit()
 st = r["stats"]
 bound = st.get("energy_lower_bound_J", 0.0)

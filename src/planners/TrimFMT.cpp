@@ -165,6 +165,43 @@ namespace ompl
                 return rate > 0.0 ? flow.maxSpeed() / rate : std::numeric_limits<double>::infinity();
             }
 
+            /** \brief A one-line proof that no plan reaches the goal, or "": in a steady uniform current c every
+                plan's mean horizontal ground velocity lies in the disk of radius u around c, u the top horizontal
+                speed through the water over the trims the model allows (a dense scan, 1 % above its maximum), since
+                each leg flies one such trim. The goal region is seen from the start within the cone of half-angle
+                asin(tolerance / distance) about its bearing; if the disk stays at least u from that cone, no mix of
+                trims, durations and headings ends there. Other flows get no proof. */
+            std::string uniformCurrentProof(const FlowField &flow, const GliderModel &model, const Eigen::Vector3d &start,
+                                            const Eigen::Vector3d &goal, double tolerance, double time)
+            {
+                if (flow.typeName() != "uniform" || flow.isTimeVarying())
+                    return "";
+                const Eigen::Vector2d c = flow.velocity(start, time).head<2>();
+                const Eigen::Vector2d offset = (goal - start).head<2>();
+                const double distance = offset.norm(), speed = c.norm();
+                if (distance <= tolerance || !(speed > 0.0))
+                    return "";
+                double top = model.maxHorizontalSpeed();
+                scanGlides(model, [&](double gamma, double, double v) { top = std::max(top, v * std::cos(gamma)); });
+                top *= 1.01;
+                const double halfAngle = std::asin(tolerance / distance);
+                const double off = std::acos(std::clamp(c.dot(offset) / (speed * distance), -1.0, 1.0));
+                const double gap = off <= halfAngle          ? 0.0
+                                   : off < halfAngle + M_PI_2 ? speed * std::sin(off - halfAngle)
+                                                              : speed;
+                if (gap < top)
+                    return "";
+                std::ostringstream out;
+                out.precision(3);
+                out << std::fixed << "the uniform current of " << speed << " m/s towards "
+                    << std::fmod(std::atan2(c.x(), c.y()) * 180.0 / M_PI + 360.0, 360.0) << " deg lies " << gap
+                    << " m/s from every ground velocity heading into the goal region (bearing "
+                    << std::fmod(std::atan2(offset.x(), offset.y()) * 180.0 / M_PI + 360.0, 360.0)
+                    << " deg), no less than the glider's top horizontal speed through the water over its allowed trims ("
+                    << top << " m/s with a 1 % margin)";
+                return out.str();
+            }
+
             std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t batch)
             {
                 std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + batch * 0xBF58476D1CE4E5B9ull + 1;
@@ -393,6 +430,116 @@ namespace ompl
                 return {gamma, horizontal > 0.0 ? std::atan2(d.y(), d.x()) : 0.0, model_.ballastFor(gamma)};
             }
 
+            /** \brief The end points of up to \a legs glides flown from \a p at time \a t towards the goal (none
+                without a GliderGoal or a depth band). Each glide takes the trim whose ground velocity in the local
+                flow points at the goal for the least energy per metre of progress (hotel load and its share of a
+                full-band pump), dives or climbs to the far side of the band (or for the longest edge), and is
+                integrated in the planning flow, so that every pair of consecutive points is an edge some trim flies
+                by construction. Uniform positions join by such an edge only when their ground-frame slope lies in
+                the narrow band a current leaves (see docs/thesis-reproduction.md), so without these chains a
+                current near the glider's speed leaves the graph without a path. A glide ending outside the bounds
+                or in the seabed is halved (a few times) before the chain stops there. */
+            std::vector<Eigen::Vector3d> glideChain(Eigen::Vector3d p, double t, std::size_t legs,
+                                                    const ompl::base::PlannerTerminationCondition &ptc)
+            {
+                std::vector<Eigen::Vector3d> chain;
+                const double band = bottom_ - top_;
+                const double longest = shooter_.settings().maxDuration;
+                if (!gliderGoal_ || !flow_ || !(band > 0.0) || !(longest > 0.0))
+                    return chain;
+                bool diving = bottom_ - p.z() >= p.z() - top_;
+                const Eigen::Vector3d lo = space_->lowerBounds(), hi = space_->upperBounds();
+                while (chain.size() < legs && !ptc())
+                {
+                    const Eigen::Vector2d toGoal = (gliderGoal_->position() - p).head<2>();
+                    const double remaining = toGoal.norm();
+                    if (remaining <= 1e-9 || goalDistance(p) <= gliderGoal_->tolerance())
+                        break;
+                    const Eigen::Vector2d along = toGoal / remaining;
+                    Eigen::Vector3d flow;
+                    try
+                    {
+                        flow = flow_->velocity(p, t);
+                    }
+                    catch (const std::exception &)
+                    {
+                        break;  // beyond the forecast: nothing to fly in
+                    }
+                    const Eigen::Vector2d current = flow.head<2>();
+                    const double cross = along.x() * current.y() - along.y() * current.x();
+                    const double sign = diving ? -1.0 : 1.0;
+                    std::optional<Attitude> trim;
+                    double bestPerMetre = kInf, bestRate = 0.0, bestGround = 0.0;
+                    scanGlides(model_,
+                               [&](double gamma, double s, double v)
+                               {
+                                   if (s != sign)
+                                       return;
+                                   const double u = v * std::cos(gamma);
+                                   const double rate = std::abs(v * std::sin(gamma) * s + flow.z());
+                                   if (u < std::abs(cross) || !(rate > 0.0))
+                                       return;
+                                   const double ground = current.dot(along) + std::sqrt(u * u - cross * cross);
+                                   if (!(ground > 0.0))
+                                       return;
+                                   const double perMetre =
+                                       (hotelW_ + pumpPerDepth_ * bottom_ * rate / (2.0 * band)) / ground;
+                                   if (perMetre < bestPerMetre)
+                                   {
+                                       const Eigen::Vector2d water = (ground * along - current) / u;
+                                       bestPerMetre = perMetre;
+                                       bestRate = rate;
+                                       bestGround = ground;
+                                       trim = Attitude{s * gamma, std::atan2(water.y(), water.x()),
+                                                       model_.ballastFor(s * gamma)};
+                                   }
+                               });
+                    if (!trim)
+                        break;
+                    const double span = diving ? bottom_ - p.z() : p.z() - top_;
+                    double duration = std::min({longest, span / bestRate, remaining / bestGround});
+                    // A glide that ends outside the bounds or the valid water (the seabed under a dive) is halved
+                    // and turns there.
+                    bool turns = duration == span / bestRate;
+                    std::optional<Eigen::Vector3d> end;
+                    for (int halving = 0; halving < 4 && !end; ++halving)
+                    {
+                        if (halving > 0)
+                        {
+                            duration *= 0.5;
+                            turns = true;
+                        }
+                        try
+                        {
+                            Eigen::Vector3d q = integrateConstantVelocity(*flow_, model_.waterVelocity(*trim), p, t,
+                                                                          duration, integrator_)
+                                                    .back()
+                                                    .p;
+                            for (int axis = 0; axis < 3; ++axis)
+                                if (space_->isDegenerate(axis))
+                                    q[axis] = lo[axis];
+                            if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any())
+                                continue;
+                            space_->fromVehicleState({q, probeAttitude_}, scratch_);
+                            if (si_->isValid(scratch_))
+                                end = q;
+                        }
+                        catch (const std::exception &)
+                        {
+                            // The flow ends before the glide does: try a shorter one.
+                        }
+                    }
+                    if (!end)
+                        break;
+                    t += duration;
+                    chain.push_back(*end);
+                    p = *end;
+                    if (turns)
+                        diving = !diving;
+                }
+                return chain;
+            }
+
             /** \brief Run \a work(i) for i in [0, n) in the pool; false if \a ptc stopped it (each worker polls it
                 before an item, so a stop costs at most one item per thread). */
             template <typename Work>
@@ -545,7 +692,17 @@ namespace ompl
                 const double tol = gliderGoal_->tolerance();
                 const double horizontal = std::max(0.0, (p - g).head<2>().norm() - tol);
                 const double vertical = gliderGoal_->anyDepth() ? 0.0 : std::max(0.0, std::abs(p.z() - g.z()) - tol);
-                const double hotelPerMetre = hotelW_ / groundSpeed_;
+                double hotelPerMetre = hotelW_ / groundSpeed_;
+                if (uniformCurrent_ && horizontal > 0.0)
+                {
+                    // In a uniform current c the progress along the bearing b to the goal is at most c . b plus the
+                    // top horizontal speed per second; where that is not positive the goal cannot be reached at all.
+                    const double towards =
+                        horizontalMax_ + uniformCurrent_->dot((g - p).head<2>().normalized());
+                    if (!(towards > 1e-3 * horizontalMax_))
+                        return kInf;
+                    hotelPerMetre = std::max(hotelPerMetre, hotelW_ / towards);
+                }
                 const double byTime = hotelW_ * vertical / verticalSpeed_;
                 if (!(slopeMin_ > 0.0))
                     return std::max(byTime, hotelPerMetre * horizontal);
@@ -556,7 +713,8 @@ namespace ompl
                 const double goalBottom = gliderGoal_->anyDepth() ? bottom_ : std::min(bottom_, g.z() + tol);
                 const double unpaired = advance * (std::max(0.0, p.z() - top_) + std::max(0.0, goalBottom - top_));
                 const double paired = std::max(0.0, horizontal - unpaired);
-                const double bound = std::max(byTime, perMetre_ * paired + hotelPerMetre * (horizontal - paired));
+                const double bound =
+                    std::max(byTime, std::max(perMetre_, hotelPerMetre) * paired + hotelPerMetre * (horizontal - paired));
                 // A dive can only go deeper until it pumps, so a goal above must be paid with a pump at least here.
                 if (diving && !gliderGoal_->anyDepth() && g.z() + tol < p.z())
                     return std::max(bound, hotelPerMetre * horizontal + pumpPerDepth_ * p.z());
@@ -982,7 +1140,9 @@ namespace ompl
             double reachHorizontal_{0.0}, reachVertical_{0.0}, slopeMin_{0.0};
             double top_{0.0}, bottom_{0.0};
             double hotelW_{0.0}, groundSpeed_{1.0}, verticalSpeed_{1.0}, speedMax_{1.0}, perMetre_{0.0},
-                pumpPerDepth_{0.0};
+                pumpPerDepth_{0.0}, horizontalMax_{0.0};
+            /** \brief The horizontal current of a steady uniform flow (which tightens the bound), else nothing. */
+            std::optional<Eigen::Vector2d> uniformCurrent_;
             /** \brief The best chain's energy of earlier batches: the search prunes everything above it. */
             double incumbent_{kInf};
             /** \brief The weight of the lower bound in the search's order (1: A*, the cheapest chain first). */
@@ -1314,6 +1474,7 @@ namespace ompl
             const double vertical = shooter_->flow() ? shooter_->flow()->maxVerticalSpeed() : 0.0;
             im.hotelW_ = coefficients.hotelW;
             im.groundSpeed_ = model.maxHorizontalSpeed() + current;
+            im.horizontalMax_ = model.maxHorizontalSpeed();
             im.verticalSpeed_ = model.maxSpeed() + vertical;
             im.speedMax_ = model.maxSpeed() + current;
             im.pumpPerDepth_ = coefficients.etaPump * model.params().g * model.params().mbMax;
@@ -1334,7 +1495,15 @@ namespace ompl
                 OMPL_ERROR("%s: no valid start state", getName().c_str());
                 return ompl::base::PlannerStatus::INVALID_START;
             }
+            if (planningFlow_ && planningFlow_->typeName() == "uniform" && !planningFlow_->isTimeVarying())
+                im.uniformCurrent_ = planningFlow_->velocity(start.position, departureTime_).head<2>();
             lowerBound_ = im.costToGo(im.positions_[im.start_], im.startAttitude_.glideAngle < 0.0);
+            if (im.gliderGoal_ && planningFlow_)
+                if (const std::string proof =
+                        uniformCurrentProof(*planningFlow_, model, im.positions_[im.start_], im.gliderGoal_->position(),
+                                            im.gliderGoal_->tolerance(), departureTime_);
+                    !proof.empty())
+                    throw InputError("goal unreachable: " + proof);
 
             // Goal positions: the GliderGoal's own, or states drawn from a sampleable region.
             if (im.gliderGoal_)
@@ -1412,6 +1581,14 @@ namespace ompl
                 }
             }
 
+            // Glides flown from the start towards the goal in the flow itself join the samples (a grid is the
+            // positions asked for, nothing else): a path the search can find even where a current close to the
+            // glider's speed leaves uniform positions few edges.
+            const std::size_t chainLegs = sampler_ == "grid" ? 0 : std::max<std::size_t>(c.firstBatch, 64);
+            {
+                const auto chain = im.glideChain(im.positions_[im.start_], departureTime_, chainLegs, ptc);
+                first.insert(first.end(), chain.begin(), chain.end());
+            }
             std::size_t sampled = 0, batches = 0, stall = 0, positionsAtImprovement = 0;
             double spread = 1.0, nearestBefore = std::numeric_limits<double>::infinity();
             double bestNearest = std::numeric_limits<double>::infinity(), firstSolution = -1.0;
@@ -1548,6 +1725,15 @@ namespace ompl
                 const std::size_t local = best ? c.batchPositions / 2 : 0;
                 const std::size_t global = c.batchPositions - local;
                 batch = draw(global, seed);
+                // Without a chain to the goal yet, the glides go on from the reached node nearest to it.
+                if (!best && nearest && !nearest->legs.empty() && chainLegs > 0)
+                {
+                    double arrival = departureTime_;
+                    for (const PlanLeg &leg : nearest->legs)
+                        arrival += leg.duration;
+                    const auto chain = im.glideChain(nearest->nodes.back().position, arrival, chainLegs, ptc);
+                    batch.insert(batch.end(), chain.begin(), chain.end());
+                }
                 if (local > 0)
                 {
                     std::vector<Eigen::Vector3d> centres;
