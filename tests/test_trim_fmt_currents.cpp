@@ -52,7 +52,8 @@ namespace
         double top = 0.0;
         for (int i = 0; i <= 20000; ++i)
         {
-            const double magnitude = model.glideAngleMin() + (model.glideAngleMax() - model.glideAngleMin()) * i / 20000;
+            const double magnitude =
+                model.glideAngleMin() + (model.glideAngleMax() - model.glideAngleMin()) * i / 20000;
             for (double sign : {1.0, -1.0})
                 if (const auto v = model.glideSpeed(sign * magnitude, model.ballastFor(sign * magnitude)))
                     top = std::max(top, *v * std::cos(magnitude));

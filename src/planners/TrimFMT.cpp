@@ -171,8 +171,9 @@ namespace ompl
                 each leg flies one such trim. The goal region is seen from the start within the cone of half-angle
                 asin(tolerance / distance) about its bearing; if the disk stays at least u from that cone, no mix of
                 trims, durations and headings ends there. Other flows get no proof. */
-            std::string uniformCurrentProof(const FlowField &flow, const GliderModel &model, const Eigen::Vector3d &start,
-                                            const Eigen::Vector3d &goal, double tolerance, double time)
+            std::string uniformCurrentProof(const FlowField &flow, const GliderModel &model,
+                                            const Eigen::Vector3d &start, const Eigen::Vector3d &goal, double tolerance,
+                                            double time)
             {
                 if (flow.typeName() != "uniform" || flow.isTimeVarying())
                     return "";
@@ -186,7 +187,7 @@ namespace ompl
                 top *= 1.01;
                 const double halfAngle = std::asin(tolerance / distance);
                 const double off = std::acos(std::clamp(c.dot(offset) / (speed * distance), -1.0, 1.0));
-                const double gap = off <= halfAngle          ? 0.0
+                const double gap = off <= halfAngle           ? 0.0
                                    : off < halfAngle + M_PI_2 ? speed * std::sin(off - halfAngle)
                                                               : speed;
                 if (gap < top)
@@ -197,7 +198,8 @@ namespace ompl
                     << std::fmod(std::atan2(c.x(), c.y()) * 180.0 / M_PI + 360.0, 360.0) << " deg lies " << gap
                     << " m/s from every ground velocity heading into the goal region (bearing "
                     << std::fmod(std::atan2(offset.x(), offset.y()) * 180.0 / M_PI + 360.0, 360.0)
-                    << " deg), no less than the glider's top horizontal speed through the water over its allowed trims ("
+                    << " deg), no less than the glider's top horizontal speed through the water over its allowed trims "
+                       "("
                     << top << " m/s with a 1 % margin)";
                 return out.str();
             }
@@ -430,16 +432,20 @@ namespace ompl
                 return {gamma, horizontal > 0.0 ? std::atan2(d.y(), d.x()) : 0.0, model_.ballastFor(gamma)};
             }
 
-            /** \brief The end points of up to \a legs glides flown from \a p at time \a t towards the goal (none
+            /** \brief The end points of up to \a legs glides flown from \a p at time \a t, arriving in \a first,
+                towards the goal (none
                 without a GliderGoal or a depth band). Each glide takes the trim whose ground velocity in the local
                 flow points at the goal for the least energy per metre of progress (hotel load and its share of a
-                full-band pump), dives or climbs to the far side of the band (or for the longest edge), and is
+                full-band pump) among those the change limits allow from the last leg (turned as far as they allow
+                when the goal's bearing lies beyond them), dives or climbs to the far side of the band (or for the
+                longest edge), and is
                 integrated in the planning flow, so that every pair of consecutive points is an edge some trim flies
                 by construction. Uniform positions join by such an edge only when their ground-frame slope lies in
                 the narrow band a current leaves (see docs/thesis-reproduction.md), so without these chains a
                 current near the glider's speed leaves the graph without a path. A glide ending outside the bounds
                 or in the seabed is halved (a few times) before the chain stops there. */
-            std::vector<Eigen::Vector3d> glideChain(Eigen::Vector3d p, double t, std::size_t legs,
+            std::vector<Eigen::Vector3d> glideChain(Eigen::Vector3d p, double t, const Attitude &first,
+                                                    std::size_t legs,
                                                     const ompl::base::PlannerTerminationCondition &ptc)
             {
                 std::vector<Eigen::Vector3d> chain;
@@ -448,6 +454,8 @@ namespace ompl
                 if (!gliderGoal_ || !flow_ || !(band > 0.0) || !(longest > 0.0))
                     return chain;
                 bool diving = bottom_ - p.z() >= p.z() - top_;
+                Attitude previous = first;
+                int stalled = 0;
                 const Eigen::Vector3d lo = space_->lowerBounds(), hi = space_->upperBounds();
                 while (chain.size() < legs && !ptc())
                 {
@@ -468,36 +476,60 @@ namespace ompl
                     const Eigen::Vector2d current = flow.head<2>();
                     const double cross = along.x() * current.y() - along.y() * current.x();
                     const double sign = diving ? -1.0 : 1.0;
+                    // The start's attitude must take the first trim in one change; a node between two legs allows
+                    // a change up to each limit on either side of it.
+                    const double reach = chain.empty() ? 1.0 : 2.0;
                     std::optional<Attitude> trim;
-                    double bestPerMetre = kInf, bestRate = 0.0, bestGround = 0.0;
-                    scanGlides(model_,
-                               [&](double gamma, double s, double v)
-                               {
-                                   if (s != sign)
-                                       return;
-                                   const double u = v * std::cos(gamma);
-                                   const double rate = std::abs(v * std::sin(gamma) * s + flow.z());
-                                   if (u < std::abs(cross) || !(rate > 0.0))
-                                       return;
-                                   const double ground = current.dot(along) + std::sqrt(u * u - cross * cross);
-                                   if (!(ground > 0.0))
-                                       return;
-                                   const double perMetre =
-                                       (hotelW_ + pumpPerDepth_ * bottom_ * rate / (2.0 * band)) / ground;
-                                   if (perMetre < bestPerMetre)
-                                   {
-                                       const Eigen::Vector2d water = (ground * along - current) / u;
-                                       bestPerMetre = perMetre;
-                                       bestRate = rate;
-                                       bestGround = ground;
-                                       trim = Attitude{s * gamma, std::atan2(water.y(), water.x()),
-                                                       model_.ballastFor(s * gamma)};
-                                   }
-                               });
+                    double bestScore = kInf, bestRate = 0.0, bestGround = 0.0;
+                    scanGlides(
+                        model_,
+                        [&](double gamma, double s, double v)
+                        {
+                            const double glide = s * gamma;
+                            const double u = v * std::cos(gamma);
+                            const double rate = std::abs(v * std::sin(gamma) * s + flow.z());
+                            if (s != sign || !(rate > 0.0) ||
+                                std::abs(glide - previous.glideAngle) > reach * maxGlideChange_)
+                                return;
+                            // Crab so that the ground track points at the goal where the trim is fast
+                            // enough, else head for it; turn no farther than the limits allow.
+                            const Eigen::Vector2d water =
+                                u >= std::abs(cross)
+                                    ? ((current.dot(along) + std::sqrt(u * u - cross * cross)) * along - current) / u
+                                    : along;
+                            double heading = std::atan2(water.y(), water.x());
+                            const double turn = wrapAngle(heading - previous.heading);
+                            const bool turned = std::abs(turn) > reach * maxHeadingChange_;
+                            if (turned)
+                                heading = wrapAngle(previous.heading + std::copysign(reach * maxHeadingChange_, turn));
+                            const double ground =
+                                (u * Eigen::Vector2d(std::cos(heading), std::sin(heading)) + current).dot(along);
+                            // The least energy per metre of progress, first among the trims that hold the
+                            // track, then among those that turn towards it; failing both, the most progress
+                            // (a trim that cannot hold the track drifts off it, which greedy progress along
+                            // the bearing would otherwise prefer).
+                            const double tier = u < std::abs(cross) || !(ground > 0.0) ? 2.0 : turned ? 1.0 : 0.0;
+                            const double score =
+                                tier * 1e12 + (tier < 2.0
+                                                   ? (hotelW_ + pumpPerDepth_ * bottom_ * rate / (2.0 * band)) / ground
+                                                   : 1.0 - ground);
+                            if (score < bestScore)
+                            {
+                                bestScore = score;
+                                bestRate = rate;
+                                bestGround = ground;
+                                trim = Attitude{glide, heading, model_.ballastFor(glide)};
+                            }
+                        });
                     if (!trim)
                         break;
+                    stalled = bestGround > 0.0 ? 0 : stalled + 1;
+                    if (stalled > 8)
+                        break;
                     const double span = diving ? bottom_ - p.z() : p.z() - top_;
-                    double duration = std::min({longest, span / bestRate, remaining / bestGround});
+                    double duration = std::min(longest, span / bestRate);
+                    if (bestGround > 0.0)
+                        duration = std::min(duration, remaining / bestGround);
                     // A glide that ends outside the bounds or the valid water (the seabed under a dive) is halved
                     // and turns there.
                     bool turns = duration == span / bestRate;
@@ -534,6 +566,7 @@ namespace ompl
                     t += duration;
                     chain.push_back(*end);
                     p = *end;
+                    previous = *trim;
                     if (turns)
                         diving = !diving;
                 }
@@ -697,8 +730,7 @@ namespace ompl
                 {
                     // In a uniform current c the progress along the bearing b to the goal is at most c . b plus the
                     // top horizontal speed per second; where that is not positive the goal cannot be reached at all.
-                    const double towards =
-                        horizontalMax_ + uniformCurrent_->dot((g - p).head<2>().normalized());
+                    const double towards = horizontalMax_ + uniformCurrent_->dot((g - p).head<2>().normalized());
                     if (!(towards > 1e-3 * horizontalMax_))
                         return kInf;
                     hotelPerMetre = std::max(hotelPerMetre, hotelW_ / towards);
@@ -713,8 +745,8 @@ namespace ompl
                 const double goalBottom = gliderGoal_->anyDepth() ? bottom_ : std::min(bottom_, g.z() + tol);
                 const double unpaired = advance * (std::max(0.0, p.z() - top_) + std::max(0.0, goalBottom - top_));
                 const double paired = std::max(0.0, horizontal - unpaired);
-                const double bound =
-                    std::max(byTime, std::max(perMetre_, hotelPerMetre) * paired + hotelPerMetre * (horizontal - paired));
+                const double bound = std::max(
+                    byTime, std::max(perMetre_, hotelPerMetre) * paired + hotelPerMetre * (horizontal - paired));
                 // A dive can only go deeper until it pumps, so a goal above must be paid with a pump at least here.
                 if (diving && !gliderGoal_->anyDepth() && g.z() + tol < p.z())
                     return std::max(bound, hotelPerMetre * horizontal + pumpPerDepth_ * p.z());
@@ -1053,8 +1085,9 @@ namespace ompl
                 every leg is shot again from its node at the exact time the chain before it arrives, the node
                 attitudes are chosen again between the new trims, and the energy is recomputed. Cut before the first
                 leg that no longer flies, no longer joins the one before within the change limits, or collides;
-                exact only if all of it stands and the last trim still meets the goal's attitude. */
-            TrimFMTSolution retimed(TrimFMTSolution chain)
+                exact only if all of it stands and the last trim still meets the goal's attitude. A chain that does
+                not stand counts as a retime failure if \a searched (it came from the search). */
+            TrimFMTSolution retimed(TrimFMTSolution chain, bool searched = true)
             {
                 std::vector<Leg> legs;
                 double t = departure_;
@@ -1077,7 +1110,7 @@ namespace ompl
                 const auto &required = gliderGoal_ ? gliderGoal_->attitude() : std::nullopt;
                 const bool whole = legs.size() == chain.legs.size() &&
                                    (!chain.exact || !required || compatible(legs.back().trim, *required));
-                if (!whole)
+                if (!whole && searched)
                     ++retimeFailures_;
                 chain.exact = chain.exact && whole;
                 chain.legs.resize(legs.size());
@@ -1585,14 +1618,38 @@ namespace ompl
             // positions asked for, nothing else): a path the search can find even where a current close to the
             // glider's speed leaves uniform positions few edges.
             const std::size_t chainLegs = sampler_ == "grid" ? 0 : std::max<std::size_t>(c.firstBatch, 64);
+            std::optional<TrimFMTSolution> glided;
             {
-                const auto chain = im.glideChain(im.positions_[im.start_], departureTime_, chainLegs, ptc);
+                const auto chain =
+                    im.glideChain(im.positions_[im.start_], departureTime_, im.startAttitude_, chainLegs, ptc);
                 first.insert(first.end(), chain.begin(), chain.end());
+                // Flown leg by leg, the chain is a first plan when it reaches the goal: the search then only needs
+                // to beat it, and prunes everything that cannot.
+                if (!chain.empty() && im.gliderGoal_ && im.goalDistance(chain.back()) <= im.gliderGoal_->tolerance())
+                {
+                    TrimFMTSolution candidate;
+                    candidate.exact = true;
+                    candidate.nodes.push_back({im.positions_[im.start_], im.startAttitude_});
+                    for (const Eigen::Vector3d &p : chain)
+                        candidate.nodes.push_back({p, im.startAttitude_});
+                    candidate.legs.resize(chain.size());
+                    candidate = im.retimed(std::move(candidate), false);
+                    if (candidate.exact)
+                        glided = std::move(candidate);
+                }
             }
             std::size_t sampled = 0, batches = 0, stall = 0, positionsAtImprovement = 0;
             double spread = 1.0, nearestBefore = std::numeric_limits<double>::infinity();
             double bestNearest = std::numeric_limits<double>::infinity(), firstSolution = -1.0;
             std::optional<TrimFMTSolution> best, nearest;
+            // Whether a search found the best chain (else it is the glide chain, or none).
+            bool searched = false;
+            if (glided)
+            {
+                best = std::move(glided);
+                bestCost_ = best->cost;
+                firstSolution = elapsed();
+            }
             std::string stopReason = "time limit";
             std::vector<Eigen::Vector3d> batch = std::move(first);
             for (;;)
@@ -1631,6 +1688,7 @@ namespace ompl
                         return;
                     best = std::move(chain);
                     bestCost_ = best->cost;
+                    searched = true;
                     if (firstSolution < 0.0)
                         firstSolution = elapsed();
                 };
@@ -1641,7 +1699,7 @@ namespace ompl
                 // times and ask for shots the exact one never uses.) A weighted search that finds no chain has
                 // expanded every label an exact one would, so there is none.
                 im.incumbent_ = before;
-                im.weight_ = best ? 1.0 : firstWeight_;
+                im.weight_ = searched ? 1.0 : firstWeight_;
                 auto found = im.search(ptc);
                 if (found && im.weight_ > 1.0 && !im.interrupted_)
                 {
@@ -1731,7 +1789,8 @@ namespace ompl
                     double arrival = departureTime_;
                     for (const PlanLeg &leg : nearest->legs)
                         arrival += leg.duration;
-                    const auto chain = im.glideChain(nearest->nodes.back().position, arrival, chainLegs, ptc);
+                    const auto chain = im.glideChain(nearest->nodes.back().position, arrival, nearest->legs.back().trim,
+                                                     chainLegs, ptc);
                     batch.insert(batch.end(), chain.begin(), chain.end());
                 }
                 if (local > 0)
