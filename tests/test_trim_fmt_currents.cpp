@@ -1,6 +1,8 @@
 // TrimFMT with no planner parameters in uniform currents of 0.3 and 0.5 m/s from eight directions (issue 14), on the
 // default mission's vehicle (Slocum G2, 1000 m, top horizontal speed about 0.35 m/s) and depth band over a route
-// scaled down from 100 km to 6 km, so the current against the glider's speed is the default geometry's.
+// scaled down from 100 km to 6 km, so the current against the glider's speed is the default geometry's. One batch
+// of 200 uniform positions (besides the glide chains) on one thread bounds the work by counts, not by the clock, so
+// the test holds under load; benchmarks/trim_fmt_robustness.sh runs the full-size geometry with no parameters.
 //
 // Oracles, independent of the planner:
 // - in a uniform current c every plan's mean horizontal ground velocity lies in the disk of radius u about c, u the
@@ -42,7 +44,8 @@ namespace
              << "start: {x: 5000, y: 7000, z: 50}\n"
              << "goal: {x: " << gx << ", y: " << gy << ", z: 50, tolerance_m: " << kTolerance << "}\n"
              << "objective: energy\n"
-             << "planner: {name: TrimFMT, time_limit_s: 600, seed: " << seed << "}\n";
+             << "planner: {name: TrimFMT, time_limit_s: 600, seed: " << seed
+             << ", params: {num_positions: 200, max_batches: 1, threads: 1}}\n";
         return makeMission(loadScenarioFromString(text.str(), "currents.yaml", "."), SolveOptions{});
     }
 

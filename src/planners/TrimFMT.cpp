@@ -227,6 +227,13 @@ namespace ompl
                 Blocked
             };
 
+            /** \brief One glide of a glide chain: where it ends, and the trim and duration that fly it. */
+            struct GlideLeg
+            {
+                Eigen::Vector3d end;
+                PlanLeg leg;
+            };
+
             /** \brief A shot between an ordered pair of positions departing at one time, kept for every later
                 batch. */
             struct Leg
@@ -444,11 +451,10 @@ namespace ompl
                 the narrow band a current leaves (see docs/thesis-reproduction.md), so without these chains a
                 current near the glider's speed leaves the graph without a path. A glide ending outside the bounds
                 or in the seabed is halved (a few times) before the chain stops there. */
-            std::vector<Eigen::Vector3d> glideChain(Eigen::Vector3d p, double t, const Attitude &first,
-                                                    std::size_t legs,
-                                                    const ompl::base::PlannerTerminationCondition &ptc)
+            std::vector<GlideLeg> glideChain(Eigen::Vector3d p, double t, const Attitude &first, std::size_t legs,
+                                             const ompl::base::PlannerTerminationCondition &ptc)
             {
-                std::vector<Eigen::Vector3d> chain;
+                std::vector<GlideLeg> chain;
                 const double band = bottom_ - top_;
                 const double longest = shooter_.settings().maxDuration;
                 if (!gliderGoal_ || !flow_ || !(band > 0.0) || !(longest > 0.0))
@@ -463,6 +469,18 @@ namespace ompl
                     const double remaining = toGoal.norm();
                     if (remaining <= 1e-9 || goalDistance(p) <= gliderGoal_->tolerance())
                         break;
+                    // Within an edge's reach, the goal itself ends the chain if a trim flies there.
+                    if (withinReach(p, gliderGoal_->position()))
+                    {
+                        Leg last;
+                        last.departure = t;
+                        shoot(p, gliderGoal_->position(), last);
+                        if (last.status == Feasible)
+                        {
+                            chain.push_back({gliderGoal_->position(), {last.trim, last.duration}});
+                            break;
+                        }
+                    }
                     const Eigen::Vector2d along = toGoal / remaining;
                     Eigen::Vector3d flow;
                     try
@@ -528,8 +546,6 @@ namespace ompl
                         break;
                     const double span = diving ? bottom_ - p.z() : p.z() - top_;
                     double duration = std::min(longest, span / bestRate);
-                    if (bestGround > 0.0)
-                        duration = std::min(duration, remaining / bestGround);
                     // A glide that ends outside the bounds or the valid water (the seabed under a dive) is halved
                     // and turns there.
                     bool turns = duration == span / bestRate;
@@ -564,7 +580,7 @@ namespace ompl
                     if (!end)
                         break;
                     t += duration;
-                    chain.push_back(*end);
+                    chain.push_back({*end, {*trim, duration}});
                     p = *end;
                     previous = *trim;
                     if (turns)
@@ -1086,7 +1102,9 @@ namespace ompl
                 attitudes are chosen again between the new trims, and the energy is recomputed. Cut before the first
                 leg that no longer flies, no longer joins the one before within the change limits, or collides;
                 exact only if all of it stands and the last trim still meets the goal's attitude. A chain that does
-                not stand counts as a retime failure if \a searched (it came from the search). */
+                not stand counts as a retime failure if \a searched (it came from the search); a chain that did
+                not (a glide chain, flown by construction) keeps its trims and durations instead of being shot again,
+                and only its junctions, collisions and goal attitude are checked. */
             TrimFMTSolution retimed(TrimFMTSolution chain, bool searched = true)
             {
                 std::vector<Leg> legs;
@@ -1095,9 +1113,20 @@ namespace ompl
                 {
                     Leg leg;
                     leg.departure = t;
-                    shoot(chain.nodes[i].position, chain.nodes[i + 1].position, leg);
-                    ++shots_;
-                    shotsFeasible_ += leg.status == Feasible;
+                    if (searched)
+                    {
+                        shoot(chain.nodes[i].position, chain.nodes[i + 1].position, leg);
+                        ++shots_;
+                        shotsFeasible_ += leg.status == Feasible;
+                    }
+                    else
+                    {
+                        leg.trim = chain.legs[i].trim;
+                        leg.duration = chain.legs[i].duration;
+                        const auto mass = model_.movingMassPosition(leg.trim.glideAngle, leg.trim.ballast);
+                        leg.mass = mass.value_or(0.0);
+                        leg.status = mass ? Feasible : Infeasible;
+                    }
                     const bool joins =
                         leg.status == Feasible &&
                         (legs.empty() ? compatible(startAttitude_, leg.trim)
@@ -1622,17 +1651,21 @@ namespace ompl
             {
                 const auto chain =
                     im.glideChain(im.positions_[im.start_], departureTime_, im.startAttitude_, chainLegs, ptc);
-                first.insert(first.end(), chain.begin(), chain.end());
+                for (const auto &glide : chain)
+                    first.push_back(glide.end);
                 // Flown leg by leg, the chain is a first plan when it reaches the goal: the search then only needs
                 // to beat it, and prunes everything that cannot.
-                if (!chain.empty() && im.gliderGoal_ && im.goalDistance(chain.back()) <= im.gliderGoal_->tolerance())
+                if (!chain.empty() && im.gliderGoal_ &&
+                    im.goalDistance(chain.back().end) <= im.gliderGoal_->tolerance())
                 {
                     TrimFMTSolution candidate;
                     candidate.exact = true;
                     candidate.nodes.push_back({im.positions_[im.start_], im.startAttitude_});
-                    for (const Eigen::Vector3d &p : chain)
-                        candidate.nodes.push_back({p, im.startAttitude_});
-                    candidate.legs.resize(chain.size());
+                    for (const auto &glide : chain)
+                    {
+                        candidate.nodes.push_back({glide.end, glide.leg.trim});
+                        candidate.legs.push_back(glide.leg);
+                    }
                     candidate = im.retimed(std::move(candidate), false);
                     if (candidate.exact)
                         glided = std::move(candidate);
@@ -1791,7 +1824,8 @@ namespace ompl
                         arrival += leg.duration;
                     const auto chain = im.glideChain(nearest->nodes.back().position, arrival, nearest->legs.back().trim,
                                                      chainLegs, ptc);
-                    batch.insert(batch.end(), chain.begin(), chain.end());
+                    for (const auto &glide : chain)
+                        batch.push_back(glide.end);
                 }
                 if (local > 0)
                 {
