@@ -1730,12 +1730,17 @@ namespace ompl
                 // one then searches the same samples, every shot made kept, bounded by that chain. (Searches at
                 // weights in between cost more than they save: in a time-aware search their labels arrive at other
                 // times and ask for shots the exact one never uses.) A weighted search that finds no chain has
-                // expanded every label an exact one would, so there is none.
-                im.incumbent_ = before;
+                // expanded every label an exact one would, so there is none. A glide chain does not bound the
+                // weighted search: bounded by a chain better than any on the batch's samples, it would have to
+                // expand every label below that chain before it could stop (on the default mission, the whole
+                // budget), where unbounded it returns its first chain after a fraction of them.
+                const bool searchedBefore = searched;
+                im.incumbent_ = searched ? before : kInf;
                 im.weight_ = searched ? 1.0 : firstWeight_;
                 auto found = im.search(ptc);
                 if (found && im.weight_ > 1.0 && !im.interrupted_)
                 {
+                    searched = true;
                     adopt(found);
                     im.weight_ = 1.0;
                     im.incumbent_ = best ? best->cost : kInf;
@@ -1757,7 +1762,9 @@ namespace ompl
                 ++batches;
                 batchesDone_ = static_cast<unsigned int>(batches);
                 adopt(found);
-                bool improved = best && best->cost < before * (1.0 - improvementTolerance_);
+                // The search's first chain of its own starts the stop rule afresh, as a first solution does.
+                bool improved = (best && best->cost < before * (1.0 - improvementTolerance_)) ||
+                                (searched && !searchedBefore);
                 if (!best)
                 {
                     // Without a chain, progress is getting nearer the goal, and a graph still small is given time.
@@ -1790,7 +1797,8 @@ namespace ompl
                 // stall_growth since the last improvement: a sampling planner's cost falls with the logarithm of its
                 // samples, so a fixed count of batches, an ever smaller share of a growing graph, would stop ever
                 // earlier in its convergence.
-                if (stallBatches_ > 0 && best && stall >= stallBatches_ &&
+                // A glide chain alone is no convergence: the batches go on until the search finds chains of its own.
+                if (stallBatches_ > 0 && best && searched && stall >= stallBatches_ &&
                     static_cast<double>(im.positions_.size()) >=
                         (1.0 + stallGrowth_) * static_cast<double>(positionsAtImprovement))
                 {
