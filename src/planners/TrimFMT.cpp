@@ -1763,8 +1763,8 @@ namespace ompl
                 batchesDone_ = static_cast<unsigned int>(batches);
                 adopt(found);
                 // The search's first chain of its own starts the stop rule afresh, as a first solution does.
-                bool improved = (best && best->cost < before * (1.0 - improvementTolerance_)) ||
-                                (searched && !searchedBefore);
+                bool improved =
+                    (best && best->cost < before * (1.0 - improvementTolerance_)) || (searched && !searchedBefore);
                 if (!best)
                 {
                     // Without a chain, progress is getting nearer the goal, and a graph still small is given time.

@@ -82,7 +82,12 @@ namespace ompl
             the top ground speed, and the pumping that the depth band and the flattest glide force over the
             remaining distance), so the first goal label taken is the cheapest chain on the batch's samples. Each
             batch adds positions (uniform, and near the best chain so far) and searches again; the best energy never
-            grows. It stops at \a ptc, after max_batches, or after stall_batches batches that improve on the best
+            grows. Beside the uniform positions (not a grid's), a glide chain flown from the start towards the goal in
+            the planning flow joins the first batch: consecutive end points are edges by construction, which a
+            current near the glider's speed otherwise leaves uniform positions almost without, and the chain, when
+            it reaches the goal, is the first plan; batches without a plan extend one from the reached node nearest
+            the goal. In a steady uniform current from which no mix of trims can head into the goal region, solve()
+            refuses with a one-line proof (refusal()) instead of searching. It stops at \a ptc, after max_batches, or after stall_batches batches that improve on the best
             by less than improvement_tolerance. Results do not depend on the number of threads.
 
             Time: by default every edge is shot from its start label's arrival time (the departure plus the
