@@ -186,4 +186,11 @@ BOOST_AUTO_TEST_CASE(quiet_is_quiet_and_bad_parameters_name_their_line)
     BOOST_CHECK_MESSAGE(bad.err.find("bad.yaml:11:") != std::string::npos, bad.err);
     BOOST_CHECK_MESSAGE(bad.err.find("synthesis") != std::string::npos, bad.err);
     BOOST_CHECK_MESSAGE(bad.err.find("terminate") == std::string::npos, bad.err);
+
+    // A number out of its range is as bad as a word out of its list: refused at its line, not planned with a guess.
+    writeFile(dir / "negative.yaml", std::string(kAsv) + "planner:\n  name: PFTDSP\n  params:\n    branches: -3\n");
+    const RunResult negative = runCli({"plan", "negative.yaml", "--out", "negative", "--no-plots"}, dir);
+    BOOST_CHECK_NE(negative.exitCode, 0);
+    BOOST_CHECK_MESSAGE(negative.err.find("negative.yaml:11:") != std::string::npos, negative.err);
+    BOOST_CHECK_MESSAGE(negative.err.find("branches") != std::string::npos, negative.err);
 }

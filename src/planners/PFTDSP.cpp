@@ -14,7 +14,13 @@ namespace ompl
         {
             auto &p = params();
             p.declareParam<int>(
-                "branches", [this](int v) { branchingSettings().branches = v; },
+                "branches",
+                [this](int v)
+                {
+                    if (v < 1)
+                        throw InputError(getName() + ": parameter 'branches': must be at least 1");
+                    branchingSettings().branches = v;
+                },
                 [this] { return branchingSettings().branches; });
             p.declareParam<std::string>(
                 "synthesis",
