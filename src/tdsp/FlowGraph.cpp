@@ -46,6 +46,19 @@ namespace ompl
             {
                 return "flow graph: setting '" + key + "': " + problem;
             }
+
+            /** The leg a shot from \a startTime flies, if it landed. */
+            std::optional<FlowLeg> legFromShot(const Shot &shot, double startTime)
+            {
+                if (!shot.feasible() || shot.trajectory.empty())
+                    return std::nullopt;
+                FlowLeg leg;
+                leg.startTime = startTime;
+                leg.duration = shot.duration;
+                leg.trim = shot.trim;
+                leg.trajectory = shot.trajectory;
+                return leg;
+            }
         }  // namespace
 
         bool parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)> &task,
@@ -291,22 +304,11 @@ namespace ompl
         {
             const auto &vehicle = problem_.vehicle;
             const Eigen::Vector3d goalPosition = nodes_.at(target).position;
-            auto toLeg = [&](const Shot &shot) -> std::optional<FlowLeg>
-            {
-                if (!shot.feasible() || shot.trajectory.empty())
-                    return std::nullopt;
-                FlowLeg leg;
-                leg.startTime = from.t;
-                leg.duration = shot.duration;
-                leg.trim = shot.trim;
-                leg.trajectory = shot.trajectory;
-                return leg;
-            };
             if (!vehicle.isGlider())
             {
                 Eigen::Vector3d aim = goalPosition;
                 aim.z() = from.p.z();
-                return toLeg(headingShooter_->shoot(from.p, aim, from.t));
+                return legFromShot(headingShooter_->shoot(from.p, aim, from.t), from.t);
             }
             VehicleState start;
             start.position = from.p;
@@ -336,7 +338,7 @@ namespace ompl
             {
                 Eigen::Vector3d aim = goalPosition;
                 aim.z() = z;
-                auto leg = toLeg(trimShooter_->shoot(start, aim, from.t));
+                auto leg = legFromShot(trimShooter_->shoot(start, aim, from.t), from.t);
                 if (leg && (!best || leg->duration < best->duration))
                     best = std::move(leg);
             }
@@ -352,15 +354,8 @@ namespace ompl
             settings.maxDuration = maxDuration;
             const HeadingShooter shooter(AsvModel(problem_.vehicle.asvSpeed), problem_.flow, problem_.environment,
                                          settings);
-            const Shot shot = shooter.shoot(from.p, Eigen::Vector3d(target.x(), target.y(), from.p.z()), from.t);
-            if (!shot.feasible() || shot.trajectory.empty())
-                return std::nullopt;
-            FlowLeg leg;
-            leg.startTime = from.t;
-            leg.duration = shot.duration;
-            leg.trim = shot.trim;
-            leg.trajectory = shot.trajectory;
-            return leg;
+            return legFromShot(shooter.shoot(from.p, Eigen::Vector3d(target.x(), target.y(), from.p.z()), from.t),
+                               from.t);
         }
 
         /** Builds a graph in stages: geometry first, then every (node, partition) task in parallel into its own
