@@ -31,15 +31,13 @@ name, path, rc, start, end = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(s
 try:
     r = json.load(open(path))
 except OSError:
-    # A goal the planner proves unreachable from the model (not from a failed search) is a refusal, its one line
-    # on stderr: show the bound.
-    log = open(path.replace("/result.json", ".log")).read()
-    proof = re.search(r"lies ([0-9.]+) m/s from every ground velocity.*?\(([0-9.]+) m/s", log)
-    if proof:
-        print(f"| {name} | infeasible: the current lies {proof.group(1)} m/s from every ground velocity into the "
-              f"goal region, top horizontal speed {proof.group(2)} m/s (exit {rc}) | | | | | |")
-    else:
-        print(f"| {name} | no result (exit {rc}) | | | | | |")
+    print(f"| {name} | no result (exit {rc}) | | | | | |")
+    sys.exit()
+# A goal the planner proves unreachable from the model (not from a failed search): show the bound.
+proof = re.search(r"lies ([0-9.]+) m/s from every ground velocity.*?\(([0-9.]+) m/s", r.get("failure_reason", ""))
+if not r["solved"] and proof:
+    print(f"| {name} | infeasible: the current lies {proof.group(1)} m/s from every ground velocity into the "
+          f"goal region, top horizontal speed {proof.group(2)} m/s (exit {rc}) | | | | | |")
     sys.exit()
 st = r["stats"]
 bound = st.get("energy_lower_bound_J", 0.0)

@@ -20,7 +20,6 @@
 #include <sstream>
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/io/Scenario.hpp"
-#include "ompl_glider/util/Error.hpp"
 
 using namespace ompl::glider;
 
@@ -101,16 +100,11 @@ BOOST_AUTO_TEST_CASE(solved_where_reachable_and_refused_with_a_proof_where_not)
                 {
                     if (gap >= top * 1.01)
                     {
-                        std::string reason;
-                        try
-                        {
-                            solveMission(m);
-                        }
-                        catch (const InputError &e)
-                        {
-                            reason = e.what();
-                        }
-                        BOOST_TEST(reason.find("goal unreachable") != std::string::npos, reason);
+                        // An unreachable goal is a verdict on the mission, not a bad input: a plan that says why.
+                        const Plan refusedPlan = solveMission(m);
+                        BOOST_TEST(!refusedPlan.solved);
+                        BOOST_TEST(refusedPlan.failureReason.rfind("goal unreachable: the current is stronger", 0) == 0,
+                                   refusedPlan.failureReason);
                         ++refused;
                         continue;
                     }

@@ -88,6 +88,8 @@ namespace ompl
                 Plan plan;
                 if (!fmt.refusal().empty())
                     plan = noPlan(inputs, planner.getName(), shots, fmt.refusal());
+                else if (!fmt.unreachable().empty())
+                    plan = noPlan(inputs, planner.getName(), shots, "goal unreachable: " + fmt.unreachable());
                 else if (!fmt.solution() || fmt.solution()->nodes.size() < 2)
                     plan = noPlan(inputs, planner.getName(), shots, "no chain");
                 else

@@ -92,7 +92,8 @@ namespace ompl
             const bool cutShort = interruptRequested() || plan.stats.get(PlanStat::Interrupted, 0.0) > 0.0 ||
                                   elapsed() >= mission.timeLimit;
             // Only a search that ran to completion says anything about reachability.
-            if (!plan.solved && !cutShort)
+            // A planner's own proof (TrimFMT's in a uniform current) needs no second diagnosis.
+            if (!plan.solved && !cutShort && plan.failureReason.rfind("goal unreachable: ", 0) != 0)
                 if (const std::string why = unreachableReason(mission); !why.empty())
                     plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
             return plan;

@@ -194,9 +194,9 @@ namespace ompl
                     return "";
                 std::ostringstream out;
                 out.precision(3);
-                out << std::fixed << "the uniform current of " << speed << " m/s towards "
-                    << std::fmod(std::atan2(c.x(), c.y()) * 180.0 / M_PI + 360.0, 360.0) << " deg lies " << gap
-                    << " m/s from every ground velocity heading into the goal region (bearing "
+                out << std::fixed << "the current is stronger than the vehicle: the uniform current of " << speed
+                    << " m/s towards " << std::fmod(std::atan2(c.x(), c.y()) * 180.0 / M_PI + 360.0, 360.0)
+                    << " deg lies " << gap << " m/s from every ground velocity heading into the goal region (bearing "
                     << std::fmod(std::atan2(offset.x(), offset.y()) * 180.0 / M_PI + 360.0, 360.0)
                     << " deg), no less than the glider's top horizontal speed through the water over its allowed trims "
                        "("
@@ -1479,6 +1479,7 @@ namespace ompl
         ompl::base::PlannerStatus TrimFMT::solve(const ompl::base::PlannerTerminationCondition &ptc)
         {
             refusal_.clear();
+            unreachable_.clear();
             // OMPL's Benchmark aborts the process when solve() throws while it collects progress properties, so a
             // refused problem is a status and a reason here; the application layer turns the reason into its error.
             try
@@ -1565,7 +1566,11 @@ namespace ompl
                         uniformCurrentProof(*planningFlow_, model, im.positions_[im.start_], im.gliderGoal_->position(),
                                             im.gliderGoal_->tolerance(), departureTime_);
                     !proof.empty())
-                    throw InputError("goal unreachable: " + proof);
+                {
+                    unreachable_ = proof;
+                    OMPL_INFORM("%s: goal unreachable: %s", getName().c_str(), proof.c_str());
+                    return ompl::base::PlannerStatus::ABORT;
+                }
 
             // Goal positions: the GliderGoal's own, or states drawn from a sampleable region.
             if (im.gliderGoal_)

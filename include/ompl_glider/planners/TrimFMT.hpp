@@ -87,8 +87,9 @@ namespace ompl
             current near the glider's speed otherwise leaves uniform positions almost without, and the chain, when
             it reaches the goal, is the first plan; batches without a plan extend one from the reached node nearest
             the goal. In a steady uniform current from which no mix of trims can head into the goal region, solve()
-            refuses with a one-line proof (refusal()) instead of searching. It stops at \a ptc, after max_batches, or after stall_batches batches that improve on the best
-            by less than improvement_tolerance. Results do not depend on the number of threads.
+            returns ABORT with a one-line proof (unreachable()) instead of searching. It stops at \a ptc, after
+           max_batches, or after stall_batches batches that improve on the best by less than improvement_tolerance.
+           Results do not depend on the number of threads.
 
             Time: by default every edge is shot from its start label's arrival time (the departure plus the
             durations of the chain before it) and every label carries that time, so the chain holds in the flow as it
@@ -218,6 +219,9 @@ namespace ompl
             double energyLowerBound() const { return lowerBound_; }
             /** \brief Why the last solve() refused the problem (an estimate over the memory budget, say), or empty. */
             const std::string &refusal() const { return refusal_; }
+            /** \brief The proof, from the model and the flow alone, that the last solve()'s goal cannot be reached, or
+                empty. */
+            const std::string &unreachable() const { return unreachable_; }
             /** \brief Statistics of the last solve(): samples, positions, batches, candidate_pairs, pruned, shots,
                 shots_feasible, cache_hits, collision_checks, collisions, iterations, first_solution_time_s,
                 energy_lower_bound_J, the chosen settings (chosen_*), threads, interrupted, time_aware (1 when shots
@@ -255,6 +259,8 @@ namespace ompl
             unsigned int goalSamples_{64};
             std::optional<TrimFMTSolution> solution_;
             std::string refusal_;
+            /** \brief See unreachable(). */
+            std::string unreachable_;
             TrimFMTChoices choices_;
             double lowerBound_{0.0};
             /** \brief Best energy so far, read by Benchmark's progress thread. */
