@@ -26,7 +26,6 @@
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
-#include "ompl_glider/util/Interrupt.hpp"
 
 namespace ompl
 {
@@ -89,7 +88,10 @@ namespace ompl
                 if (!fmt.refusal().empty())
                     plan = noPlan(inputs, planner.getName(), shots, fmt.refusal());
                 else if (!fmt.unreachable().empty())
+                {
                     plan = noPlan(inputs, planner.getName(), shots, "goal unreachable: " + fmt.unreachable());
+                    plan.provenUnreachable = true;
+                }
                 else if (!fmt.solution() || fmt.solution()->nodes.size() < 2)
                     plan = noPlan(inputs, planner.getName(), shots, "no chain");
                 else
@@ -104,13 +106,9 @@ namespace ompl
                 plan.stats.addMissing(fmt.statistics());
                 if (plan.approximate)
                 {
-                    if (interruptRequested())
+                    if (fmt.statistics().get(PlanStat::Interrupted, 0.0) > 0.0)
                         plan.failureReason =
-                            "interrupted (SIGINT) before the search reached the goal; the plan ends "
-                            "at the connected node nearest the goal";
-                    else if (fmt.statistics().get(PlanStat::Interrupted, 0.0) > 0.0)
-                        plan.failureReason =
-                            "the time limit ended the search before it reached the goal; the plan "
+                            "the termination condition ended the search before it reached the goal; the plan "
                             "ends at the connected node nearest the goal";
                     else
                         plan.failureReason =

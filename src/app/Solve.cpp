@@ -53,6 +53,7 @@ namespace ompl
                 plan.vehicle = mission.vehicle;
                 plan.stats.set(PlanStat::TimeLimit, mission.timeLimit);
                 plan.failureReason = "goal unreachable: " + proof;
+                plan.provenUnreachable = true;
                 return plan;
             }
             const PlannerInputs inputs = makePlannerInputs(mission);
@@ -73,7 +74,7 @@ namespace ompl
             plan.stats.set(PlanStat::TimeLimit, mission.timeLimit);
             if (!plan.stats.has(PlanStat::SolveTime))
                 plan.stats.set(PlanStat::SolveTime, elapsed() - setup);
-            if (!plan.solved && interruptRequested() && plan.failureReason.rfind("interrupted", 0) != 0)
+            if (!plan.solved && interruptRequested())
                 plan.failureReason = "interrupted (SIGINT): " + plan.failureReason;
             if (mission.frozenFlowTime)
                 plan.stats.set(PlanStat::FrozenFlowTime, *mission.frozenFlowTime);
@@ -92,8 +93,7 @@ namespace ompl
             const bool cutShort = interruptRequested() || plan.stats.get(PlanStat::Interrupted, 0.0) > 0.0 ||
                                   elapsed() >= mission.timeLimit;
             // Only a search that ran to completion says anything about reachability.
-            // A planner's own proof (TrimFMT's in a uniform current) needs no second diagnosis.
-            if (!plan.solved && !cutShort && plan.failureReason.rfind("goal unreachable: ", 0) != 0)
+            if (!plan.solved && !cutShort && !plan.provenUnreachable)
                 if (const std::string why = unreachableReason(mission); !why.empty())
                     plan.failureReason = "goal unreachable: " + why + "; " + plan.failureReason;
             return plan;

@@ -78,6 +78,9 @@ namespace ompl
             PlanStats stats;
             /** \brief Why the plan failed, when it did. */
             std::string failureReason;
+            /** \brief True if failureReason is a proof from the model that the goal cannot be reached, not a search
+                that gave up: the verdict needs no second diagnosis. */
+            bool provenUnreachable{false};
             /** \brief Discrete schedule, for PF-TDSP based planners. */
             std::optional<DiscreteSchedule> discrete;
 
