@@ -57,6 +57,24 @@ namespace
     {
         return (iz * a.y.size() + iy) * a.x.size() + ix;
     }
+    /** A one-time, one-level lon/lat grid with (u, v) = \a field(lon, lat) at its nodes. */
+    template <typename Field>
+    GriddedFlow::Grid lonLatGrid(const std::vector<double> &lons, const std::vector<double> &lats, Field field)
+    {
+        GriddedFlow::Grid g;
+        g.times = {0};
+        g.depths = {0};
+        g.ys = lats;
+        g.xs = lons;
+        for (double la : lats)
+            for (double lo : lons)
+            {
+                const Eigen::Vector2d uv = field(lo, la);
+                g.u.push_back(static_cast<float>(uv.x()));
+                g.v.push_back(static_cast<float>(uv.y()));
+            }
+        return g;
+    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(exact_at_nodes)
@@ -238,17 +256,9 @@ BOOST_AUTO_TEST_CASE(geographic_grid_exact_at_nodes_and_linear_in_lon_lat)
     const GeoFrame frame(152.0, -33.0);
     const std::vector<double> lons{151.0, 151.5, 152.0, 152.5, 153.0}, lats{-34.0, -33.5, -33.0, -32.5};
     auto mapping = std::make_shared<GeographicMapping>(frame, lons.front(), lons.back(), lats.front(), lats.back());
-    GriddedFlow::Grid g;
-    g.times = {0};
-    g.depths = {0};
-    g.ys = lats;
-    g.xs = lons;
-    for (double la : lats)
-        for (double lo : lons)
-        {
-            g.u.push_back(static_cast<float>(std::sin(lo) + la * 0.01));
-            g.v.push_back(static_cast<float>(std::cos(la) - lo * 0.02));
-        }
+    const GriddedFlow::Grid g = lonLatGrid(
+        lons, lats,
+        [](double lo, double la) { return Eigen::Vector2d(std::sin(lo) + la * 0.01, std::cos(la) - lo * 0.02); });
     const GriddedFlow flow(g, GriddedFlow::BeyondWindow::Hold, "geo", mapping);
     for (std::size_t iy = 0; iy < lats.size(); ++iy)
         for (std::size_t ix = 0; ix < lons.size(); ++ix)
@@ -263,4 +273,60 @@ BOOST_AUTO_TEST_CASE(geographic_grid_exact_at_nodes_and_linear_in_lon_lat)
     BOOST_CHECK(!flow.isLand({mid.x(), mid.y(), 0}));
     const Eigen::Vector2d outside = frame.toLocal(150.9, -33.5);
     BOOST_CHECK(flow.isLand({outside.x(), outside.y(), 0}));
+}
+
+BOOST_AUTO_TEST_CASE(max_speed_in_a_box_bounds_every_sample_there_and_ignores_a_jet_elsewhere)
+{
+    // A 2 m/s jet along the grid's eastern edge, weak water elsewhere: a box in the weak water must get a bound
+    // near the weak speed, never below any sample in it, and a box reaching the jet the full speed.
+    const Axes a;
+    GriddedFlow::Grid g = makeGrid(a, true);
+    for (std::size_t it = 0; it < a.t.size(); ++it)
+        for (std::size_t iz = 0; iz < a.z.size(); ++iz)
+            for (std::size_t iy = 0; iy < a.y.size(); ++iy)
+            {
+                const std::size_t k = it * a.z.size() * a.y.size() * a.x.size() + nodeIndex(a, iz, iy, 5);
+                g.u[k] = 0.0f;
+                g.v[k] = 2.0f;
+            }
+    const GriddedFlow flow(g);
+    const Eigen::Vector3d lo(100, -500, 10), hi(1900, 1400, 120);
+    const double inBox = flow.maxSpeedIn(lo, hi);
+    BOOST_TEST(inBox < 0.5 * flow.maxSpeed());
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int n = 0; n < 20000; ++n)
+    {
+        const Eigen::Vector3d p = lo + Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(hi - lo);
+        BOOST_TEST_REQUIRE(flow.velocity(p, 9000 * u(rng)).norm() <= inBox);
+    }
+    BOOST_TEST(flow.maxSpeedIn({3500, -500, 0}, {4100, 0, 50}) == flow.maxSpeed());
+    BOOST_TEST(flow.maxVerticalSpeedIn(lo, hi) <= flow.maxVerticalSpeed());
+}
+
+BOOST_AUTO_TEST_CASE(max_speed_in_a_local_box_under_a_lon_lat_grid_bounds_every_sample_there)
+{
+    const GeoFrame frame(152.0, -33.0);
+    const std::vector<double> lons{151.0, 151.25, 151.5, 151.75, 152.0, 152.25, 152.5, 152.75, 153.0};
+    const std::vector<double> lats{-34.0, -33.75, -33.5, -33.25, -33.0, -32.75, -32.5};
+    auto mapping = std::make_shared<GeographicMapping>(frame, lons.front(), lons.back(), lats.front(), lats.back());
+    // Speed grows to the east and north, so the box's bound depends on where its outline maps.
+    const GriddedFlow::Grid g = lonLatGrid(
+        lons, lats, [](double lo, double la) { return Eigen::Vector2d(0.5 * (lo - 151.0) + 0.3 * (la + 34.0), 0.0); });
+    const GriddedFlow flow(g, GriddedFlow::BeyondWindow::Hold, "geo", mapping);
+    const Eigen::Vector3d lo(-40000, -30000, 0), hi(20000, 25000, 0);
+    const double inBox = flow.maxSpeedIn(lo, hi);
+    BOOST_TEST(inBox < flow.maxSpeed());
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double seen = 0.0;
+    for (int n = 0; n < 20000; ++n)
+    {
+        const Eigen::Vector3d p = lo + Eigen::Vector3d(u(rng), u(rng), 0.0).cwiseProduct(hi - lo);
+        seen = std::max(seen, flow.velocity(p, 0.0).norm());
+    }
+    BOOST_TEST(seen <= inBox);
+    // No more than two grid steps past the box's corner: the cell holding it and one node of margin.
+    const Eigen::Vector2d corner = mapping->toGrid(hi.x(), hi.y());
+    BOOST_TEST(inBox <= 0.5 * (corner.x() + 0.5 - 151.0) + 0.3 * (corner.y() + 0.5 + 34.0));
 }

@@ -23,6 +23,14 @@ namespace ompl
                 bool isTimeVarying() const override { return false; }
                 double maxSpeed() const override { return flow_->maxSpeed(); }
                 double maxVerticalSpeed() const override { return flow_->maxVerticalSpeed(); }
+                double maxSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const override
+                {
+                    return flow_->maxSpeedIn(lower, upper);
+                }
+                double maxVerticalSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const override
+                {
+                    return flow_->maxVerticalSpeedIn(lower, upper);
+                }
                 FlowExtent extent() const override
                 {
                     FlowExtent e = flow_->extent();

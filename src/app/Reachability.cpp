@@ -58,7 +58,10 @@ namespace ompl
                 return "";
             const double distance =
                 (mission.goal.position - mission.start.position).head<2>().norm() - mission.goal.tolerance;
-            const double speed = topHorizontalSpeed(mission) + mission.flow->maxSpeed();
+            const double current = mission.environment ? mission.flow->maxSpeedIn(mission.environment->lower(),
+                                                                                  mission.environment->upper())
+                                                       : mission.flow->maxSpeed();
+            const double speed = topHorizontalSpeed(mission) + current;
             if (distance <= 0.0 || !(speed > 0.0) || !std::isfinite(speed))
                 return "";
             const double shortest = distance / speed, window = end - mission.departureTime;
@@ -67,7 +70,7 @@ namespace ompl
             return "the goal is beyond the forecast window: the " + formatNumber("%.0f m", distance) +
                    " to it take at least " + formatNumber("%.0f s", shortest) + " even at the vehicle's top speed (" +
                    formatNumber("%.3g m/s", topHorizontalSpeed(mission)) + ") plus the strongest current (" +
-                   formatNumber("%.3g m/s", mission.flow->maxSpeed()) + "), but the forecast ends " +
+                   formatNumber("%.3g m/s", current) + " in the domain), but the forecast ends " +
                    formatNumber("%.0f s", window) + " after the departure";
         }
 

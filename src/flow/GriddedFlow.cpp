@@ -1,6 +1,7 @@
 #include "ompl_glider/flow/GriddedFlow.hpp"
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Format.hpp"
@@ -325,6 +326,75 @@ namespace ompl
                 }
             }
             return {acc[0], acc[1], acc[2]};
+        }
+
+        template <typename Measure>
+        double GriddedFlow::maxOverBox(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
+                                       Measure measure) const
+        {
+            if (!lower.allFinite() || !upper.allFinite() || (upper.array() < lower.array()).any())
+                return measure(maxSpeed_, maxVerticalSpeed_);
+            // The box's extremes in grid coordinates lie on its outline, which a mapping bends: sample the outline
+            // and widen by one node on every side, so that every stencil of a point in the box is covered.
+            double aLo = lower.x(), aHi = upper.x(), bLo = lower.y(), bHi = upper.y();
+            if (mapping_)
+            {
+                constexpr int samples = 32;
+                aLo = bLo = std::numeric_limits<double>::infinity();
+                aHi = bHi = -std::numeric_limits<double>::infinity();
+                for (int k = 0; k <= samples; ++k)
+                {
+                    const double f = k / static_cast<double>(samples);
+                    const double x = lower.x() + f * (upper.x() - lower.x());
+                    const double y = lower.y() + f * (upper.y() - lower.y());
+                    for (const Eigen::Vector2d &q : {mapping_->toGrid(x, lower.y()), mapping_->toGrid(x, upper.y()),
+                                                     mapping_->toGrid(lower.x(), y), mapping_->toGrid(upper.x(), y)})
+                    {
+                        aLo = std::min(aLo, q.x());
+                        aHi = std::max(aHi, q.x());
+                        bLo = std::min(bLo, q.y());
+                        bHi = std::max(bHi, q.y());
+                    }
+                }
+            }
+            auto range = [](const Axis &axis, double lo, double hi)
+            {
+                std::size_t i0, i1;
+                double f;
+                axis.locate(lo, i0, f);
+                axis.locate(hi, i1, f);
+                return std::pair<std::size_t, std::size_t>{i0 > 0 ? i0 - 1 : 0, std::min(i1 + 2, axis.size() - 1)};
+            };
+            const auto [x0, x1] = range(x_, aLo, aHi);
+            const auto [y0, y1] = range(y_, bLo, bHi);
+            const auto [z0, z1] = range(z_, lower.z(), upper.z());
+            double best = 0.0;
+            for (std::size_t iz = z0; iz <= z1; ++iz)
+                for (std::size_t iy = y0; iy <= y1; ++iy)
+                    for (std::size_t ix = x0; ix <= x1; ++ix)
+                    {
+                        const std::size_t node = (iz * ny_ + iy) * nx_ + ix;
+                        if (land_[node])
+                            continue;
+                        for (std::size_t it = 0; it < times_.size(); ++it)
+                        {
+                            const float *v = data_.data() + 3 * (it * spatial_ + node);
+                            best = std::max(best, measure(Eigen::Vector3d(v[0], v[1], v[2]).norm(),
+                                                          static_cast<double>(std::abs(v[2]))));
+                        }
+                    }
+            // As maxSpeed(): a float ulp above, so that interpolation in double never exceeds it.
+            return best * (1.0 + 1e-6);
+        }
+
+        double GriddedFlow::maxSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const
+        {
+            return maxOverBox(lower, upper, [](double speed, double /*vertical*/) { return speed; });
+        }
+
+        double GriddedFlow::maxVerticalSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const
+        {
+            return maxOverBox(lower, upper, [](double /*speed*/, double vertical) { return vertical; });
         }
 
         bool GriddedFlow::isLand(const Eigen::Vector3d &p) const

@@ -162,7 +162,7 @@ namespace ompl
                             // Beyond the forecast's window or extent: nothing to sample there.
                         }
                     }
-                return rate > 0.0 ? flow.maxSpeed() / rate : std::numeric_limits<double>::infinity();
+                return rate > 0.0 ? flow.maxSpeedIn(lower, upper) / rate : std::numeric_limits<double>::infinity();
             }
 
             /** \brief A one-line proof that no plan reaches the goal, or "": in a steady uniform current c every
@@ -550,13 +550,9 @@ namespace ompl
                     // and turns there.
                     bool turns = duration == span / bestRate;
                     std::optional<Eigen::Vector3d> end;
-                    for (int halving = 0; halving < 4 && !end; ++halving)
+                    bool shortened = false;
+                    for (int halving = 0; halving < 4 && !end;)
                     {
-                        if (halving > 0)
-                        {
-                            duration *= 0.5;
-                            turns = true;
-                        }
                         try
                         {
                             Eigen::Vector3d q = integrateConstantVelocity(*flow_, model_.waterVelocity(*trim), p, t,
@@ -566,15 +562,39 @@ namespace ompl
                             for (int axis = 0; axis < 3; ++axis)
                                 if (space_->isDegenerate(axis))
                                     q[axis] = lo[axis];
-                            if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any())
-                                continue;
-                            space_->fromVehicleState({q, probeAttitude_}, scratch_);
-                            if (si_->isValid(scratch_))
-                                end = q;
+                            const bool across = (q.head<2>().array() < lo.head<2>().array()).any() ||
+                                                (q.head<2>().array() > hi.head<2>().array()).any();
+                            if (!across && !shortened && (q.z() < lo.z() || q.z() > hi.z()))
+                            {
+                                // The rate taken at the glide's start (the flow's w changes along it) carried it
+                                // past the band's edge: it ends just inside instead, since a halved glide would
+                                // turn mid-band and cost a pump more.
+                                const double edge = q.z() < lo.z() ? lo.z() : hi.z();
+                                const double fraction = (edge - p.z()) / (q.z() - p.z());
+                                shortened = true;
+                                if (fraction > 0.0 && fraction < 1.0)
+                                {
+                                    duration *= 0.999 * fraction;
+                                    turns = true;
+                                    continue;
+                                }
+                            }
+                            if (!across && q.z() >= lo.z() && q.z() <= hi.z())
+                            {
+                                space_->fromVehicleState({q, probeAttitude_}, scratch_);
+                                if (si_->isValid(scratch_))
+                                    end = q;
+                            }
                         }
                         catch (const std::exception &)
                         {
                             // The flow ends before the glide does: try a shorter one.
+                        }
+                        if (!end)
+                        {
+                            duration *= 0.5;
+                            turns = true;
+                            ++halving;
                         }
                     }
                     if (!end)
@@ -1388,8 +1408,9 @@ namespace ompl
             const GliderModel &model = space->model();
             const TrimShooter &shooter = *shooter_;
             const Eigen::Vector3d lo = space->lowerBounds(), hi = space->upperBounds();
-            const double current = shooter.flow() ? shooter.flow()->maxSpeed() : 0.0;
-            const double vertical = shooter.flow() ? shooter.flow()->maxVerticalSpeed() : 0.0;
+            // The strongest current of the domain, not of the whole forecast file, bounds what a plan meets.
+            const double current = shooter.flow() ? shooter.flow()->maxSpeedIn(lo, hi) : 0.0;
+            const double vertical = shooter.flow() ? shooter.flow()->maxVerticalSpeedIn(lo, hi) : 0.0;
             const Kinematics k = kinematics(model, current, vertical);
             TrimFMTChoices c;
             const double band = hi.z() - lo.z();
@@ -1533,8 +1554,9 @@ namespace ompl
             im.top_ = space->lowerBounds().z();
             im.bottom_ = space->upperBounds().z();
             const EnergyCoefficients &coefficients = shooter_->energyModel().coefficients();
-            const double current = shooter_->flow() ? shooter_->flow()->maxSpeed() : 0.0;
-            const double vertical = shooter_->flow() ? shooter_->flow()->maxVerticalSpeed() : 0.0;
+            const Eigen::Vector3d lo = space->lowerBounds(), hi = space->upperBounds();
+            const double current = shooter_->flow() ? shooter_->flow()->maxSpeedIn(lo, hi) : 0.0;
+            const double vertical = shooter_->flow() ? shooter_->flow()->maxVerticalSpeedIn(lo, hi) : 0.0;
             im.hotelW_ = coefficients.hotelW;
             im.groundSpeed_ = model.maxHorizontalSpeed() + current;
             im.horizontalMax_ = model.maxHorizontalSpeed();

@@ -13,9 +13,9 @@ namespace ompl
         double topHorizontalSpeed(const Mission &mission);
 
         /** \brief A proof that the goal cannot be reached, or "": the goal is beyond the forecast window when even
-            the vehicle's top speed plus the strongest current (FlowField::maxSpeed(), a true bound) needs longer
-            for the straight-line distance than the forecast lasts after the departure. Cheap; planners can refuse
-            such a scenario up front instead of planning in a flow held past its data. */
+            the vehicle's top speed plus the strongest current in the domain (FlowField::maxSpeedIn(), a true bound)
+            needs longer for the straight-line distance than the forecast lasts after the departure. Cheap; planners
+            can refuse such a scenario up front instead of planning in a flow held past its data. */
         std::string provenUnreachable(const Mission &mission);
 
         /** \brief Why a plan that failed probably failed, or "" when nothing stands out: a proof from

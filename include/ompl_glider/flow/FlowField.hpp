@@ -46,6 +46,21 @@ namespace ompl
                 slope no trim can fly with it; most forecasts carry no w, and their bound is 0. */
             virtual double maxVerticalSpeed() const { return maxSpeed(); }
 
+            /** \brief An upper bound on |velocity| at any time over the box [lower, upper] (local metres, z depth),
+                never below the true maximum there: a mission's domain is often a small part of a forecast file
+                whose strongest current (a western boundary current) lies elsewhere. Defaults to maxSpeed(). */
+            virtual double maxSpeedIn(const Eigen::Vector3d & /*lower*/, const Eigen::Vector3d & /*upper*/) const
+            {
+                return maxSpeed();
+            }
+
+            /** \brief As maxSpeedIn() for |w|. Defaults to maxVerticalSpeed(). */
+            virtual double maxVerticalSpeedIn(const Eigen::Vector3d & /*lower*/,
+                                              const Eigen::Vector3d & /*upper*/) const
+            {
+                return maxVerticalSpeed();
+            }
+
             /** \brief The valid extent. Analytic fields are unbounded. */
             virtual FlowExtent extent() const { return {}; }
 

@@ -103,6 +103,10 @@ namespace ompl
             double maxSpeed() const override { return maxSpeed_; }
             /** \brief The largest |w| of the water nodes (0 for a forecast without w). */
             double maxVerticalSpeed() const override { return maxVerticalSpeed_; }
+            /** \brief Largest node speed over the water nodes of every cell the box touches, at every time. */
+            double maxSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const override;
+            /** \brief Largest node |w| over the same nodes as maxSpeedIn(). */
+            double maxVerticalSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const override;
             /** \brief Local bounding box of the horizontal coverage; depth from the surface (the first layer is
                 held up to it) to the last layer; the data's time window, or unbounded in time when holding. */
             FlowExtent extent() const override { return extent_; }
@@ -154,6 +158,9 @@ namespace ompl
             };
 
             Stencil stencil(const Eigen::Vector3d &p) const;
+            /** Largest of \a measure over the water nodes, at every time, of the cells the box touches. */
+            template <typename Measure>
+            double maxOverBox(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, Measure measure) const;
             /** Whether a corner with non-zero weight is land, and the renormalised water weights if so. */
             bool landWeights(Stencil &s) const;
 
