@@ -3,8 +3,7 @@
 # spacing, levels 6, 35, 194, 1069 and 3868 m; data/real/, see data/README.md). The file's currents at 35, 194 and
 # 1069 m at the nodes around the box are 0.009-0.098 m/s (mean 0.04-0.05 m/s): the ordinary ocean, a tenth of the
 # glider's speed. The seabed is deeper than 1069 m at all of them. One time: a steady field; fill below the seabed is
-# land. TrimFMT does not plan it yet (issue 14; data/README.md): tests/test_real_weak_currents.cpp keeps it as a
-# disabled known_failure case.
+# land. tests/test_real_deep_gliders.cpp plans it with these params and with none (data/README.md, docs/data.md).
 name: real-glorys-rockall-slocum
 vehicle:
   preset: slocum_g2_1000m

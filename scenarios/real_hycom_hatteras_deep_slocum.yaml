@@ -3,8 +3,7 @@
 # the file, the only place where the water a 1000 m Slocum can reach is weak: the file's currents at 700, 800, 900 and
 # 1000 m there are 0.008-0.175 m/s (mean 0.07-0.15 m/s), setting south-south-west, across the route. The seabed is
 # deeper than 1250 m throughout. One time: a steady field; fill below the seabed is land.
-# TrimFMT does not plan it yet (issue 14; data/README.md): tests/test_real_weak_currents.cpp keeps it as a disabled
-# known_failure case.
+# tests/test_real_deep_gliders.cpp plans it with these params and with none (data/README.md, docs/data.md).
 name: real-hycom-hatteras-deep-slocum
 vehicle:
   preset: slocum_g2_1000m
