@@ -449,8 +449,8 @@ namespace ompl
                 integrated in the planning flow, so that every pair of consecutive points is an edge some trim flies
                 by construction. Uniform positions join by such an edge only when their ground-frame slope lies in
                 the narrow band a current leaves (see docs/thesis-reproduction.md), so without these chains a
-                current near the glider's speed leaves the graph without a path. A glide ending outside the bounds
-                or in the seabed is halved (a few times) before the chain stops there. */
+                current near the glider's speed leaves the graph without a path. A glide that leaves the bounds or
+                meets the seabed or an obstacle on its way is halved (a few times) before the chain stops there. */
             std::vector<GlideLeg> glideChain(Eigen::Vector3d p, double t, const Attitude &first, std::size_t legs,
                                              const ompl::base::PlannerTerminationCondition &ptc)
             {
@@ -555,10 +555,9 @@ namespace ompl
                     {
                         try
                         {
-                            Eigen::Vector3d q = integrateConstantVelocity(*flow_, model_.waterVelocity(*trim), p, t,
-                                                                          duration, integrator_)
-                                                    .back()
-                                                    .p;
+                            const Trajectory path = integrateConstantVelocity(*flow_, model_.waterVelocity(*trim), p, t,
+                                                                              duration, integrator_);
+                            Eigen::Vector3d q = path.back().p;
                             for (int axis = 0; axis < 3; ++axis)
                                 if (space_->isDegenerate(axis))
                                     q[axis] = lo[axis];
@@ -581,8 +580,10 @@ namespace ompl
                             }
                             if (!across && q.z() >= lo.z() && q.z() <= hi.z())
                             {
+                                // The whole glide, not only its end: a dive that passes through a dune's crest
+                                // would make the chain a plan the collision check then refuses.
                                 space_->fromVehicleState({q, probeAttitude_}, scratch_);
-                                if (si_->isValid(scratch_))
+                                if (si_->isValid(scratch_) && pathFree(path))
                                     end = q;
                             }
                         }
@@ -691,24 +692,30 @@ namespace ompl
                 leg.status = mass ? Feasible : Infeasible;
             }
 
+            /** \brief Whether an integrated leg stays within the bounds and clear of the environment. */
+            bool pathFree(const Trajectory &path) const
+            {
+                std::vector<Eigen::Vector3d> polyline;
+                polyline.reserve(path.size());
+                const double slack = 1e-6;
+                for (const TrajectoryPoint &point : path)
+                {
+                    for (int axis = 0; axis < 3; ++axis)
+                        if (point.p[axis] < space_->lowerBounds()[axis] - slack ||
+                            point.p[axis] > space_->upperBounds()[axis] + slack)
+                            return false;
+                    polyline.push_back(point.p);
+                }
+                return !env_ || env_->isPathValid(polyline);
+            }
+
+            /** \brief pathFree() of \a leg flown from \a from. */
             bool trajectoryFree(const Eigen::Vector3d &from, const Leg &leg) const
             {
                 try
                 {
-                    const Trajectory path = integrateConstantVelocity(*flow_, model_.waterVelocity(leg.trim), from,
-                                                                      leg.departure, leg.duration, integrator_);
-                    std::vector<Eigen::Vector3d> polyline;
-                    polyline.reserve(path.size());
-                    const double slack = 1e-6;
-                    for (const TrajectoryPoint &point : path)
-                    {
-                        for (int axis = 0; axis < 3; ++axis)
-                            if (point.p[axis] < space_->lowerBounds()[axis] - slack ||
-                                point.p[axis] > space_->upperBounds()[axis] + slack)
-                                return false;
-                        polyline.push_back(point.p);
-                    }
-                    return !env_ || env_->isPathValid(polyline);
+                    return pathFree(integrateConstantVelocity(*flow_, model_.waterVelocity(leg.trim), from,
+                                                              leg.departure, leg.duration, integrator_));
                 }
                 catch (const std::exception &)
                 {
@@ -855,8 +862,6 @@ namespace ompl
                 leg.collision = trajectoryFree(positions_[legEnds_[labelLeg_[e]].first], leg) ? Free : Blocked;
             }
 
-            /** \brief One A* over edge labels of the current candidate pairs (see the class), checking every expanded
-                edge if \a eager. Returns the terminal cost, or nothing; sets interrupted_ if \a ptc ended it. */
             /** \brief Resize \a values to \a n, new slots \a fill, a million slots at a time with \a ptc polled
                 between; false if it fired (the vector then holds what was grown so far, all filled). */
             template <typename T>
@@ -879,6 +884,8 @@ namespace ompl
                 return true;
             }
 
+            /** \brief One A* over edge labels of the current candidate pairs (see the class), checking every expanded
+                edge if \a eager. Returns the terminal cost, or nothing; sets interrupted_ if \a ptc ended it. */
             std::optional<double> searchOnce(const ompl::base::PlannerTerminationCondition &ptc, bool eager)
             {
                 const std::size_t edges = to_.size();
