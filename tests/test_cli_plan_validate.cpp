@@ -156,6 +156,18 @@ BOOST_AUTO_TEST_CASE(bad_scenarios_fail_with_one_line_and_write_nothing)
                                   ": cannot open the scenario file (no such file)\n");
 }
 
+BOOST_AUTO_TEST_CASE(validation_refuses_a_planner_that_does_not_minimise_the_objective)
+{
+    // TrimFMT minimises energy: a time objective is refused at its line before any summary, as planning refuses it.
+    const fs::path scenario = write("mismatch.yaml", good + "objective: time\nplanner: {name: TrimFMT}\n");
+    const Run r = run("plan --validate-only '" + scenario.string() + "'");
+    BOOST_TEST(r.code == 1);
+    BOOST_TEST(r.out.empty(), "stdout: " << r.out);
+    const std::string expected =
+        "ompl_glider: error: " + scenario.string() + ":8: key 'objective': TrimFMT does not minimise time\n";
+    BOOST_TEST(r.err == expected);
+}
+
 BOOST_AUTO_TEST_CASE(no_arguments_summarises_the_default_mission)
 {
     const Run r = run("plan --validate-only");

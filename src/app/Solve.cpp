@@ -29,12 +29,18 @@ namespace ompl
             return PlannerRegistry::global().check(name);
         }
 
-        Plan solveMission(const Mission &mission, PlanReplay *replayOut)
+        std::string checkMissionPlanner(const Mission &mission)
         {
             const PlannerRegistry &registry = PlannerRegistry::global();
             if (const std::string unknown = registry.check(mission.planner); !unknown.empty())
-                throw InputError(mission.where("planner.name") + unknown);
-            if (const std::string problem = registry.checkMission(mission.planner, mission); !problem.empty())
+                return mission.where("planner.name") + unknown;
+            return registry.checkMission(mission.planner, mission);
+        }
+
+        Plan solveMission(const Mission &mission, PlanReplay *replayOut)
+        {
+            const PlannerRegistry &registry = PlannerRegistry::global();
+            if (const std::string problem = checkMissionPlanner(mission); !problem.empty())
                 throw InputError(problem);
             const PlannerRegistry::Entry &entry = registry.at(mission.planner);
             seedProcessRng(mission.seed);

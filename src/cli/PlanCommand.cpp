@@ -182,6 +182,10 @@ namespace ompl
                 ScenarioLoadOptions load;
                 load.checkPlannerName = checkSolvablePlanner;
                 const Scenario scenario = loadScenario(path, load);
+                // Validation covers the planner's fit too, which planning would otherwise find only after loading.
+                if (options.validateOnly)
+                    if (const std::string problem = checkMissionPlanner(makeMission(scenario)); !problem.empty())
+                        throw InputError(problem);
                 const std::string summary = summarizeScenario(scenario);
                 if (!options.quiet)
                     std::cout << summary << std::flush;

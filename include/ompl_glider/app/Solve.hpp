@@ -22,6 +22,11 @@ namespace ompl
             problem (for ScenarioLoadOptions::checkPlannerName). */
         std::string checkSolvablePlanner(const std::string &name);
 
+        /** \brief "" if the process-wide registry's planner of \a mission plans it, else the one-line problem naming
+            the scenario line: an unknown planner, a vehicle it does not plan for or an objective it does not
+            minimise. solveMission() refuses such a mission with it, and `plan --validate-only` reports it. */
+        std::string checkMissionPlanner(const Mission &mission);
+
         /** \brief Plan a mission with its planner, made by the process-wide registry like every other planner
             (`plan`, `benchmark`, Python and the tests alike), within its time limit (counted from this call; SIGINT
             ends it too): the registry's inputs, SpaceInformation and query, the planner with the mission's seed and
