@@ -13,6 +13,7 @@
 #include <sstream>
 #include <utility>
 #include <vector>
+#include "ompl_glider/planners/ParamRanges.hpp"
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
@@ -246,37 +247,34 @@ namespace ompl
             p.declareParam<bool>(
                 "goal_any_depth", [this](bool v) { goalAnyDepth_ = v; }, [this] { return goalAnyDepth_; });
             // 0 (or "auto") leaves a setting to the scenario's scales; lists are comma-separated.
-            const std::vector<std::pair<std::string, std::string>> ranges{
-                {"graph", graphs_ == Graphs::GridOnly ? "grid" : "grid,prm"},
-                {"cells", "auto or nx,ny with 1:1:400 each"},
-                {"partitions", "0:1:10000"},
-                {"horizon_s", "0.:3600.:31536000."},
-                {"headings", "1:1:720"},
-                {"glide_angles_deg", "|gamma| list, each 0.:1.:90."},
-                {"depth_band_m", "min,max with 0.:10.:11000. each"},
-                {"time_resolution_s", "0.:1.:86400."},
-                {"merge_tolerance_s", "0.:1.:86400."},
-                {"max_edge_duration_s", "0.:60.:31536000."},
-                {"shot_tolerance_m", "0.:1.:100000."},
-                {"integrator_tolerance", "1e-12:1e-7:1."},
-                {"integrator_max_step_s", "1e-6:1.:inf"},
-                {"step_fraction", "0.01:0.01:1."},
-                {"prune_by_bound", "0,1"},
-                {"until_settled", "0,1"},
-                {"shot_rough_fraction", "0.:0.001:1."},
-                {"shortcut", "0,1"},
-                {"threads", "0:1:256"},
-                {"seed", "0:1:4294967295"},
-                {"departure_s", "-31536000.:3600.:31536000."},
-                {"departure_window_s", "earliest,latest with -31536000.:3600.:31536000. each, or empty"},
-                {"goal_any_depth", "0,1"}};
-            for (const auto &[name, range] : ranges)
-                p[name].setRangeSuggestion(range);
+            setRangeSuggestions(
+                p, {{"graph", graphs_ == Graphs::GridOnly ? "grid" : "grid,prm"},
+                    {"cells", "auto or nx,ny with 1:1:400 each"},
+                    {"partitions", "0:1:10000"},
+                    {"horizon_s", "0.:3600.:31536000."},
+                    {"headings", "1:1:720"},
+                    {"glide_angles_deg", "|gamma| list, each 0.:1.:90."},
+                    {"depth_band_m", "min,max with 0.:10.:11000. each"},
+                    {"time_resolution_s", "0.:1.:86400."},
+                    {"merge_tolerance_s", "0.:1.:86400."},
+                    {"max_edge_duration_s", "0.:60.:31536000."},
+                    {"shot_tolerance_m", "0.:1.:100000."},
+                    {"integrator_tolerance", "1e-12:1e-7:1."},
+                    {"integrator_max_step_s", "1e-6:1.:inf"},
+                    {"step_fraction", "0.01:0.01:1."},
+                    {"prune_by_bound", "0,1"},
+                    {"until_settled", "0,1"},
+                    {"shot_rough_fraction", "0.:0.001:1."},
+                    {"shortcut", "0,1"},
+                    {"threads", "0:1:256"},
+                    {"seed", "0:1:4294967295"},
+                    {"departure_s", "-31536000.:3600.:31536000."},
+                    {"departure_window_s", "earliest,latest with -31536000.:3600.:31536000. each, or empty"},
+                    {"goal_any_depth", "0,1"}});
             if (graphs_ == Graphs::GridOrRoadmap)
             {
-                p["samples"].setRangeSuggestion("1:10:1000000");
-                p["radius"].setRangeSuggestion("0.:1.:10000000.");
-                p["beta"].setRangeSuggestion("0.:0.1:1000.");
+                setRangeSuggestions(
+                    p, {{"samples", "1:10:1000000"}, {"radius", "0.:1.:10000000."}, {"beta", "0.:0.1:1000."}});
             }
         }
 

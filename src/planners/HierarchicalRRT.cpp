@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "ompl_glider/planners/ParamRanges.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl
@@ -86,17 +87,15 @@ namespace ompl
             p.declareParam<bool>(
                 "compete_with_branching", [this](bool v) { competeWithBranching_ = v; },
                 [this] { return competeWithBranching_; });
-            const std::vector<std::pair<std::string, std::string>> ranges{{"branches", "1:1:10000"},
-                                                                          {"synthesis", "policy,schedule"},
-                                                                          {"rrt_samples", "1:10:1000000"},
-                                                                          {"rrt_edge_duration_s", "1e-6:1.:31536000."},
-                                                                          {"rrt_goal_bias", "0.:0.01:1."},
-                                                                          {"rrt_extend_headings", "0:1:720"},
-                                                                          {"rrt_integrator_tolerance", "1e-12:1e-7:1."},
-                                                                          {"obstacles_in_graph", "0,1"},
-                                                                          {"compete_with_branching", "0,1"}};
-            for (const auto &[name, range] : ranges)
-                p[name].setRangeSuggestion(range);
+            setRangeSuggestions(p, {{"branches", "1:1:10000"},
+                                    {"synthesis", "policy,schedule"},
+                                    {"rrt_samples", "1:10:1000000"},
+                                    {"rrt_edge_duration_s", "1e-6:1.:31536000."},
+                                    {"rrt_goal_bias", "0.:0.01:1."},
+                                    {"rrt_extend_headings", "0:1:720"},
+                                    {"rrt_integrator_tolerance", "1e-12:1e-7:1."},
+                                    {"obstacles_in_graph", "0,1"},
+                                    {"compete_with_branching", "0,1"}});
         }
 
         HierarchicalRRT::~HierarchicalRRT() = default;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include "ompl_glider/planners/ParamRanges.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl
@@ -58,11 +59,11 @@ namespace ompl
                     branchingSettings().maxStageDuration = v;
                 },
                 [this] { return branchingSettings().maxStageDuration; });
-            p["branches"].setRangeSuggestion("1:1:10000");
-            p["synthesis"].setRangeSuggestion("policy,schedule");
-            p["heuristic_weight"].setRangeSuggestion("1.:0.1:100.");
-            p["max_expansions"].setRangeSuggestion("1:1000:2147483647");
-            p["max_stage_duration_s"].setRangeSuggestion("1e-6:60.:31536000.");
+            setRangeSuggestions(p, {{"branches", "1:1:10000"},
+                                    {"synthesis", "policy,schedule"},
+                                    {"heuristic_weight", "1.:0.1:100."},
+                                    {"max_expansions", "1:1000:2147483647"},
+                                    {"max_stage_duration_s", "1e-6:60.:31536000."}});
         }
 
         PFTDSP::~PFTDSP() = default;

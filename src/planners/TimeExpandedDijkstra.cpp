@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <utility>
 #include <vector>
+#include "ompl_glider/planners/ParamRanges.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
@@ -541,15 +542,13 @@ namespace ompl
                 "departure_s", [this](double v) { departure_ = v; }, [this] { return departure_; });
             p.declareParam<bool>(
                 "shortcut", [this](bool v) { settings_.shortcut = v; }, [this] { return settings_.shortcut; });
-            const std::vector<std::pair<std::string, std::string>> ranges{{"cells_x", "1:1:4000"},
-                                                                          {"cells_y", "1:1:4000"},
-                                                                          {"time_step_s", "1e-6:1.:86400."},
-                                                                          {"horizon_s", "1e-6:3600.:31536000."},
-                                                                          {"move_radius", "1:1:8"},
-                                                                          {"departure_s", "-31536000.:3600.:31536000."},
-                                                                          {"shortcut", "0,1"}};
-            for (const auto &[name, range] : ranges)
-                p[name].setRangeSuggestion(range);
+            setRangeSuggestions(p, {{"cells_x", "1:1:4000"},
+                                    {"cells_y", "1:1:4000"},
+                                    {"time_step_s", "1e-6:1.:86400."},
+                                    {"horizon_s", "1e-6:3600.:31536000."},
+                                    {"move_radius", "1:1:8"},
+                                    {"departure_s", "-31536000.:3600.:31536000."},
+                                    {"shortcut", "0,1"}});
             settings_.shortcut = true;
         }
 
