@@ -1420,6 +1420,8 @@ namespace ompl
             const double vertical = shooter.flow() ? shooter.flow()->maxVerticalSpeedIn(lo, hi) : 0.0;
             const Kinematics k = kinematics(model, current, vertical);
             TrimFMTChoices c;
+            c.currentMax = current;
+            c.verticalMax = vertical;
             const double band = hi.z() - lo.z();
             c.economicalGlide = economicalGlide(model, shooter.energyModel(), lo.z(), hi.z());
             const auto speed = model.glideSpeed(-c.economicalGlide, model.ballastFor(-c.economicalGlide));
@@ -1561,9 +1563,7 @@ namespace ompl
             im.top_ = space->lowerBounds().z();
             im.bottom_ = space->upperBounds().z();
             const EnergyCoefficients &coefficients = shooter_->energyModel().coefficients();
-            const Eigen::Vector3d lo = space->lowerBounds(), hi = space->upperBounds();
-            const double current = shooter_->flow() ? shooter_->flow()->maxSpeedIn(lo, hi) : 0.0;
-            const double vertical = shooter_->flow() ? shooter_->flow()->maxVerticalSpeedIn(lo, hi) : 0.0;
+            const double current = c.currentMax, vertical = c.verticalMax;
             im.hotelW_ = coefficients.hotelW;
             im.groundSpeed_ = model.maxHorizontalSpeed() + current;
             im.horizontalMax_ = model.maxHorizontalSpeed();

@@ -63,6 +63,9 @@ namespace ompl
             double slopeMin{0.0};
             /** \brief The step (s) to which a time-aware search rounds the departure times of its shots. */
             double timeStep{0.0};
+            /** \brief The strongest current and |w| (m/s) over the bounds (FlowField::maxSpeedIn()), not over the
+                whole forecast file: what the reach, the longest edge and the energy bound allow for. */
+            double currentMax{0.0}, verticalMax{0.0};
         };
 
         /** \brief Trim-based FMT* (thesis 4.2) for energy-optimal glider paths, anytime, in a static flow or in a
