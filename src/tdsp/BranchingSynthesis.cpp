@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <deque>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
@@ -138,9 +140,11 @@ namespace ompl
                 };
                 const bool roadmap = graph.kind() == "prm";
                 const bool glider = graph.problem().vehicle.isGlider();
-                std::vector<Entry> tree;
+                // Deques: the tree grows to millions of entries, and a vector's doubling copies them all at once,
+                // where the stop cannot be polled (0.09 s on test_termination's 60 x 10 grid).
+                std::deque<Entry> tree;
                 using Key = std::pair<double, std::size_t>;
-                std::priority_queue<Key, std::vector<Key>, std::greater<Key>> open;
+                std::priority_queue<Key, std::deque<Key>, std::greater<Key>> open;
                 auto push = [&](const Entry &entry, double score)
                 {
                     open.push({score, tree.size()});
@@ -158,33 +162,43 @@ namespace ompl
                         static_cast<long>(std::upper_bound(times.begin(), times.end(), e.state.t) - times.begin());
                     return std::make_tuple(e.node, bin, partition);
                 };
-                // Rebuild the legs of a tree entry by integrating its controls again from the root.
-                auto rebuild = [&](std::size_t index)
+                // Rebuild the legs of a tree entry by integrating its controls again from the root. Every step
+                // starts from its parent's stored state, so the steps run in parallel and the stop is polled between
+                // them (nothing is rebuilt if it comes first).
+                auto rebuild = [&](std::size_t index) -> std::optional<SynthesisBranch>
                 {
                     std::vector<std::size_t> chain;
                     for (long i = static_cast<long>(index); i >= 0; i = tree[static_cast<std::size_t>(i)].parent)
                         chain.push_back(static_cast<std::size_t>(i));
-                    SynthesisBranch branch{tree[chain.back()].state, {}};
-                    for (auto it = chain.rbegin() + 1; it != chain.rend(); ++it)
-                    {
-                        const Entry &step = tree[*it];
-                        const Entry &from = tree[static_cast<std::size_t>(step.parent)];
-                        if (step.control >= 0 && roadmap)
+                    std::reverse(chain.begin(), chain.end());
+                    std::vector<std::vector<FlowLeg>> steps(chain.size() - 1);
+                    const bool finished = parallelFor(
+                        steps.size(), settings.threads,
+                        [&](std::size_t k)
                         {
-                            const int to = graph.edges()[static_cast<std::size_t>(step.control)].to;
-                            if (const auto leg = graph.shoot(branch.state, to))
-                                branch.legs.push_back(*leg);
-                        }
-                        else if (step.control >= 0)
-                        {
-                            const auto crossing = graph.propagate(
-                                from.node, branch.state, controls[static_cast<std::size_t>(step.control)], step.limit);
-                            branch.legs.insert(branch.legs.end(), crossing.legs.begin(), crossing.legs.end());
-                        }
-                        else if (const auto done = finish(graph, branch, integrations))
-                            branch = *done;
-                        branch.state = step.state;
-                    }
+                            const Entry &step = tree[chain[k + 1]];
+                            const FlowVehicleState &from = tree[static_cast<std::size_t>(step.parent)].state;
+                            if (step.control >= 0 && roadmap)
+                            {
+                                const int to = graph.edges()[static_cast<std::size_t>(step.control)].to;
+                                if (const auto leg = graph.shoot(from, to))
+                                    steps[k].push_back(*leg);
+                            }
+                            else if (step.control >= 0)
+                                steps[k] = graph
+                                               .propagate(tree[static_cast<std::size_t>(step.parent)].node, from,
+                                                          controls[static_cast<std::size_t>(step.control)], step.limit)
+                                               .legs;
+                            else if (const auto done = finish(graph, SynthesisBranch{from, {}}, integrations))
+                                steps[k] = done->legs;
+                        },
+                        stop);
+                    if (!finished)
+                        return std::nullopt;
+                    SynthesisBranch branch{tree[index].state, {}};
+                    for (auto &legs : steps)
+                        branch.legs.insert(branch.legs.end(), std::make_move_iterator(legs.begin()),
+                                           std::make_move_iterator(legs.end()));
                     return branch;
                 };
                 constexpr std::size_t kBatch = 8;
@@ -217,8 +231,10 @@ namespace ompl
                         {
                             if (batch.empty())
                             {
-                                SynthesisBranch found = rebuild(index);
-                                if (!fastest || found.state.t < fastest->state.t)
+                                std::optional<SynthesisBranch> found = rebuild(index);
+                                if (!found)
+                                    failure = "stopped by the termination condition during synthesis";
+                                else if (!fastest || found->state.t < fastest->state.t)
                                     fastest = std::move(found);
                                 return expansions;
                             }
