@@ -688,6 +688,8 @@ namespace ompl
                     },
                     stop);
                 graph.stats_.complete = graph.stats_.complete && finished && !interrupted;
+                if (!graph.stats_.complete)
+                    return;
                 for (std::size_t task = 0; task < slots.size(); ++task)
                     for (const auto &[to, duration] : slots[task].arrivals)
                     {
@@ -807,6 +809,8 @@ namespace ompl
                     },
                     stop);
                 graph.stats_.complete = graph.stats_.complete && finished && !interrupted;
+                if (!graph.stats_.complete)
+                    return;
                 for (std::size_t k = 0; k < pairs.size(); ++k)
                 {
                     const auto begin = durations.begin() + static_cast<long>(k * n);
@@ -827,8 +831,15 @@ namespace ompl
                 stats.piecesBeforeMerge = stats.piecesAfterMerge = stats.nullPieces = 0;
                 graph.edges_.clear();
                 const double lattice = stats.timeResolution;
+                std::size_t merged = 0;
                 for (const auto &[key, evaluated] : profiles)
                 {
+                    // Tens of thousands of edges take 0.01 s and more to merge.
+                    if (++merged % 256 == 0 && halted())
+                    {
+                        stats.complete = false;
+                        return;
+                    }
                     EdgeProfile raw{graph.partitionTimes_, evaluated};
                     if (lattice > 0.0)
                         for (auto &value : raw.values)
@@ -920,6 +931,10 @@ namespace ompl
                         evaluateGrid(profiles, first, last);
                     else
                         evaluateRoadmap(pairs, profiles, first, last);
+                    // A chunk cut short is dropped: storing and merging its profiles took 0.02 s after the stop on
+                    // a 120 x 20 grid, for a graph nobody plans on. The edges stay those of the chunks before it.
+                    if (!stats.complete)
+                        break;
                     assemble(profiles);
                     stats.partitionsEvaluated = last;
                     first = last;
