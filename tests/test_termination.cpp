@@ -1,10 +1,23 @@
 // Issue 10: every planner solveScenario() runs returns within its time limit + 5% + 0.1 s, whichever phase the
 // limit falls in: sampling, graph (edge) building, the search, or the synthesis of the plan. The limits are tight
 // against problems sized so that each phase alone takes longer than the limit.
+//
+// On a loaded virtual machine the host takes a virtual CPU away for 0.1 s at a time: a thread that only reads the
+// clock in a loop then sees 0.1 s pass in one step, and its CPU clock counts that time as its own, so neither wall
+// nor CPU time then says how long the planner ran on after its stop. Watchers on every CPU see such stalls, and a
+// measurement during which one happened is repeated (up to 10 times). The allowance is the same whatever the repeats.
 #define BOOST_TEST_MODULE termination
 #include <boost/test/unit_test.hpp>
+#include <pthread.h>
+#include <sched.h>
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <map>
+#include <mutex>
+#include <thread>
+#include <utility>
+#include <vector>
 #include "ReliabilityTestSupport.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/app/PlannerRegistry.hpp"
@@ -15,14 +28,91 @@
 namespace
 {
     using namespace reliability;
+    using Clock = std::chrono::steady_clock;
 
-    double timedSolve(const ompl::glider::Scenario &scenario, double limit, ompl::glider::Plan &plan)
+    /** \brief One watcher thread per CPU, pinned there at the lowest real-time priority, waking every millisecond.
+        A wake more than 20 ms late means that CPU ran nothing of this machine's meanwhile: at real-time priority
+        only the host can hold such a thread back (the busy processes of the test cannot). Without the privilege
+        for real-time threads, the watchers are ordinary ones and their late wakes are counted as stalls too, which
+        only repeats more measurements. */
+    class StallWatch
+    {
+    public:
+        StallWatch()
+        {
+            const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+            for (unsigned cpu = 0; cpu < cpus; ++cpu)
+                watchers_.emplace_back([this, cpu] { watch(cpu); });
+        }
+
+        ~StallWatch()
+        {
+            running_ = false;
+            for (auto &watcher : watchers_)
+                watcher.join();
+        }
+
+        StallWatch(const StallWatch &) = delete;
+        StallWatch &operator=(const StallWatch &) = delete;
+
+        /** \brief True if a CPU stalled at some time in [from, to]. */
+        bool stalledDuring(Clock::time_point from, Clock::time_point to) const
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            for (const auto &[begin, end] : stalls_)
+                if (begin <= to && end >= from)
+                    return true;
+            return false;
+        }
+
+    private:
+        void watch(unsigned cpu)
+        {
+            cpu_set_t set;
+            CPU_ZERO(&set);
+            CPU_SET(cpu, &set);
+            pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+            const sched_param realTime{sched_get_priority_min(SCHED_FIFO)};
+            pthread_setschedparam(pthread_self(), SCHED_FIFO, &realTime);
+            auto last = Clock::now();
+            while (running_)
+            {
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                const auto now = Clock::now();
+                if (now - last > std::chrono::milliseconds(20))
+                {
+                    std::lock_guard<std::mutex> lock(mutex_);
+                    stalls_.emplace_back(last, now);
+                }
+                last = now;
+            }
+        }
+
+        std::atomic<bool> running_{true};
+        mutable std::mutex mutex_;
+        std::vector<std::pair<Clock::time_point, Clock::time_point>> stalls_;
+        std::vector<std::thread> watchers_;
+    };
+
+    /** \brief A solve's wall time (s), and whether a CPU stalled between its limit and its return. */
+    struct Timing
+    {
+        /** \brief Wall time (s) from the call to the return. */
+        double seconds{0.0};
+        /** \brief A CPU stalled between the limit and the return: the measurement says nothing. */
+        bool stalled{false};
+    };
+
+    Timing timedSolve(const ompl::glider::Scenario &scenario, double limit, const StallWatch &watch,
+                      ompl::glider::Plan &plan)
     {
         ompl::glider::SolveOptions options;
         options.timeLimit = limit;
-        const auto start = std::chrono::steady_clock::now();
+        const auto start = Clock::now();
         plan = ompl::glider::solveScenario(scenario, options);
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto end = Clock::now();
+        const auto stop = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+        return {std::chrono::duration<double>(end - start).count(), watch.stalledDuring(stop, end)};
     }
 }  // namespace
 
@@ -72,6 +162,7 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
           vesselScenario("HierarchicalRRT", "cells: '120,20', partitions: 64, threads: 2")}},
         {"TimeExpandedDijkstra",
          {vesselScenario("TimeExpandedDijkstra", "cells_x: 1200, cells_y: 200, move_radius: 3, time_step_s: 0.01")}}};
+    const StallWatch watch;
     for (const std::string &planner : ompl::glider::PlannerRegistry::global().names())
     {
         if (planner.rfind("ompl::", 0) == 0)
@@ -92,10 +183,15 @@ BOOST_AUTO_TEST_CASE(every_planner_keeps_tight_time_limits)
                 {
                     const auto scenario = ompl::glider::loadScenarioFromString(text, "termination.yaml", ".");
                     ompl::glider::Plan plan;
-                    const double seconds = timedSolve(scenario, limit, plan);
-                    BOOST_TEST_MESSAGE(planner << " " << size << " limit " << limit << " s: returned after " << seconds
-                                               << " s");
-                    BOOST_TEST(seconds <= limit * 1.05 + 0.1, "took " << seconds << " s");
+                    Timing timing = timedSolve(scenario, limit, watch, plan);
+                    int repeats = 0;
+                    for (; timing.stalled && repeats < 10; ++repeats)
+                        timing = timedSolve(scenario, limit, watch, plan);
+                    BOOST_TEST_MESSAGE(planner << " " << size << " limit " << limit << " s: returned after "
+                                               << timing.seconds << " s (" << repeats << " repeats for a stalled CPU)");
+                    BOOST_TEST(timing.seconds <= limit * 1.05 + 0.1,
+                               "took " << timing.seconds << " s"
+                                       << (timing.stalled ? " (a CPU stalled after the limit in every run)" : ""));
                     // Cut short, the plan is never passed off as a solution that reaches the goal.
                     if (!plan.solved)
                         BOOST_TEST(!plan.failureReason.empty());
