@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 #include "ompl_glider/io/Scenario.hpp"
+#include "ompl_glider/app/Mission.hpp"
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/util/Error.hpp"
 
@@ -252,6 +253,28 @@ objective: time
     BOOST_TEST(noVehicle.glideAngleMin / deg == 3.7395, tt::tolerance(1e-4));
     BOOST_TEST(noVehicle.glideAngleMax / deg == 60.0, tt::tolerance(1e-12));
     BOOST_TEST(summarizeScenario(s).find("surface vessel at 0.50 m/s") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_scenario_that_names_no_planner_gets_one_that_plans_it)
+{
+    // base names TrimFMT on line 20 and the energy objective on line 21.
+    BOOST_TEST(load(withLine(20, "")).planner.name == "TrimFMT");
+    BOOST_TEST(load(withLines({{20, ""}, {21, ""}})).planner.name == "TrimFMT");
+    const Scenario time = load(withLines({{20, "planner: {time_limit_s: 5}"}, {21, "objective: time"}}));
+    BOOST_TEST(time.planner.name == "PFTDSP");
+    BOOST_TEST(time.planner.timeLimit == 5.0);
+    BOOST_TEST(summarizeScenario(time).find("planner    PFTDSP (no planner.name: the time-optimal planner") !=
+               std::string::npos);
+    // A named planner is kept, even where it cannot plan the scenario: that is refused with its line later.
+    BOOST_TEST(load(withLine(21, "objective: time")).planner.name == "TrimFMT");
+    const Scenario vessel = load(R"(vehicle: {type: asv, speed_mps: 0.5}
+flow: {type: uniform, velocity: [0.1, 0, 0]}
+bounds: {x: [0, 100], y: [-10, 10]}
+start: {x: 5, y: 0}
+goal: {x: 95, y: 0, tolerance_m: 1}
+)");
+    BOOST_TEST(vessel.planner.name == "PFTDSP");
+    BOOST_TEST(toString(makeMission(vessel).objective) == std::string("time"));
 }
 
 BOOST_AUTO_TEST_CASE(geographic_scenario_uses_a_local_cartesian_frame)

@@ -494,7 +494,8 @@ namespace ompl
         {
             const Entry &entry = at(name);
             if (!entry.plansFor(mission.vehicle))
-                return mission.where("vehicle.type") + name + " does not plan for a " + toString(mission.vehicle);
+                return mission.where("vehicle.type") + name + " does not plan for vehicle type " +
+                       toString(mission.vehicle);
             if (!entry.minimises(mission.objective))
                 return mission.where("objective") + name + " does not minimise " + toString(mission.objective);
             return "";

@@ -221,8 +221,12 @@ namespace ompl
                     << "]";
             out << "\n";
             out << "objective  " << toString(makeMission(s).objective) << "\n";
-            out << "planner    " << s.planner.name << ", time limit " << formatNumber("%g", s.planner.timeLimit)
-                << " s, seed " << s.planner.seed;
+            out << "planner    " << s.planner.name;
+            if (!s.keyLines.count("planner.name"))
+                out << (s.planner.name == "TrimFMT" ? " (no planner.name: the energy planner for a glider)"
+                                                    : " (no planner.name: the time-optimal planner for this "
+                                                      "objective and vehicle)");
+            out << ", time limit " << formatNumber("%g", s.planner.timeLimit) << " s, seed " << s.planner.seed;
             for (const auto &[key, value] : s.planner.params)
                 out << ", " << key << "=" << value;
             out << "\n";

@@ -697,6 +697,13 @@ namespace ompl
 
             void Reader::planner(const YamlValue &root)
             {
+                if (auto objective = root.get("objective"))
+                    s.objective = *parseObjectiveKind(objective->oneOf({"energy", "time"}));
+                // A scenario that names no planner gets the one for its problem: the energy planner for a glider
+                // (unless it asks for time), the time-optimal one for a vessel, which has no energy model here.
+                const bool energy = s.vehicle == VehicleKind::Glider &&
+                                    (!root.get("objective") || s.objective == ObjectiveKind::Energy);
+                s.planner.name = energy ? "TrimFMT" : "PFTDSP";
                 if (auto block = root.get("planner"))
                 {
                     block->allowOnly({"name", "time_limit_s", "seed", "params"});
@@ -725,8 +732,6 @@ namespace ompl
                 }
                 else
                     checkPlanner(root, s.planner.name);
-                if (auto objective = root.get("objective"))
-                    s.objective = *parseObjectiveKind(objective->oneOf({"energy", "time"}));
                 if (auto block = root.get("benchmark"))
                 {
                     block->allowOnly({"planners", "runs", "time_limit_s", "memory_limit_mb"});
