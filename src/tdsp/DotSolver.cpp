@@ -68,7 +68,9 @@ namespace ompl
         {
             const std::size_t n = graph_.numNodes();
             const std::size_t m = graph_.numEdges();
-            // Static tail: Dijkstra towards the goals over reversed edges with the last piece's cost.
+            // Static tail: Dijkstra towards the goals over reversed edges with the last piece's cost. It is written
+            // apart from PfTdspSolver's sweep-order Dijkstra on purpose: the oracle shares no code with the solver it
+            // checks (test_tdsp_oracle).
             std::vector<std::vector<std::pair<std::size_t, std::int32_t>>> reversed(n);
             for (std::size_t e = 0; e < m; ++e)
             {
