@@ -63,7 +63,8 @@ namespace ompl
 
         double currentSpeedBound(const FlowGraphProblem &problem, double t0, double span)
         {
-            const double bound = problem.flow->maxSpeed();
+            // Over the domain only: a forecast file's strongest current often lies outside it.
+            const double bound = problem.flow->maxSpeedIn(problem.lower, problem.upper);
             if (std::isfinite(bound))
                 return bound;
             return std::max(1.5 * sampledCurrent(problem, t0, span), 1e-6 * horizontalSpeed(problem.vehicle));
@@ -92,7 +93,7 @@ namespace ompl
             if (scales.forecastEnd && *scales.forecastEnd > t0)
                 span = *scales.forecastEnd - t0;
             const double sampled = sampledCurrent(problem, t0, span);
-            const double bound = problem.flow->maxSpeed();
+            const double bound = problem.flow->maxSpeedIn(problem.lower, problem.upper);
             scales.currentSpeed = std::isfinite(bound) ? std::min(bound, sampled) : sampled;
             scales.slowestGroundSpeed = std::max(scales.vehicleSpeed - scales.currentSpeed, 0.25 * scales.vehicleSpeed);
             scales.travelBound = 2.0 * std::max(scales.distance, 1e-9 * scales.domain) / scales.slowestGroundSpeed;

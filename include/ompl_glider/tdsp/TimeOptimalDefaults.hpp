@@ -43,9 +43,9 @@ namespace ompl
             positive speed. */
         ProblemScales problemScales(const FlowGraphProblem &problem, double t0);
 
-        /** \brief A bound on the current's speed for step sizes (m/s): the flow's own maxSpeed() when finite, else
-            1.5 times the largest sample over the domain (at least a millionth of \a vehicleSpeed, so that it is
-            positive). */
+        /** \brief A bound on the current's speed for step sizes (m/s): the flow's own maxSpeedIn() over the
+            problem's bounds when finite, else 1.5 times the largest sample over the domain (at least a millionth of
+            \a vehicleSpeed, so that it is positive). */
         double currentSpeedBound(const FlowGraphProblem &problem, double t0, double span);
 
         /** \brief The settings the time-optimal planners take when a scenario leaves them out. Each derives from
