@@ -263,7 +263,8 @@ BOOST_AUTO_TEST_CASE(a_scenario_that_names_no_planner_gets_one_that_plans_it)
     const Scenario time = load(withLines({{20, "planner: {time_limit_s: 5}"}, {21, "objective: time"}}));
     BOOST_TEST(time.planner.name == "PFTDSP");
     BOOST_TEST(time.planner.timeLimit == 5.0);
-    BOOST_TEST(summarizeScenario(time).find("planner    PFTDSP (no planner.name: the time-optimal planner") !=
+    BOOST_TEST(summarizeScenario(time).find(
+                   "planner    PFTDSP (no planner.name: the default for this vehicle and objective)") !=
                std::string::npos);
     // A named planner is kept, even where it cannot plan the scenario: that is refused with its line later.
     BOOST_TEST(load(withLine(21, "objective: time")).planner.name == "TrimFMT");

@@ -223,9 +223,7 @@ namespace ompl
             out << "objective  " << toString(makeMission(s).objective) << "\n";
             out << "planner    " << s.planner.name;
             if (!s.keyLines.count("planner.name"))
-                out << (s.planner.name == "TrimFMT" ? " (no planner.name: the energy planner for a glider)"
-                                                    : " (no planner.name: the time-optimal planner for this "
-                                                      "objective and vehicle)");
+                out << " (no planner.name: the default for this vehicle and objective)";
             out << ", time limit " << formatNumber("%g", s.planner.timeLimit) << " s, seed " << s.planner.seed;
             for (const auto &[key, value] : s.planner.params)
                 out << ", " << key << "=" << value;
