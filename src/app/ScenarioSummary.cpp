@@ -220,7 +220,8 @@ namespace ompl
                 out << ", window [" << duration(s.departureWindow->first) << ", " << duration(s.departureWindow->second)
                     << "]";
             out << "\n";
-            out << "objective  " << toString(makeMission(s).objective) << "\n";
+            const Mission mission = makeMission(s);
+            out << "objective  " << toString(mission.objective) << "\n";
             out << "planner    " << s.planner.name;
             if (!s.keyLines.count("planner.name"))
                 out << " (no planner.name: the default for this vehicle and objective)";
@@ -229,7 +230,7 @@ namespace ompl
                 out << ", " << key << "=" << value;
             out << "\n";
             // Time-optimal planners size their graph or lattice from the scenario when their params are left out.
-            out << describeTimeOptimalDefaults(makeMission(s));
+            out << describeTimeOptimalDefaults(mission);
             if (!s.benchmark.planners.empty())
             {
                 out << "benchmark  ";

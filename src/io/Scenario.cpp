@@ -701,8 +701,7 @@ namespace ompl
                     s.objective = *parseObjectiveKind(objective->oneOf({"energy", "time"}));
                 // A scenario that names no planner gets the one for its problem: the energy planner for a glider
                 // (unless it asks for time), the time-optimal one for a vessel, which has no energy model here.
-                const bool energy = s.vehicle == VehicleKind::Glider &&
-                                    (!root.get("objective") || s.objective == ObjectiveKind::Energy);
+                const bool energy = s.vehicle == VehicleKind::Glider && s.objective == ObjectiveKind::Energy;
                 s.planner.name = energy ? "TrimFMT" : "PFTDSP";
                 if (auto block = root.get("planner"))
                 {
