@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -40,6 +41,11 @@ namespace ompl
             {
                 return std::min(std::min(p.x() - lower.x(), upper.x() - p.x()),
                                 std::min(p.y() - lower.y(), upper.y() - p.y()));
+            }
+
+            double wallSince(std::chrono::steady_clock::time_point begin)
+            {
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             }
 
             std::string invalidSetting(const std::string &key, const std::string &problem)
@@ -588,25 +594,27 @@ namespace ompl
                 std::vector<std::pair<int, double>> arrivals;
             };
 
-            /** Evaluate the partitions [first, last) of every grid edge into \a profiles. */
-            void evaluateGrid(Profiles &profiles, std::size_t first, std::size_t last)
+            /** The grid's sources (every node but the goal) and, of them, the goal's feeders. */
+            struct GridSources
+            {
+                std::vector<int> nodes;
+                std::vector<std::vector<int>> lines;
+                std::vector<bool> feeds;
+            };
+
+            GridSources gridSources() const
             {
                 const auto &s = settings();
-                const auto controls = graph.controls();
-                const std::size_t q = graph.partitionTimes_.size();
-                const std::size_t n = last - first;
-                std::vector<int> sources;
+                GridSources result;
                 for (std::size_t k = 0; k < graph.nodes_.size(); ++k)
                     if (static_cast<int>(k) != graph.goal_ && !graph.nodes_[k].regions.empty())
-                        sources.push_back(static_cast<int>(k));
+                        result.nodes.push_back(static_cast<int>(k));
                 // Lines on the boundary of the goal's regions and of the regions around them lead to an added goal
                 // node by a final shot. In a current stronger than the vessel every line of the goal's own region
                 // can lie downstream of the goal (7.2: from day 3.5 the eddy's edge sweeps the vessel south-west past
                 // it from each of them), while a line one region upstream still reaches it.
-                std::vector<int> goalFeeders;
+                std::vector<int> goalRegions;
                 if (graph.nodes_[graph.goal_].name == "goal")
-                {
-                    std::vector<int> goalRegions;
                     for (int r : graph.nodes_[graph.goal_].regions)
                         for (int dy = -1; dy <= 1; ++dy)
                             for (int dx = -1; dx <= 1; ++dx)
@@ -616,75 +624,105 @@ namespace ompl
                                 if (ix >= 0 && iy >= 0 && ix < s.cellsX && iy < s.cellsY)
                                     goalRegions.push_back(iy * s.cellsX + ix);
                             }
-                    for (int k : sources)
-                    {
-                        const auto &regions = graph.nodes_[k].regions;
-                        if (std::any_of(regions.begin(), regions.end(),
-                                        [&](int r)
-                                        { return std::count(goalRegions.begin(), goalRegions.end(), r) > 0; }))
-                            goalFeeders.push_back(k);
-                    }
+                for (int k : result.nodes)
+                {
+                    const auto &regions = graph.nodes_[k].regions;
+                    result.feeds.push_back(
+                        std::any_of(regions.begin(), regions.end(), [&](int r)
+                                    { return std::count(goalRegions.begin(), goalRegions.end(), r) > 0; }));
+                    // A state line's neighbours are the other lines of the (at most two) regions it borders.
+                    result.lines.push_back(boxLines(k));
                 }
+                return result;
+            }
+
+            /** The fastest arrival at each line of source \a k's box (and at the goal, for a feeder) departing at
+                \a t: every control in \a order, in both sawtooth phases of a glider. Nothing once halted. */
+            std::vector<std::pair<int, double>> gridArrivals(const GridSources &sources, std::size_t k, double t,
+                                                             const std::vector<FlowControl> &controls,
+                                                             const std::vector<std::size_t> &order)
+            {
+                const auto &s = settings();
+                const int node = sources.nodes[k];
+                const auto &lines = sources.lines[k];
                 const bool glider = problem().vehicle.isGlider();
-                // A state line's neighbours are the other lines of the (at most two) regions it borders.
-                checkProfileMemory(sources.size() * 6, q, "at most 6 per state line");
-                std::vector<Slot> slots(sources.size() * n);
-                std::vector<std::vector<int>> targets;
-                for (int node : sources)
-                    targets.push_back(boxLines(node));
+                std::map<int, double> best;
+                double limit = s.maxEdgeDuration;
+                for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
+                {
+                    FlowVehicleState from{graph.nodes_[node].position, t, phase == 0};
+                    for (std::size_t c : order)
+                    {
+                        if (halted())
+                            return {};
+                        const auto crossing = graph.propagate(node, from, controls[c], limit);
+                        if (!crossing.crossed)
+                            continue;
+                        const double duration = crossing.arrival.t - t;
+                        auto it = best.find(crossing.node);
+                        if (duration > 0.0 && (it == best.end() || duration < it->second))
+                            best[crossing.node] = duration;
+                        if (s.pruneByBound && !lines.empty() &&
+                            std::all_of(lines.begin(), lines.end(), [&](int line) { return best.count(line) > 0; }))
+                        {
+                            double slowest = 0.0;
+                            for (int line : lines)
+                                slowest = std::max(slowest, best[line]);
+                            limit = std::min(s.maxEdgeDuration, slowest);
+                        }
+                    }
+                    integrations += controls.size();
+                }
+                if (sources.feeds[k])
+                    for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
+                    {
+                        if (halted())
+                            return {};
+                        const auto leg = graph.shoot({graph.nodes_[node].position, t, phase == 0}, graph.goal_);
+                        ++integrations;
+                        if (leg && leg->duration > 0.0)
+                        {
+                            auto it = best.find(graph.goal_);
+                            if (it == best.end() || leg->duration < it->second)
+                                best[graph.goal_] = leg->duration;
+                        }
+                    }
+                return {best.begin(), best.end()};
+            }
+
+            /** The fastest shot along roadmap pair \a pair departing at \a t, in either sawtooth phase of a glider. */
+            std::optional<double> roadmapDuration(const std::pair<int, int> &pair, double t)
+            {
+                const bool threeD = problem().vehicle.isGlider();
+                std::optional<double> best;
+                for (int phase = 0; phase < (threeD ? 2 : 1); ++phase)
+                {
+                    if (halted())
+                        return std::nullopt;
+                    const auto leg = graph.shoot({graph.nodes_[pair.first].position, t, phase == 0}, pair.second);
+                    ++integrations;
+                    if (leg && leg->duration > 0.0 && (!best || leg->duration < *best))
+                        best = leg->duration;
+                }
+                return best;
+            }
+
+            /** Evaluate the partitions [first, last) of every grid edge into \a profiles. */
+            void evaluateGrid(const GridSources &sources, Profiles &profiles, std::size_t first, std::size_t last)
+            {
+                const auto &s = settings();
+                const auto controls = graph.controls();
+                const std::size_t q = graph.partitionTimes_.size();
+                const std::size_t n = last - first;
+                checkProfileMemory(sources.nodes.size() * 6, q, "at most 6 per state line");
+                std::vector<Slot> slots(sources.nodes.size() * n);
                 const auto order = spreadOrder(controls.size());
                 const bool finished = parallelFor(
                     slots.size(), s.threads,
                     [&](std::size_t task)
                     {
-                        const int node = sources[task / n];
-                        const auto &lines = targets[task / n];
-                        const double t = graph.partitionTimes_[first + task % n];
-                        std::map<int, double> best;
-                        double limit = s.maxEdgeDuration;
-                        for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
-                        {
-                            FlowVehicleState from{graph.nodes_[node].position, t, phase == 0};
-                            for (std::size_t c : order)
-                            {
-                                if (halted())
-                                    return;
-                                const auto crossing = graph.propagate(node, from, controls[c], limit);
-                                if (!crossing.crossed)
-                                    continue;
-                                const double duration = crossing.arrival.t - t;
-                                auto it = best.find(crossing.node);
-                                if (duration > 0.0 && (it == best.end() || duration < it->second))
-                                    best[crossing.node] = duration;
-                                if (s.pruneByBound && !lines.empty() &&
-                                    std::all_of(lines.begin(), lines.end(),
-                                                [&](int line) { return best.count(line) > 0; }))
-                                {
-                                    double slowest = 0.0;
-                                    for (int line : lines)
-                                        slowest = std::max(slowest, best[line]);
-                                    limit = std::min(s.maxEdgeDuration, slowest);
-                                }
-                            }
-                            integrations += controls.size();
-                        }
-                        if (std::count(goalFeeders.begin(), goalFeeders.end(), node) > 0)
-                        {
-                            for (int phase = 0; phase < (glider ? 2 : 1); ++phase)
-                            {
-                                if (halted())
-                                    return;
-                                const auto leg = graph.shoot({graph.nodes_[node].position, t, phase == 0}, graph.goal_);
-                                ++integrations;
-                                if (leg && leg->duration > 0.0)
-                                {
-                                    auto it = best.find(graph.goal_);
-                                    if (it == best.end() || leg->duration < it->second)
-                                        best[graph.goal_] = leg->duration;
-                                }
-                            }
-                        }
-                        slots[task].arrivals.assign(best.begin(), best.end());
+                        slots[task].arrivals = gridArrivals(sources, task / n,
+                                                            graph.partitionTimes_[first + task % n], controls, order);
                     },
                     stop);
                 graph.stats_.complete = graph.stats_.complete && finished && !interrupted;
@@ -693,7 +731,7 @@ namespace ompl
                 for (std::size_t task = 0; task < slots.size(); ++task)
                     for (const auto &[to, duration] : slots[task].arrivals)
                     {
-                        auto &values = profiles[{sources[task / n], to}];
+                        auto &values = profiles[{sources.nodes[task / n], to}];
                         values.resize(q);
                         values[first + task % n] = duration;
                     }
@@ -785,28 +823,13 @@ namespace ompl
                                  std::size_t last)
             {
                 const auto &s = settings();
-                const bool threeD = problem().vehicle.isGlider();
                 const std::size_t q = graph.partitionTimes_.size();
                 const std::size_t n = last - first;
                 std::vector<std::optional<double>> durations(pairs.size() * n);
                 const bool finished = parallelFor(
                     durations.size(), s.threads,
                     [&](std::size_t task)
-                    {
-                        const auto [from, to] = pairs[task / n];
-                        const double t = graph.partitionTimes_[first + task % n];
-                        std::optional<double> best;
-                        for (int phase = 0; phase < (threeD ? 2 : 1); ++phase)
-                        {
-                            if (halted())
-                                return;
-                            const auto leg = graph.shoot({graph.nodes_[from].position, t, phase == 0}, to);
-                            ++integrations;
-                            if (leg && leg->duration > 0.0 && (!best || leg->duration < *best))
-                                best = leg->duration;
-                        }
-                        durations[task] = best;
-                    },
+                    { durations[task] = roadmapDuration(pairs[task / n], graph.partitionTimes_[first + task % n]); },
                     stop);
                 graph.stats_.complete = graph.stats_.complete && finished && !interrupted;
                 if (!graph.stats_.complete)
@@ -855,7 +878,8 @@ namespace ompl
                 }
             }
 
-            void run(const SettledBefore &settledBefore)
+            /** Everything before the edges: geometry, step sizes, shooters, partitions. */
+            void prepare()
             {
                 auto &s0 = graph.settings_;
                 if (s0.cellsX == 0 && s0.cellsY == 0)
@@ -869,7 +893,6 @@ namespace ompl
                     s0.cellsY = wx >= wy ? across : 16;
                 }
                 validate();
-                const auto begin = std::chrono::steady_clock::now();
                 const auto &s = settings();
                 // The geometry first: a roadmap's step follows from its connection radius.
                 if (s.kind == "grid")
@@ -916,19 +939,30 @@ namespace ompl
                                      : 0.0;
                 stats.mergeTolerance = s.mergeTolerance;
                 stats.threads = s.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : s.threads;
+            }
+
+            void run(const SettledBefore &settledBefore)
+            {
+                const auto begin = std::chrono::steady_clock::now();
+                prepare();
+                const auto &s = settings();
+                auto &stats = graph.stats_;
                 const auto pairs = s.kind == "grid" ? std::vector<std::pair<int, int>>() : roadmapPairs();
+                const GridSources sources = s.kind == "grid" ? gridSources() : GridSources();
                 // Partitions in time order, a chunk at a time when the caller can tell that its answer is settled:
                 // no edge departing at or after the first partition not yet evaluated can change an answer
                 // reached before it.
                 const std::size_t q = graph.partitionTimes_.size();
                 const bool untilSettled = settledBefore && s.untilSettled;
                 const std::size_t chunk = untilSettled ? std::max<std::size_t>(1, q / 16) : q;
+                double slowestChunk = 0.0;
                 Profiles profiles;
                 for (std::size_t first = 0; first < q && !halted();)
                 {
+                    const auto chunkBegin = std::chrono::steady_clock::now();
                     const std::size_t last = std::min(q, first + chunk);
                     if (s.kind == "grid")
-                        evaluateGrid(profiles, first, last);
+                        evaluateGrid(sources, profiles, first, last);
                     else
                         evaluateRoadmap(pairs, profiles, first, last);
                     // A chunk cut short is dropped: storing and merging its profiles took 0.02 s after the stop on
@@ -938,14 +972,82 @@ namespace ompl
                     assemble(profiles);
                     stats.partitionsEvaluated = last;
                     first = last;
-                    if (first < q && untilSettled && stats.complete &&
-                        settledBefore(graph) <= graph.partitionTimes_[first])
+                    slowestChunk = std::max(slowestChunk, wallSince(chunkBegin));
+                    if (first >= q || !untilSettled || !stats.complete)
+                        continue;
+                    const double settled = settledBefore(graph);
+                    if (settled <= graph.partitionTimes_[first])
                         break;
+                    // Over budget with an answer in hand: a next chunk that would end past the budget is skipped,
+                    // for an answer that is not the best is worth more than a build the deadline cuts.
+                    if (std::isfinite(settled) && wallSince(begin) + slowestChunk > s.buildBudget)
+                    {
+                        stats.budgetStopped = true;
+                        break;
+                    }
                 }
                 if (interrupted)
                     stats.complete = false;
                 stats.integrations = integrations;
-                stats.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                stats.buildSeconds = wallSince(begin);
+            }
+
+            /** Time a sample of the tasks one partition consists of (see measureBuildCost); this builder's stop
+                ends the sample, \a outer tells whether the caller's own stop did. */
+            FlowGraphCost measure(double span, const StopRequest &outer)
+            {
+                const auto begin = std::chrono::steady_clock::now();
+                prepare();
+                const auto &s = settings();
+                const bool grid = s.kind == "grid";
+                const auto pairs = grid ? std::vector<std::pair<int, int>>() : roadmapPairs();
+                const GridSources sources = grid ? gridSources() : GridSources();
+                const auto controls = graph.controls();
+                const auto order = spreadOrder(controls.size());
+                FlowGraphCost cost;
+                cost.tasksPerPartition = grid ? sources.nodes.size() : pairs.size();
+                cost.threads = graph.stats_.threads;
+                if (cost.tasksPerPartition == 0)
+                {
+                    cost.seconds = wallSince(begin);
+                    return cost;
+                }
+                // Enough tasks to keep every thread busy several times over, spread over the sources (a stride
+                // prime to their count) and over the departures the build will evaluate (golden-ratio steps).
+                const std::size_t samples = std::min<std::size_t>(cost.tasksPerPartition, 8 * cost.threads);
+                std::size_t stride = std::max<std::size_t>(1, cost.tasksPerPartition / samples);
+                while (std::gcd(stride, cost.tasksPerPartition) != 1)
+                    ++stride;
+                std::vector<double> seconds(samples, -1.0);
+                parallelFor(
+                    samples, s.threads,
+                    [&](std::size_t k)
+                    {
+                        const auto taskBegin = std::chrono::steady_clock::now();
+                        const std::size_t index = (k * stride) % cost.tasksPerPartition;
+                        const double t = s.t0 + span * std::fmod(0.6180339887498949 * static_cast<double>(k), 1.0);
+                        if (grid)
+                            gridArrivals(sources, index, t, controls, order);
+                        else
+                            roadmapDuration(pairs[index], t);
+                        if (!halted())
+                            seconds[k] = wallSince(taskBegin);
+                    },
+                    stop);
+                double total = 0.0;
+                for (double value : seconds)
+                    if (value >= 0.0)
+                    {
+                        total += value;
+                        ++cost.sampled;
+                    }
+                cost.seconds = wallSince(begin);
+                // A sample cut by its time cap says only that a task takes longer than the whole cap.
+                const double perTask = cost.sampled > 0 ? total / static_cast<double>(cost.sampled) : cost.seconds;
+                cost.partitionSeconds =
+                    perTask * static_cast<double>(cost.tasksPerPartition) / static_cast<double>(cost.threads);
+                cost.stopped = outer && outer();
+                return cost;
             }
         };
 
@@ -958,6 +1060,18 @@ namespace ompl
             FlowGraph::Builder builder{graph, stop};
             builder.run(settledBefore);
             return graph;
+        }
+
+        FlowGraphCost measureBuildCost(const FlowGraphProblem &problem, const FlowGraphSettings &settings,
+                                       double span, double maxSeconds, const StopRequest &stop)
+        {
+            FlowGraph graph;
+            graph.problem_ = problem;
+            graph.settings_ = settings;
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(maxSeconds);
+            const StopRequest capped = [&] { return (stop && stop()) || std::chrono::steady_clock::now() > deadline; };
+            FlowGraph::Builder builder{graph, capped};
+            return builder.measure(span, stop);
         }
     }  // namespace glider
 }  // namespace ompl

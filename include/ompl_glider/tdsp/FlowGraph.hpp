@@ -209,6 +209,11 @@ namespace ompl
                 only until its answer is settled; false evaluates every partition regardless (the policy for every
                 departure of the horizon). */
             bool untilSettled{true};
+            /** \brief With a SettledBefore: once its answer is reachable, a next chunk of partitions that would end
+                (at the pace of the slowest chunk so far) more than this many seconds after the build began is not
+                started, and the answer is that of the partitions evaluated (stats().budgetStopped). Infinity: only
+                the answer's settling ends the build early. */
+            double buildBudget{std::numeric_limits<double>::infinity()};
         };
 
         /** \brief The planning problem a graph is built over. */
@@ -260,6 +265,26 @@ namespace ompl
             /** \brief Departure partitions evaluated: all of them unless the build stopped once its answer was
                 settled (then the later ones are unreachable on every edge). */
             std::size_t partitionsEvaluated{0};
+            /** \brief True if the build budget, not the settling of the answer, ended the evaluation. */
+            bool budgetStopped{false};
+        };
+
+        /** \brief What a sample of a build's tasks cost: the basis for sizing a graph before it is built. */
+        struct FlowGraphCost
+        {
+            /** \brief Expected wall time of one departure partition (s): the mean task's wall time times the tasks
+                of a partition over the threads. */
+            double partitionSeconds{0.0};
+            /** \brief Tasks per partition: the grid's source nodes or the roadmap's candidate pairs. */
+            std::size_t tasksPerPartition{0};
+            /** \brief Tasks timed to completion. */
+            std::size_t sampled{0};
+            /** \brief Threads the tasks ran on. */
+            unsigned threads{1};
+            /** \brief Wall time of the whole measurement, the geometry included (s). */
+            double seconds{0.0};
+            /** \brief True if the caller's stop, not the time cap, ended it. */
+            bool stopped{false};
         };
 
         /** \brief Returns true when work must stop (a deadline or a planner termination condition). */
@@ -343,6 +368,8 @@ namespace ompl
         private:
             friend FlowGraph buildFlowGraph(const FlowGraphProblem &, const FlowGraphSettings &, const StopRequest &,
                                             const SettledBefore &);
+            friend FlowGraphCost measureBuildCost(const FlowGraphProblem &, const FlowGraphSettings &, double, double,
+                                                  const StopRequest &);
             struct Builder;
 
             FlowGraphSettings settings_;
@@ -373,6 +400,13 @@ namespace ompl
         FlowGraph buildFlowGraph(const FlowGraphProblem &problem, const FlowGraphSettings &settings,
                                  const StopRequest &stop = StopRequest(),
                                  const SettledBefore &settledBefore = SettledBefore());
+
+        /** \brief Time a sample of the tasks a build of \a settings consists of (a few per thread, spread over the
+            sources and over departures in [t0, t0 + \a span)), on the build's threads and under whatever load the
+            machine carries, for at most \a maxSeconds (a task still running then counts as taking all of it) or
+            until \a stop. Builds the geometry as buildFlowGraph does; throws InputError for the same bad settings. */
+        FlowGraphCost measureBuildCost(const FlowGraphProblem &problem, const FlowGraphSettings &settings, double span,
+                                       double maxSeconds, const StopRequest &stop = StopRequest());
 
         /** \brief Run task(i) for i in [0, n) on \a threads workers (0 = all cores). Each index runs exactly once
             unless \a stop turns true, after which no new index starts; returns false if it stopped early. Tasks must
