@@ -150,18 +150,21 @@ namespace ompl
             return out;
         }
 
-        std::vector<Eigen::Vector3d> sampleCorridorPositions(const SampleBounds &bounds, const Eigen::Vector3d &a,
-                                                             const Eigen::Vector3d &b, double width, double margin,
-                                                             const std::vector<double> &depths, std::size_t count,
-                                                             std::uint64_t seed)
+        std::vector<Eigen::Vector3d> sampleCorridorPositions(const SampleBounds &bounds,
+                                                             const std::vector<Eigen::Vector2d> &route, double width,
+                                                             double margin, const std::vector<double> &depths,
+                                                             std::size_t count, std::uint64_t seed)
         {
             checkBounds(bounds);
             if (depths.empty())
                 throw InputError("sampler: no depth levels");
-            const Eigen::Vector2d along = (b - a).head<2>();
-            const double length = along.norm();
-            const Eigen::Vector2d unit = length > 0.0 ? Eigen::Vector2d(along / length) : Eigen::Vector2d(1.0, 0.0);
-            const Eigen::Vector2d across(-unit.y(), unit.x());
+            if (route.empty())
+                throw InputError("sampler: no route for the corridor");
+            // Arc length at each vertex; a one-point route is a segment of length 0 pointing east.
+            std::vector<double> at{0.0};
+            for (std::size_t k = 1; k < route.size(); ++k)
+                at.push_back(at.back() + (route[k] - route[k - 1]).norm());
+            const double length = at.back();
             Generator g(seed);
             std::vector<Eigen::Vector3d> out;
             out.reserve(count);
@@ -169,7 +172,15 @@ namespace ompl
             {
                 const double s = g.uniform(-margin, length + margin);
                 const double t = g.uniform(-0.5 * width, 0.5 * width);
-                const Eigen::Vector2d xy = a.head<2>() + s * unit + t * across;
+                // The segment holding s (the first and last extend past the ends).
+                std::size_t k = std::upper_bound(at.begin(), at.end(), s) - at.begin();
+                k = std::clamp<std::size_t>(k, 1, std::max<std::size_t>(route.size() - 1, 1));
+                const Eigen::Vector2d from = route[k - 1],
+                                      along = route.size() > 1 ? route[k] - from : Eigen::Vector2d(1.0, 0.0);
+                const double piece = along.norm();
+                const Eigen::Vector2d unit = piece > 0.0 ? Eigen::Vector2d(along / piece) : Eigen::Vector2d(1.0, 0.0);
+                const Eigen::Vector2d across(-unit.y(), unit.x());
+                const Eigen::Vector2d xy = from + (s - at[k - 1]) * unit + t * across;
                 Eigen::Vector3d p(xy.x(), xy.y(), depths[i % depths.size()]);
                 for (int axis = 0; axis < 3; ++axis)
                     p[axis] = std::clamp(p[axis], bounds.lower[axis], bounds.upper[axis]);

@@ -20,6 +20,7 @@
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/Objectives.hpp"
+#include "ompl_glider/steer/ArrivalMap.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Memory.hpp"
 #include "ompl_glider/util/ThreadPool.hpp"
@@ -465,9 +466,19 @@ namespace ompl
                 const Eigen::Vector3d lo = space_->lowerBounds(), hi = space_->upperBounds();
                 while (chain.size() < legs && !ptc())
                 {
-                    const Eigen::Vector2d toGoal = (gliderGoal_->position() - p).head<2>();
+                    if (goalDistance(p) <= gliderGoal_->tolerance())
+                        break;
+                    // The guide's way on, where there is one: in a current stronger than the glider the bearing to
+                    // the goal leads where it is swept away.
+                    Eigen::Vector2d target = gliderGoal_->position().head<2>();
+                    if (guide_)
+                        if (const auto ahead = guide_->aim(p.head<2>(), guideAhead_))
+                            target = *ahead;
+                    if ((target - p.head<2>()).norm() <= 1e-9)
+                        target = gliderGoal_->position().head<2>();
+                    const Eigen::Vector2d toGoal = target - p.head<2>();
                     const double remaining = toGoal.norm();
-                    if (remaining <= 1e-9 || goalDistance(p) <= gliderGoal_->tolerance())
+                    if (remaining <= 1e-9)
                         break;
                     // Within an edge's reach, the goal itself ends the chain if a trim flies there.
                     if (withinReach(p, gliderGoal_->position()))
@@ -1232,6 +1243,11 @@ namespace ompl
                 pumpPerDepth_{0.0}, horizontalMax_{0.0};
             /** \brief The horizontal current of a steady uniform flow (which tightens the bound), else nothing. */
             std::optional<Eigen::Vector2d> uniformCurrent_;
+            /** \brief The earliest-arrival lattice that leads the glide chains and the route's samples in strong
+                currents; none where the straight route serves. */
+            std::unique_ptr<ArrivalMap> guide_;
+            /** \brief How far ahead on the guide's way a chain aims (m): about one glide. */
+            double guideAhead_{0.0};
             /** \brief The best chain's energy of earlier batches: the search prunes everything above it. */
             double incumbent_{kInf};
             /** \brief The weight of the lower bound in the search's order (1: A*, the cheapest chain first). */
@@ -1617,6 +1633,33 @@ namespace ompl
             }
 
             SampleBounds bounds{space->lowerBounds(), space->upperBounds()};
+            // A current a quarter of the glider's speed bends the fastest way far from the straight line (and a
+            // stronger one closes it): a lattice over the flow as it evolves then says where the glider can go.
+            if (im.gliderGoal_ && planningFlow_ && im.env_ && sampler_ != "grid" &&
+                c.currentMax >= 0.25 * im.horizontalMax_)
+            {
+                const auto guideStart = std::chrono::steady_clock::now();
+                ArrivalQuery query;
+                query.lower = bounds.lower.head<2>();
+                query.upper = bounds.upper.head<2>();
+                query.depths =
+                    c.depthLevels.empty() ? std::vector<double>{im.positions_[im.start_].z()} : c.depthLevels;
+                query.speed = im.horizontalMax_;
+                query.start = im.positions_[im.start_].head<2>();
+                query.departure = departureTime_;
+                query.goal = im.gliderGoal_->position().head<2>();
+                query.goalTolerance = im.gliderGoal_->tolerance();
+                im.guide_ = std::make_unique<ArrivalMap>(*planningFlow_, *im.env_, query,
+                                                         [&] { return static_cast<bool>(ptc()); });
+                im.guideAhead_ = std::max(3.0 * im.guide_->cellSize(), c.fullBandGlide);
+                const double guideSeconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - guideStart).count();
+                OMPL_INFORM("%s: guide lattice of %.0f m cells, %zu reached, fastest arrival after %.2f h, in %.2f s",
+                            getName().c_str(), im.guide_->cellSize(), im.guide_->cellsReached(),
+                            (im.guide_->fastestArrival() - departureTime_) / 3600.0, guideSeconds);
+                if (!im.guide_->reachesGoal())
+                    im.guide_.reset();
+            }
             // An edge is about 24 bytes (target, leg, cost, parent, flag); estimate the pairs a batch would make from
             // the reach before sampling it.
             auto pairEstimate = [&](double positions)
@@ -1653,24 +1696,33 @@ namespace ompl
                                                                    : 0;
                 const std::size_t uniform = c.firstBatch - corridor;
                 first = draw(uniform, mixSeed(seed_, 0));
+                // The route is the guide's where there is one, else the straight line.
+                std::vector<Eigen::Vector2d> route;
+                if (im.guide_)
+                    for (const ArrivalMap::RoutePoint &r : im.guide_->route())
+                        route.push_back(r.xy);
+                else if (im.gliderGoal_)
+                    route = {im.positions_[im.start_].head<2>(), im.gliderGoal_->position().head<2>()};
                 if (c.corridorWidth > 0.0)
-                    first = sampleCorridorPositions(bounds, im.positions_[im.start_], im.gliderGoal_->position(),
-                                                    c.corridorWidth, 2.0 * c.spacing, c.depthLevels, corridor,
-                                                    mixSeed(seed_, 0) ^ 1);
+                    first = sampleCorridorPositions(bounds, route, c.corridorWidth, 2.0 * c.spacing, c.depthLevels,
+                                                    corridor, mixSeed(seed_, 0) ^ 1);
                 else if (corridor > 0)
                 {
                     const Eigen::Vector3d a = im.positions_[im.start_], b = im.gliderGoal_->position();
-                    const double length = (b - a).head<2>().norm();
-                    const int steps = std::max(1, static_cast<int>(std::ceil(length / c.spacing)));
                     std::vector<Eigen::Vector3d> centres;
-                    for (int i = 0; i <= steps; ++i)
-                        for (double depth :
-                             c.depthLevels.empty() ? std::vector<double>{0.5 * (a.z() + b.z())} : c.depthLevels)
-                        {
-                            Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / steps);
-                            p.z() = depth;
-                            centres.push_back(p);
-                        }
+                    for (std::size_t k = 0; k + 1 < route.size(); ++k)
+                    {
+                        const double length = (route[k + 1] - route[k]).norm();
+                        const int steps = std::max(1, static_cast<int>(std::ceil(length / c.spacing)));
+                        for (int i = k == 0 ? 0 : 1; i <= steps; ++i)
+                            for (double depth :
+                                 c.depthLevels.empty() ? std::vector<double>{0.5 * (a.z() + b.z())} : c.depthLevels)
+                            {
+                                const Eigen::Vector2d xy =
+                                    route[k] + (route[k + 1] - route[k]) * (static_cast<double>(i) / steps);
+                                centres.emplace_back(xy.x(), xy.y(), depth);
+                            }
+                    }
                     const Eigen::Vector3d sigma(c.spacing, c.spacing, 0.5 * levelGap);
                     const auto near = sampleGaussianPositions(bounds, centres, sigma, corridor, mixSeed(seed_, 0) ^ 1);
                     first.insert(first.end(), near.begin(), near.end());

@@ -45,13 +45,13 @@ namespace ompl
                                                             const std::vector<double> &depths, std::size_t count,
                                                             std::uint64_t seed);
 
-        /** \brief \a count positions uniform in the horizontal band of \a width (m) around the segment from \a a to
-            \a b, extended by \a margin (m) at both ends, each on one of \a depths in turn, clamped into the bounds.
-            Deterministic in \a seed. */
-        std::vector<Eigen::Vector3d> sampleCorridorPositions(const SampleBounds &bounds, const Eigen::Vector3d &a,
-                                                             const Eigen::Vector3d &b, double width, double margin,
-                                                             const std::vector<double> &depths, std::size_t count,
-                                                             std::uint64_t seed);
+        /** \brief \a count positions uniform in the horizontal band of \a width (m) around the polyline \a route
+            (x, y; at least one point), extended by \a margin (m) at both ends, each on one of \a depths in turn,
+            clamped into the bounds. Deterministic in \a seed. */
+        std::vector<Eigen::Vector3d> sampleCorridorPositions(const SampleBounds &bounds,
+                                                             const std::vector<Eigen::Vector2d> &route, double width,
+                                                             double margin, const std::vector<double> &depths,
+                                                             std::size_t count, std::uint64_t seed);
 
         /** \brief \a count positions Gaussian around \a centres in turn (standard deviation \a sigma per axis),
             clamped into the bounds; a degenerate axis keeps its coordinate. Deterministic in \a seed. */
