@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <sstream>
@@ -26,6 +27,8 @@ namespace ompl
         namespace
         {
             constexpr double kDegree = boost::math::double_constants::degree;
+            /** The fewest headings a build fitted to a time limit keeps (one every 15 degrees). */
+            constexpr int kFewestHeadings = 24;
 
             std::vector<double> parseNumbers(const std::string &text, const std::string &owner, const std::string &key)
             {
@@ -116,7 +119,13 @@ namespace ompl
                 "horizon_s", [this](double v) { graphSettings_.horizon = v; },
                 [this] { return graphSettings_.horizon; });
             p.declareParam<int>(
-                "headings", [this](int v) { vehicle_.headings = v; }, [this] { return vehicle_.headings; });
+                "headings",
+                [this](int v)
+                {
+                    vehicle_.headings = v;
+                    headingsSet_ = true;
+                },
+                [this] { return vehicle_.headings; });
             p.declareParam<std::string>(
                 "glide_angles_deg",
                 [this](const std::string &v)
@@ -226,6 +235,24 @@ namespace ompl
             p.declareParam<unsigned long>(
                 "seed", [this](unsigned long v) { graphSettings_.seed = v; }, [this] { return graphSettings_.seed; });
             p.declareParam<double>(
+                "time_limit_s",
+                [this](double v)
+                {
+                    if (!(v >= 0.0) || !std::isfinite(v))
+                        throw InputError(getName() + ": parameter 'time_limit_s': must be 0 (unknown) or positive");
+                    timeLimit_ = v;
+                },
+                [this] { return timeLimit_; });
+            p.declareParam<double>(
+                "build_fraction",
+                [this](double v)
+                {
+                    if (!(v > 0.0 && v < 1.0))
+                        throw InputError(getName() + ": parameter 'build_fraction': must lie in (0, 1)");
+                    buildFraction_ = v;
+                },
+                [this] { return buildFraction_; });
+            p.declareParam<double>(
                 "departure_s", [this](double v) { departure_ = v; }, [this] { return departure_; });
             p.declareParam<std::string>(
                 "departure_window_s",
@@ -268,6 +295,8 @@ namespace ompl
                     {"shortcut", "0,1"},
                     {"threads", "0:1:256"},
                     {"seed", "0:1:4294967295"},
+                    {"time_limit_s", "0.:1.:31536000."},
+                    {"build_fraction", "0.05:0.05:0.95"},
                     {"departure_s", "-31536000.:3600.:31536000."},
                     {"departure_window_s", "earliest,latest with -31536000.:3600.:31536000. each, or empty"},
                     {"goal_any_depth", "0,1"}});
@@ -375,10 +404,11 @@ namespace ompl
             }
         }
 
-        ompl::base::PlannerStatus FlowGraphPlanner::solveProblem(const FlowGraphProblem &problem,
+        ompl::base::PlannerStatus FlowGraphPlanner::solveProblem(const FlowGraphProblem &given,
                                                                  const ompl::base::PlannerTerminationCondition &ptc,
                                                                  std::chrono::steady_clock::time_point begin)
         {
+            FlowGraphProblem problem = given;
             const auto space = si_->getStateSpace();
             const auto *gliderSpace = dynamic_cast<const GliderTrimStateSpace *>(space.get());
             const auto *vectorSpace = dynamic_cast<const ompl::base::RealVectorStateSpace *>(space.get());
@@ -388,7 +418,9 @@ namespace ompl
             std::optional<std::pair<int, int>> cells;
             if (settings.cellsX > 0)
                 cells = std::make_pair(settings.cellsX, settings.cellsY);
-            const TimeOptimalDefaults defaults = chooseTimeOptimalDefaults(problem, settings.t0, window_, cells);
+            const bool partitionsFree = settings.partitions <= 0 && flow_->isTimeVarying();
+            const bool cellsFree = !cells && settings.kind == "grid";
+            TimeOptimalDefaults defaults = chooseTimeOptimalDefaults(problem, settings.t0, window_, cells);
             if (!(settings.horizon > 0.0))
                 settings.horizon = defaults.horizon;
             if (settings.partitions <= 0)
@@ -405,6 +437,14 @@ namespace ompl
             if (!flow_->isTimeVarying())
                 settings.partitions = 1;
             const StopRequest stop = [&ptc] { return ptc.eval(); };
+            std::string fit;
+            partitionSeconds_ = 0.0;
+            if (timeLimit_ > 0.0)
+            {
+                if (partitionsFree || cellsFree)
+                    fit = fitToTimeLimit(problem, settings, defaults, partitionsFree, cellsFree, begin, stop);
+                settings.buildBudget = std::max(0.0, buildFraction_ * timeLimit_ - secondsSince(begin));
+            }
 
             if (graphs_ == Graphs::GridOnly && settings.kind != "grid")
                 throw InputError(getName() + ": its synthesis needs a state-line grid, not graph '" + settings.kind +
@@ -419,6 +459,10 @@ namespace ompl
             };
             graph_ = std::make_shared<const FlowGraph>(buildFlowGraph(problem, settings, stop, settled));
             const double buildSeconds = graph_->stats().buildSeconds;
+            if (!fit.empty())
+                OMPL_INFORM("%s: %s; build %.1f s, %zu of %zu partitions evaluated%s", getName().c_str(), fit.c_str(),
+                            buildSeconds, graph_->stats().partitionsEvaluated, graph_->partitionTimes().size(),
+                            graph_->stats().budgetStopped ? " (stopped at the budget with an answer)" : "");
             if (!graph_->stats().complete)
             {
                 plan_.failureReason = "stopped by the termination condition while building the graph";
@@ -444,6 +488,10 @@ namespace ompl
             plan_.stats.set(PlanStat::BuildTime, buildSeconds);
             plan_.stats.set(PlanStat::GraphPartitionsEvaluated,
                             static_cast<double>(graph_->stats().partitionsEvaluated));
+            if (partitionSeconds_ > 0.0)
+                plan_.stats.set(PlanStat::GraphPartitionCost, partitionSeconds_);
+            if (std::isfinite(settings.buildBudget))
+                plan_.stats.set(PlanStat::GraphBuildBudget, settings.buildBudget);
             plan_.stats.set(PlanStat::TdspSolveTime, discrete_.solveSeconds);
             plan_.stats.set(PlanStat::SynthesisTime, synthesis.seconds);
             plan_.stats.set(PlanStat::SynthesisIntegrations, static_cast<double>(synthesis.integrations));
@@ -476,6 +524,90 @@ namespace ompl
             pdef_->addSolutionPath(path, !synthesis.reached, synthesis.reached ? 0.0 : miss.norm(), getName());
             return synthesis.reached ? ompl::base::PlannerStatus::EXACT_SOLUTION
                                      : ompl::base::PlannerStatus::APPROXIMATE_SOLUTION;
+        }
+
+        std::string FlowGraphPlanner::fitToTimeLimit(FlowGraphProblem &problem, FlowGraphSettings &settings,
+                                                     TimeOptimalDefaults &defaults, bool partitionsFree,
+                                                     bool cellsFree, std::chrono::steady_clock::time_point begin,
+                                                     const StopRequest &stop)
+        {
+            // The sample may take a twentieth of the limit: a few tasks per thread, timed under the machine's load.
+            const double settleSpan = expectedSettleSpan(defaults, settings.t0, window_);
+            const FlowGraphCost cost =
+                measureBuildCost(problem, settings, settleSpan, 0.05 * timeLimit_, stop);
+            const double budget = buildFraction_ * timeLimit_ - secondsSince(begin);
+            double partitionSeconds = cost.partitionSeconds;
+            const int firstPartitions = settings.partitions;
+            const auto firstCells = std::make_pair(settings.cellsX, settings.cellsY);
+            const int firstHeadings = problem.vehicle.headings;
+            const int settling = partitionsToSettle(settings.partitions, settings.horizon, settleSpan);
+            std::string reason;
+            if (partitionSeconds * settling <= budget)
+                reason = "the defaults fit in";
+            else
+            {
+                // Coarser than the flow's own time scale, edge times would describe another flow than the one the
+                // synthesis meets: the partitions go no coarser than this floor, and the cells take the rest.
+                const int fewest =
+                    partitionsFree ? std::min(settings.partitions, fewestPartitions(defaults, settings.horizon,
+                                                                                    settleSpan))
+                                   : settings.partitions;
+                const int floorSettling = partitionsToSettle(fewest, settings.horizon, settleSpan);
+                // Then fewer headings, down to one every 15 degrees: a task's cost is its controls', and on the
+                // lines of a box a coarser fan loses less than coarser cells do.
+                int &headings = problem.vehicle.headings;
+                if (!headingsSet_ && headings > kFewestHeadings && partitionSeconds * floorSettling > budget)
+                {
+                    const int fewer = std::max(
+                        kFewestHeadings,
+                        static_cast<int>(std::floor(headings * budget / (partitionSeconds * floorSettling))));
+                    partitionSeconds *= static_cast<double>(fewer) / headings;
+                    headings = fewer;
+                }
+                if (cellsFree && partitionSeconds * floorSettling > budget)
+                {
+                    const auto cells =
+                        cellsWithin(settings.cellsX, settings.cellsY, partitionSeconds, budget / floorSettling);
+                    partitionSeconds *= static_cast<double>(stateLines(cells.first, cells.second)) /
+                                        stateLines(settings.cellsX, settings.cellsY);
+                    const double horizon = settings.horizon;
+                    const bool ownEdges = settings.maxEdgeDuration == defaults.maxEdgeDuration;
+                    const bool ownTolerance = settings.shooter.tolerance == defaults.shotTolerance;
+                    defaults = chooseTimeOptimalDefaults(problem, settings.t0, window_, cells);
+                    settings.cellsX = cells.first;
+                    settings.cellsY = cells.second;
+                    settings.horizon = horizon;
+                    if (ownEdges)
+                        settings.maxEdgeDuration = defaults.maxEdgeDuration;
+                    if (ownTolerance)
+                        settings.shooter.tolerance = defaults.shotTolerance;
+                    if (partitionsFree)
+                        settings.partitions = defaults.partitions;
+                }
+                if (partitionsFree)
+                {
+                    const int finest = settings.partitions;
+                    settings.partitions = std::max(
+                        std::min(finest, fewest),
+                        partitionsWithin(finest, settings.horizon, settleSpan, partitionSeconds, budget));
+                    // Fewer partitions need not mean coarser edge times: keep the lattice the finest would have.
+                    if (settings.partitions < finest && !(settings.timeResolution > 0.0))
+                        settings.timeResolution = settings.horizon / finest / 16.0;
+                }
+                reason = "fitted to";
+            }
+            partitionSeconds_ = partitionSeconds;
+            char text[512];
+            std::snprintf(text, sizeof text,
+                          "%s the %.3g s limit (build budget %.3g s, %.0f%% of it): partitions %d, cells %d x %d, "
+                          "headings %d, ~%.3g s a partition, %d to settle the departures up to %.6g s (measured ~%.3g "
+                          "s a partition for partitions %d, cells %d x %d, headings %d, on %zu tasks in %.2f s)",
+                          reason.c_str(), timeLimit_, budget, 100.0 * buildFraction_, settings.partitions,
+                          settings.cellsX, settings.cellsY, problem.vehicle.headings, partitionSeconds,
+                          partitionsToSettle(settings.partitions, settings.horizon, settleSpan), settleSpan,
+                          cost.partitionSeconds, firstPartitions, firstCells.first, firstCells.second,
+                          firstHeadings, cost.sampled, cost.seconds);
+            return text;
         }
 
         void FlowGraphPlanner::getPlannerData(ompl::base::PlannerData &data) const

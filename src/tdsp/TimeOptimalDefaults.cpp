@@ -175,6 +175,69 @@ namespace ompl
             return values;
         }
 
+        double expectedSettleSpan(const TimeOptimalDefaults &d, double t0,
+                                  const std::optional<std::pair<double, double>> &window)
+        {
+            const ProblemScales &s = d.scales;
+            const double departures = window ? std::max(0.0, window->second - t0) : 0.0;
+            const double trip = s.distance / std::sqrt(s.vehicleSpeed * s.slowestGroundSpeed);
+            return std::min(d.horizon, departures + 1.25 * trip);
+        }
+
+        int partitionsToSettle(int partitions, double horizon, double settleSpan)
+        {
+            if (partitions <= 1 || !(horizon > 0.0))
+                return std::max(1, partitions);
+            const double needed = std::ceil(settleSpan / horizon * partitions - 1e-9);
+            const int chunk = std::max(1, partitions / 16);
+            const int chunks = static_cast<int>(std::ceil(std::max(1.0, needed) / chunk));
+            return std::min(partitions, chunks * chunk);
+        }
+
+        int partitionsWithin(int most, double horizon, double settleSpan, double partitionSeconds, double budget)
+        {
+            for (int q = std::max(1, most); q > 1; --q)
+                if (partitionsToSettle(q, horizon, settleSpan) * partitionSeconds <= budget)
+                    return q;
+            // Nothing fits: as few evaluated as can be, and as fine as that allows.
+            for (int q = std::max(1, most); q > 1; --q)
+                if (partitionsToSettle(q, horizon, settleSpan) == 1)
+                    return q;
+            return 1;
+        }
+
+        int fewestPartitions(const TimeOptimalDefaults &d, double horizon, double settleSpan)
+        {
+            const double width = d.scales.forecastStep ? 0.5 * *d.scales.forecastStep : 0.25 * settleSpan;
+            if (!(width > 0.0) || !(horizon > 0.0))
+                return 1;
+            return std::clamp(static_cast<int>(std::ceil(horizon / width - 1e-9)), 1, 10000);
+        }
+
+        int stateLines(int cellsX, int cellsY)
+        {
+            return cellsX * (cellsY - 1) + cellsY * (cellsX - 1);
+        }
+
+        std::pair<int, int> cellsWithin(int cellsX, int cellsY, double partitionSeconds, double budget)
+        {
+            if (!(partitionSeconds > budget))
+                return {cellsX, cellsY};
+            const double lines = stateLines(cellsX, cellsY);
+            if (!(lines > 0.0))
+                return {cellsX, cellsY};
+            std::pair<int, int> best{std::min(cellsX, 2), std::min(cellsY, 2)};
+            // Shrink both sides alike, so the cells keep their shape, to the largest grid within the budget.
+            for (double f = 1.0; f > 0.0; f -= 1.0 / 64.0)
+            {
+                const int x = std::max(std::min(cellsX, 2), static_cast<int>(std::lround(cellsX * f)));
+                const int y = std::max(std::min(cellsY, 2), static_cast<int>(std::lround(cellsY * f)));
+                if (partitionSeconds * stateLines(x, y) / lines <= budget)
+                    return {x, y};
+            }
+            return best;
+        }
+
         std::string describeScales(const ProblemScales &s)
         {
             std::string out = "V " + format("%.3g m/s", s.vehicleSpeed) + ", current up to " +

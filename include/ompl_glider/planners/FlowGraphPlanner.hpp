@@ -2,6 +2,7 @@
 #define OMPL_GLIDER_PLANNERS_FLOW_GRAPH_PLANNER_
 
 #include <ompl/base/Planner.h>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include "ompl_glider/tdsp/BranchingSynthesis.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
 #include "ompl_glider/tdsp/Synthesis.hpp"
+#include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
 
 namespace ompl
 {
@@ -23,7 +25,8 @@ namespace ompl
             samples give the goal position, its threshold the tolerance. It declares the graph's, the vehicle's
             controls', the departure's and the threads' parameters; the settings that depend on the problem's size
             (horizon_s, partitions, cells, max_edge_duration_s, shot_tolerance_m) start at 0 or "auto" and are then
-            chosen from the scenario's scales by chooseTimeOptimalDefaults; the plan's stats record what was used. A
+            chosen from the scenario's scales by chooseTimeOptimalDefaults and, given the time limit (time_limit_s), fitted
+            to it from the measured cost of the build's tasks; the plan's stats record what was used. A
             failure anywhere in the pipeline (a worker thread's included) is returned as the plan's failure reason,
             never thrown. */
         class FlowGraphPlanner : public ompl::base::Planner
@@ -56,6 +59,15 @@ namespace ompl
             double getDeparture() const { return departure_; }
             /** \brief Departure window [earliest, latest] (s): plan for the policy's best departure in it. */
             void setDepartureWindow(const std::optional<std::pair<double, double>> &window) { window_ = window; }
+            /** \brief The time limit solve()'s termination condition stands for (s), which OMPL's condition does not
+                tell; 0 (default) = unknown. When known, the graph's partitions and cells that are left to the defaults
+                are fitted so that the build ends within buildFraction() of it (see solve()). */
+            void setTimeLimit(double seconds) { timeLimit_ = seconds; }
+            /** \brief The time limit the build is fitted to (s); 0 = unknown. */
+            double getTimeLimit() const { return timeLimit_; }
+            /** \brief The share of the time limit the graph's build may take (the rest is the policy's, the
+                synthesis's and the plan's). */
+            double buildFraction() const { return buildFraction_; }
             /** \brief If true a glider reaches the goal at any depth (also when the goal is a GliderGoal that says
                 so). */
             void setGoalAnyDepth(bool anyDepth) { goalAnyDepth_ = anyDepth; }
@@ -102,6 +114,19 @@ namespace ompl
             double departure_{0.0};
             std::optional<std::pair<double, double>> window_;
             bool goalAnyDepth_{false};
+            /** Fit what is left to the defaults (partitions if \a partitionsFree, cells if \a cellsFree, the
+                headings unless set) in \a settings and \a problem to the time limit: time a sample of the build's
+                tasks, then coarsen the partitions to their floor, the headings to 24 and the cells, in that order,
+                until the build's expected time fits. Returns the choice and its reason in words. */
+            std::string fitToTimeLimit(FlowGraphProblem &problem, FlowGraphSettings &settings,
+                                       TimeOptimalDefaults &defaults, bool partitionsFree, bool cellsFree,
+                                       std::chrono::steady_clock::time_point begin, const StopRequest &stop);
+
+            double timeLimit_{0.0};
+            bool headingsSet_{false};
+            double buildFraction_{0.4};
+            /** Measured by the last fit (0 when none ran). */
+            double partitionSeconds_{0.0};
             /** Parameter shortcut: try shortcutToGoal on the synthesised path. */
             bool shortcut_{true};
             std::shared_ptr<const FlowGraph> graph_;

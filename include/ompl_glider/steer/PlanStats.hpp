@@ -110,6 +110,11 @@ namespace ompl
             GraphPartitions,
             /** \brief Flow graph: partitions evaluated before the build settled. */
             GraphPartitionsEvaluated,
+            /** \brief Flow graph: wall time one departure partition was expected to take, from a timed sample of
+                its tasks (s). */
+            GraphPartitionCost,
+            /** \brief Flow graph: the share of the time limit its build was fitted to (s). */
+            GraphBuildBudget,
             /** \brief Flow graph: pieces of the edge travel-time functions after merging. */
             GraphPieces,
             /** \brief Flow graph: tolerance within which neighbouring pieces merge (s). */

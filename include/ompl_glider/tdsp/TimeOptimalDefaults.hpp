@@ -97,6 +97,34 @@ namespace ompl
         std::vector<std::pair<std::string, std::string>> defaultParameters(const TimeOptimalDefaults &defaults,
                                                                            bool lattice, bool rrt);
 
+        /** \brief The departures after t0 (s) whose answers a build must settle to plan from \a t0 or in \a window
+            (the window's width, or 0), plus a quarter more than the expected trip for the synthesis: 1.25 distance /
+            sqrt(V (slowest ground speed)), between the trip without current and the slowest progress's; at most the
+            horizon. */
+        double expectedSettleSpan(const TimeOptimalDefaults &defaults, double t0,
+                                  const std::optional<std::pair<double, double>> &window);
+
+        /** \brief Departure partitions a build of \a partitions over \a horizon evaluates, in chunks of a sixteenth,
+            before the answers over \a settleSpan are settled. */
+        int partitionsToSettle(int partitions, double horizon, double settleSpan);
+
+        /** \brief The most partitions, at most \a most, whose evaluation until settled (partitionsToSettle) at
+            \a partitionSeconds each fits in \a budget (s); when none does, the most that settle in one partition. */
+        int partitionsWithin(int most, double horizon, double settleSpan, double partitionSeconds, double budget);
+
+        /** \brief The fewest partitions a build fitted to a time limit keeps over \a horizon: pieces of at most
+            half the forecast step (the defaults' own bound from the flow), or, without a forecast step, a quarter of
+            \a settleSpan. */
+        int fewestPartitions(const TimeOptimalDefaults &defaults, double horizon, double settleSpan);
+
+        /** \brief State lines of a grid of \a cellsX by \a cellsY cells (each a build task per partition). */
+        int stateLines(int cellsX, int cellsY);
+
+        /** \brief The grid, in the proportions of \a cellsX by \a cellsY and at least 2 by 2, whose partition costs
+            at most \a budget (s) when \a cellsX by \a cellsY costs \a partitionSeconds: a partition's cost is its
+            state lines' (stateLines). */
+        std::pair<int, int> cellsWithin(int cellsX, int cellsY, double partitionSeconds, double budget);
+
         /** \brief The scales in words, for summaries: "V 1 m/s, current up to 0.5 m/s, ...". */
         std::string describeScales(const ProblemScales &scales);
     }  // namespace glider
