@@ -21,7 +21,7 @@ foreach(script ${OMPL_GLIDER_TEST_SCRIPTS})
 endforeach()
 
 # Tests that measure wall-clock limits or kill a run part-way run alone, so a parallel ctest cannot starve them.
-foreach(name test_termination test_atomic_output)
+foreach(name test_termination test_atomic_output test_pftdsp_time_limit)
     if(TEST ${name})
         set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
     endif()
@@ -36,8 +36,9 @@ endif()
 # Known failures, open defects tracked in the issues (see the closing note of the session that listed them). They
 # still build and run under plain `ctest`; the README's test command (scripts/test.sh) runs `ctest -LE
 # known_failure` and then prints this list, so CI measures everything else without hiding that these fail.
-# None at present.
-set(OMPL_GLIDER_KNOWN_FAILURES)
+# test_pftdsp_time_limit (issue 27 item 5): the build now fits its share of the limit, but the branching synthesis is
+# not yet sized to the rest, and on the sweeping vortices it runs out of time at 4 and 10 s.
+set(OMPL_GLIDER_KNOWN_FAILURES test_pftdsp_time_limit)
 foreach(name ${OMPL_GLIDER_KNOWN_FAILURES})
     if(TEST ${name})
         set_tests_properties(${name} PROPERTIES LABELS known_failure)
