@@ -12,6 +12,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <boost/math/constants/constants.hpp>
+#include <chrono>
 #include <cmath>
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
@@ -129,6 +130,29 @@ BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)
     // The summary (summary.txt prints the notes) says it is not met, and why.
     BOOST_TEST(hasNote(outcome, "arrive by  t = ", ": NOT MET; no plan arrives by t = "));
     BOOST_TEST(hasNote(outcome, "arrive by  t = ", outcome.plan.failureReason));
+}
+
+BOOST_AUTO_TEST_CASE(a_deadline_search_keeps_the_time_limit_for_the_whole_command)
+{
+    // No batch limit: every solve would run to its time limit, and an impossible deadline makes the search try
+    // price after price. Measured after the stop, the whole search overshoots the 4 s limit by no more than its
+    // solves' stops (a few polls each), with slack for a loaded machine.
+    const Mission free = mission("{type: none}");
+    const double fastest = (900.0 - 2.0) / free.glider.maxHorizontalSpeed();
+    std::string text = scenarioText("{type: none}", ", arrive_by_s: " + std::to_string(0.5 * fastest), "");
+    const std::string limited = "max_batches: 2, ", limit = "time_limit_s: 60";
+    text.erase(text.find(limited), limited.size());
+    text.replace(text.find(limit), limit.size(), "time_limit_s: 4");
+    const Mission bounded = makeMission(loadScenarioFromString(text, "tradeoff.yaml", "."));
+    const auto started = std::chrono::steady_clock::now();
+    const MissionOutcome outcome = planMission(bounded);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    BOOST_TEST_MESSAGE("deadline search in " << seconds << " s of 4 s");
+    BOOST_TEST(seconds - 4.0 < 2.0);
+    BOOST_TEST(!outcome.plan.solved);
+    BOOST_TEST(outcome.plan.failureReason.find("no plan arrives by t = ") != std::string::npos,
+               outcome.plan.failureReason);
+    BOOST_TEST(hasNote(outcome, "deadline   departing at t = 0 s: ", " of 4.0 s; "));
 }
 
 BOOST_AUTO_TEST_CASE(the_best_departure_is_the_cheapest_of_the_window_and_rides_the_tide)

@@ -1,6 +1,7 @@
 #include "ompl_glider/app/Tradeoff.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include "ompl_glider/app/Replay.hpp"
@@ -22,6 +23,16 @@ namespace ompl
             constexpr int priceBisections = 4;
             /** Most departures a best-departure search plans. */
             constexpr int maxDepartures = 9;
+            /** Shares of a deadline search's wall-time budget: the first solve's, each later solve's share of what is
+                left, and the least left worth another solve. */
+            constexpr double firstShare = 0.4, laterShare = 0.35, leastShare = 0.05;
+
+            using Clock = std::chrono::steady_clock;
+
+            double secondsSince(Clock::time_point start)
+            {
+                return std::chrono::duration<double>(Clock::now() - start).count();
+            }
 
             double arrival(const Plan &plan)
             {
@@ -46,11 +57,13 @@ namespace ompl
             };
 
             /** solveMission with the hotel load raised by \a price (W), the plan's hotel energy recounted with the
-                true load (the other terms do not depend on it). */
-            Solved solvePriced(const Mission &mission, double price)
+                true load (the other terms do not depend on it), within \a timeLimit (s) when given. */
+            Solved solvePriced(const Mission &mission, double price, std::optional<double> timeLimit = std::nullopt)
             {
                 Mission priced = mission;
                 priced.energy.hotelW += price;
+                if (timeLimit)
+                    priced.timeLimit = *timeLimit;
                 Solved s;
                 s.plan = solveMission(priced, &s.replay);
                 if (price > 0.0)
@@ -73,12 +86,21 @@ namespace ompl
                 std::vector<TradeoffPoint> front;
                 int solves{0};
                 double topPrice{0.0};
+                /** Whether the budget ended the price search before its highest price. */
+                bool cut{false};
+                /** Wall time (s) of the search. */
+                double seconds{0.0};
             };
 
-            DeadlineResult planByDeadline(const Mission &mission)
+            /** The least-energy plan by the deadline within \a budget (s) of wall time in all: the first solve takes
+                a share of it, each later one a share of what is left, and the search ends when too little is left
+                for a solve to say anything. */
+            DeadlineResult planByDeadline(const Mission &mission, double budget)
             {
                 DeadlineResult r;
                 const double deadline = *mission.goal.arriveBy;
+                const auto started = Clock::now();
+                auto left = [&] { return budget - secondsSince(started); };
                 const bool priced =
                     mission.objective == ObjectiveKind::Energy && mission.vehicle == VehicleKind::Glider;
                 std::optional<Solved> onTime, fastest;
@@ -98,12 +120,16 @@ namespace ompl
                         onTime = s;
                     return inTime;
                 };
-                auto run = [&](double price) { return record(solvePriced(mission, price), price); };
-                Solved first = solvePriced(mission, 0.0);
+                // A priced solve is a full plan at another trade, so a third of the rest is enough for each; the
+                // price-free first one takes 40 %, since it is the answer whenever the deadline is easy.
+                auto run = [&](double price)
+                { return record(solvePriced(mission, price, laterShare * left()), price); };
+                Solved first = solvePriced(mission, 0.0, firstShare * budget);
                 if (!first.plan.solved)
                 {
                     ++r.solves;
                     r.best = std::move(first);
+                    r.seconds = secondsSince(started);
                     return r;
                 }
                 if (!record(first, 0.0) && priced)
@@ -112,13 +138,16 @@ namespace ompl
                     double late = 0.0;
                     double early = std::max(mission.energy.hotelW, first.plan.energy.total() / first.plan.duration());
                     bool found = false;
-                    for (int k = 0; k <= priceGrowthSteps && !interruptRequested(); ++k, early *= priceGrowth)
+                    auto more = [&] { return !interruptRequested() && left() > leastShare * budget; };
+                    int k = 0;
+                    for (; k <= priceGrowthSteps && more(); ++k, early *= priceGrowth)
                     {
                         if ((found = run(early)))
                             break;
                         late = early;
                     }
-                    for (int k = 0; found && k < priceBisections && !interruptRequested(); ++k)
+                    r.cut = !found && k <= priceGrowthSteps;
+                    for (int k = 0; found && k < priceBisections && more(); ++k)
                     {
                         const double mid = late > 0.0 ? std::sqrt(late * early) : early / priceGrowth;
                         if (run(mid))
@@ -134,11 +163,13 @@ namespace ompl
                     r.best = *fastest;
                     r.best.plan.solved = false;
                     r.best.plan.approximate = true;
-                    r.best.plan.failureReason = "no plan arrives by " + hours(deadline) + "; the fastest takes " +
+                    r.best.plan.failureReason = std::string(r.cut ? "within the time limit, " : "") +
+                                                "no plan arrives by " + hours(deadline) + "; the fastest takes " +
                                                 secondsAndHours(fastest->plan.duration()) + ", arriving at " +
                                                 hours(arrival(fastest->plan));
                 }
                 r.front = nondominated(std::move(r.front));
+                r.seconds = secondsSince(started);
                 return r;
             }
 
@@ -232,8 +263,11 @@ namespace ompl
                 outcome.notes.push_back("departures " + why);
             }
             std::optional<Solved> best;
-            for (const double departure : departures)
+            // A deadline search keeps the mission's time limit for the whole command, shared by the departures.
+            const auto started = Clock::now();
+            for (std::size_t index = 0; index < departures.size(); ++index)
             {
+                const double departure = departures[index];
                 if (interruptRequested())
                     break;
                 Mission one = mission;
@@ -243,10 +277,13 @@ namespace ompl
                 Solved s;
                 if (mission.goal.arriveBy)
                 {
-                    DeadlineResult r = planByDeadline(one);
+                    const double budget = std::max(0.0, mission.timeLimit - secondsSince(started)) /
+                                          static_cast<double>(departures.size() - index);
+                    DeadlineResult r = planByDeadline(one, budget);
                     outcome.notes.push_back(formatNumber("deadline   departing at t = %.0f s: ", departure) +
                                             std::to_string(r.solves) + " solves at time prices up to " +
-                                            formatNumber("%.3g W", r.topPrice) + "; " +
+                                            formatNumber("%.3g W", r.topPrice) + formatNumber(" in %.1f s", r.seconds) +
+                                            formatNumber(" of %.1f s; ", budget) +
                                             (r.best.plan.solved ? "arrives in time" : r.best.plan.failureReason));
                     // The front belongs to the departure that wins.
                     if (!best || (r.best.plan.solved &&
