@@ -37,7 +37,7 @@ endif()
 # still build and run under plain `ctest`; the README's test command (scripts/test.sh) runs `ctest -LE
 # known_failure` and then prints this list, so CI measures everything else without hiding that these fail.
 # test_pftdsp_time_limit (issue 27 item 5): the build now fits its share of the limit, but the branching synthesis is
-# not yet sized to the rest, and on the sweeping vortices it runs out of time at 4 and 10 s.
+# not yet sized to the rest, and on the sweeping vortices it ran out of time at 1.5 s and at 4 s.
 set(OMPL_GLIDER_KNOWN_FAILURES test_pftdsp_time_limit)
 foreach(name ${OMPL_GLIDER_KNOWN_FAILURES})
     if(TEST ${name})
