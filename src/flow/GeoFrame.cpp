@@ -2,6 +2,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
+#include <Eigen/LU>
 #include <cmath>
 #include "ompl_glider/util/Error.hpp"
 
@@ -33,6 +34,9 @@ namespace ompl
                 a0 = n0 * cosPhi0;
                 b0 = n0 * (1.0 - e2) * sinPhi0;
             }
+
+            /** The closed form at (phi, dlambda) (rad): (x, y) (m) and its Jacobian d(x, y)/d(phi, dlambda). */
+            void closedForm(double phi, double dl, Eigen::Vector2d &xy, Eigen::Matrix2d &jacobian) const;
 
             GeographicLib::LocalCartesian local;
             double a, e2, lon0Rad, sinPhi0, cosPhi0, a0{0.0}, b0{0.0};
@@ -71,30 +75,49 @@ namespace ompl
             return {x, y};
         }
 
+        void GeoFrame::Impl::closedForm(double phi, double dl, Eigen::Vector2d &xy, Eigen::Matrix2d &jacobian) const
+        {
+            const double sp = std::sin(phi), cp = std::cos(phi), sl = std::sin(dl), cl = std::cos(dl);
+            const double w2 = 1.0 - e2 * sp * sp;
+            const double n = a / std::sqrt(w2);
+            const double meridian = n * (1.0 - e2) / w2;
+            const double A = n * cp, B = n * (1.0 - e2) * sp;
+            xy << A * sl, -sinPhi0 * (A * cl - a0) + cosPhi0 * (B - b0);
+            // dA/dphi = -M sin(phi), dB/dphi = M cos(phi).
+            jacobian << -meridian * sp * sl, A * cl, sinPhi0 * meridian * sp * cl + cosPhi0 * meridian * cp,
+                sinPhi0 * A * sl;
+        }
+
         Eigen::Vector2d GeoFrame::refineGeographic(double x, double y, const Eigen::Vector2d &guess,
                                                    int iterations) const
         {
             const Impl &m = *impl_;
             double phi = guess.y() * degree;
             double dl = guess.x() * degree - m.lon0Rad;
+            Eigen::Vector2d xy;
+            Eigen::Matrix2d j;
             for (int i = 0; i < iterations; ++i)
             {
-                const double sp = std::sin(phi), cp = std::cos(phi), sl = std::sin(dl), cl = std::cos(dl);
-                const double w2 = 1.0 - m.e2 * sp * sp;
-                const double n = m.a / std::sqrt(w2);
-                const double meridian = n * (1.0 - m.e2) / w2;
-                const double A = n * cp, B = n * (1.0 - m.e2) * sp;
-                const double fx = A * sl - x;
-                const double fy = -m.sinPhi0 * (A * cl - m.a0) + m.cosPhi0 * (B - m.b0) - y;
-                // dA/dphi = -M sin(phi), dB/dphi = M cos(phi).
-                const double jxPhi = -meridian * sp * sl, jxLam = A * cl;
-                const double jyPhi = m.sinPhi0 * meridian * sp * cl + m.cosPhi0 * meridian * cp;
-                const double jyLam = m.sinPhi0 * A * sl;
-                const double det = jxPhi * jyLam - jxLam * jyPhi;
-                phi -= (jyLam * fx - jxLam * fy) / det;
-                dl -= (-jyPhi * fx + jxPhi * fy) / det;
+                m.closedForm(phi, dl, xy, j);
+                const double fx = xy.x() - x, fy = xy.y() - y;
+                const double det = j(0, 0) * j(1, 1) - j(0, 1) * j(1, 0);
+                phi -= (j(1, 1) * fx - j(0, 1) * fy) / det;
+                dl -= (-j(1, 0) * fx + j(0, 0) * fy) / det;
             }
             return {(m.lon0Rad + dl) / degree, phi / degree};
+        }
+
+        Eigen::Matrix2d GeoFrame::geographicJacobian(double lon, double lat) const
+        {
+            Eigen::Vector2d xy;
+            Eigen::Matrix2d jacobian;
+            impl_->closedForm(lat * degree, lon * degree - impl_->lon0Rad, xy, jacobian);
+            // The inverse's rows are (phi, dlambda); (lon, lat) in degrees swaps them.
+            const Eigen::Matrix2d inverse = jacobian.inverse() / degree;
+            Eigen::Matrix2d out;
+            out.row(0) = inverse.row(1);
+            out.row(1) = inverse.row(0);
+            return out;
         }
 
         Eigen::Vector2d GeoFrame::toGeographic(double x, double y) const

@@ -16,6 +16,49 @@ namespace ompl
                 contact) to its neighbours despite rounding in the coordinate transforms. */
             constexpr double snap = 1e-9;
 
+            /** Within this fraction of a cell of a grid line the fast lookup hands over to the exact inverse: the
+                snapping above and the coverage test then decide as in the reference, since the Hermite table's
+                error is far smaller (GriddedFlow's constructor checks that for the grid's finest step). */
+            constexpr double gridLineGuard = 1e-6;
+
+            /** Axis::settle() of a continuous index on an axis of n nodes, less its coverage flag and its libm call:
+                the same lower node and fraction. */
+            inline void settleInline(double s, std::size_t n, std::size_t &i, double &f)
+            {
+                if (n == 1)
+                {
+                    i = 0;
+                    f = 0.0;
+                    return;
+                }
+                s = std::clamp(s, 0.0, static_cast<double>(n - 1));
+                std::size_t k = static_cast<std::size_t>(s);  // floor, s >= 0
+                f = s - static_cast<double>(k);
+                if (f < snap)
+                    f = 0.0;
+                else if (1.0 - f < snap)
+                {
+                    ++k;
+                    f = 0.0;
+                }
+                if (k > n - 2)
+                {
+                    k = n - 2;
+                    f = 1.0;
+                }
+                i = k;
+            }
+
+            /** The lower node and fraction of a horizontal index well inside a cell (more than the guard from its
+                grid lines, hence inside the coverage), where no snapping applies; false anywhere else. */
+            inline bool settleInsideCell(double s, std::size_t n, std::size_t &i, double &f)
+            {
+                if (!(s > gridLineGuard && s < static_cast<double>(n - 1) - gridLineGuard))
+                    return false;
+                i = static_cast<std::size_t>(s);
+                f = s - static_cast<double>(i);
+                return f > gridLineGuard && f < 1.0 - gridLineGuard;
+            }
         }  // namespace
 
         // ------------------------------------------------------------------------------ GeographicMapping
@@ -58,6 +101,68 @@ namespace ompl
             for (int j = 0; j < ny_; ++j)
                 for (int i = 0; i < nx_; ++i)
                     table_[static_cast<std::size_t>(j) * nx_ + i] = frame_.toGeographic(x0_ + i * step, y0_ + j * step);
+
+            // The Hermite table's error falls as h^4 / R^3 (below a micrometre at 128 nodes a side over a forecast
+            // of a few hundred kilometres), so it can be coarser than the bilinear one and stay in cache.
+            const double hermiteStep = std::max(std::max(xMax - xMin, yMax - yMin) / 127.0, 100.0);
+            hermiteNx_ = static_cast<int>(std::ceil((xMax - xMin) / hermiteStep)) + 1;
+            hermiteNy_ = static_cast<int>(std::ceil((yMax - yMin) / hermiteStep)) + 1;
+            hermiteInvStep_ = 1.0 / hermiteStep;
+            // Per node: (lon, lat) and its derivatives along x, y and xy, scaled by the step to their powers.
+            // d2/dxdy has no handy closed form: a central difference of the exact Jacobian, whose O(delta^2) error
+            // the cross term's small basis (at most 1/81) leaves far below the bound.
+            struct Node
+            {
+                Eigen::Vector2d value, dx, dy, dxy;
+            };
+            std::vector<Node> nodes(static_cast<std::size_t>(hermiteNx_) * hermiteNy_);
+            const double delta = 0.1 * hermiteStep;
+            auto jacobianAt = [&](double x, double y)
+            {
+                const Eigen::Vector2d g = frame_.toGeographic(x, y);
+                return frame_.geographicJacobian(g.x(), g.y());
+            };
+            for (int j = 0; j < hermiteNy_; ++j)
+                for (int i = 0; i < hermiteNx_; ++i)
+                {
+                    const double x = x0_ + i * hermiteStep, y = y0_ + j * hermiteStep;
+                    Node &node = nodes[static_cast<std::size_t>(j) * hermiteNx_ + i];
+                    node.value = frame_.toGeographic(x, y);
+                    const Eigen::Matrix2d jacobian = frame_.geographicJacobian(node.value.x(), node.value.y());
+                    node.dx = hermiteStep * jacobian.col(0);
+                    node.dy = hermiteStep * jacobian.col(1);
+                    node.dxy = hermiteStep * hermiteStep *
+                               (jacobianAt(x, y + delta) - jacobianAt(x, y - delta)).col(0) / (2.0 * delta);
+                }
+            // The bicubic's coefficients C = M F M^T of the Hermite data F of the cell's four corners.
+            const double m[4][4] = {{1, 0, 0, 0}, {0, 0, 1, 0}, {-3, 3, -2, -1}, {2, -2, 1, 1}};
+            hermite_.resize(static_cast<std::size_t>(hermiteNx_ - 1) * (hermiteNy_ - 1));
+            for (int j = 0; j + 1 < hermiteNy_; ++j)
+                for (int i = 0; i + 1 < hermiteNx_; ++i)
+                {
+                    auto corner = [&](int a, int b) -> const Node &
+                    { return nodes[static_cast<std::size_t>(j + b) * hermiteNx_ + i + a]; };
+                    // F[r][c]: rows (f(0, .), f(1, .), fu(0, .), fu(1, .)), columns (at v = 0, v = 1, fv at 0, 1).
+                    Eigen::Vector2d f[4][4];
+                    for (int a = 0; a < 2; ++a)
+                        for (int b = 0; b < 2; ++b)
+                        {
+                            f[a][b] = corner(a, b).value;
+                            f[a][2 + b] = corner(a, b).dy;
+                            f[2 + a][b] = corner(a, b).dx;
+                            f[2 + a][2 + b] = corner(a, b).dxy;
+                        }
+                    HermiteCell &cell = hermite_[static_cast<std::size_t>(j) * (hermiteNx_ - 1) + i];
+                    for (int a = 0; a < 4; ++a)
+                        for (int b = 0; b < 4; ++b)
+                        {
+                            Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+                            for (int r = 0; r < 4; ++r)
+                                for (int c = 0; c < 4; ++c)
+                                    sum += m[a][r] * f[r][c] * m[b][c];
+                            cell[4 * a + b] = sum;
+                        }
+                }
         }
 
         Eigen::Vector2d GeographicMapping::toGrid(double x, double y) const
@@ -71,6 +176,20 @@ namespace ompl
                 (1 - fy) * ((1 - fx) * row[0] + fx * row[1]) + fy * ((1 - fx) * row[nx_] + fx * row[nx_ + 1]);
             const Eigen::Vector2d exact = frame_.refineGeographic(x, y, guess, newtonSteps_);
             return exact.allFinite() ? exact : guess;
+        }
+
+        Eigen::Vector2d GeographicMapping::toGridTabulated(double x, double y) const
+        {
+            const double sx = (x - x0_) * hermiteInvStep_, sy = (y - y0_) * hermiteInvStep_;
+            if (!(sx >= 0.0 && sx <= hermiteNx_ - 1.0 && sy >= 0.0 && sy <= hermiteNy_ - 1.0))
+                return toGrid(x, y);
+            const int i = std::min(static_cast<int>(sx), hermiteNx_ - 2), j = std::min(static_cast<int>(sy), hermiteNy_ - 2);
+            const double u = sx - i, v = sy - j;
+            const HermiteCell &c = hermite_[static_cast<std::size_t>(j) * (hermiteNx_ - 1) + i];
+            Eigen::Vector2d along[4];
+            for (int a = 0; a < 4; ++a)
+                along[a] = c[4 * a] + v * (c[4 * a + 1] + v * (c[4 * a + 2] + v * c[4 * a + 3]));
+            return along[0] + u * (along[1] + u * (along[2] + u * along[3]));
         }
 
         // ------------------------------------------------------------------------------ GriddedFlow::Axis
@@ -100,9 +219,55 @@ namespace ompl
                         uniform = false;
                 invStep = 1.0 / step;
             }
+            buckets.clear();
+            if (v.size() > 1 && !uniform)
+            {
+                // A bucket as wide as the finest spacing holds at most one node beyond its lower one; 4096 buckets
+                // at most, so an axis with a tiny spacing somewhere takes a few steps more instead.
+                double finest = v.back() - v.front();
+                for (std::size_t i = 1; i < v.size(); ++i)
+                    finest = std::min(finest, v[i] - v[i - 1]);
+                const double count = std::min(std::ceil((v.back() - v.front()) / finest), 4096.0);
+                invBucket = count / (v.back() - v.front());
+                buckets.resize(static_cast<std::size_t>(count) + 1);
+                std::size_t k = 0;
+                for (std::size_t b = 0; b < buckets.size(); ++b)
+                {
+                    const double start = v.front() + static_cast<double>(b) / invBucket;
+                    while (k + 2 < v.size() && v[k + 1] <= start)
+                        ++k;
+                    buckets[b] = static_cast<std::uint32_t>(k);
+                }
+            }
         }
 
-        bool GriddedFlow::Axis::locate(double q, std::size_t &i, double &f) const
+        double GriddedFlow::Axis::index(double q) const
+        {
+            const std::size_t n = values.size();
+            if (n == 1)
+                return 0.0;
+            if (uniform)
+                return (q - first) * invStep;
+            const auto it = std::upper_bound(values.begin(), values.end(), q);
+            const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - values.begin(), 1) - 1, n - 2);
+            return static_cast<double>(k) + (q - values[k]) / (values[k + 1] - values[k]);
+        }
+
+        inline double GriddedFlow::Axis::indexFast(double q) const
+        {
+            if (uniform)
+                return (q - first) * invStep;
+            if (buckets.empty())
+                return index(q);
+            const double b = std::clamp((q - first) * invBucket, 0.0, static_cast<double>(buckets.size() - 1));
+            std::size_t k = buckets[static_cast<std::size_t>(b)];
+            // As upper_bound: the last node at or below q, at most the second last.
+            while (k + 2 < values.size() && values[k + 1] <= q)
+                ++k;
+            return static_cast<double>(k) + (q - values[k]) / (values[k + 1] - values[k]);
+        }
+
+        bool GriddedFlow::Axis::settle(double s, std::size_t &i, double &f) const
         {
             const std::size_t n = values.size();
             if (n == 1)
@@ -110,16 +275,6 @@ namespace ompl
                 i = 0;
                 f = 0.0;
                 return true;
-            }
-            double s;
-            if (uniform)
-                s = (q - first) * invStep;
-            else
-            {
-                const auto it = std::upper_bound(values.begin(), values.end(), q);
-                const std::size_t k =
-                    std::min<std::size_t>(std::max<std::ptrdiff_t>(it - values.begin(), 1) - 1, n - 2);
-                s = static_cast<double>(k) + (q - values[k]) / (values[k + 1] - values[k]);
             }
             const double last = static_cast<double>(n - 1);
             const bool inside = s >= -snap && s <= last + snap;
@@ -232,6 +387,13 @@ namespace ompl
                 extent_.lower.head<2>() << x_.values.front(), y_.values.front();
                 extent_.upper.head<2>() << x_.values.back(), y_.values.back();
             }
+            // The table serves the fast lookup when its error is a small part of the guard on the finest cell.
+            geographic_ = dynamic_cast<const GeographicMapping *>(mapping_.get());
+            for (const Axis *axis : {&x_, &y_})
+                for (std::size_t i = 1; i < axis->size(); ++i)
+                    if (axis->values[i] - axis->values[i - 1] < 100.0 * GeographicMapping::tabulatedError() / gridLineGuard)
+                        geographic_ = nullptr;
+
             extent_.lower.z() = std::min(0.0, depths_.front());
             extent_.upper.z() = depths_.back();
             if (beyond_ == BeyondWindow::Error)
@@ -241,25 +403,68 @@ namespace ompl
             }
         }
 
-        GriddedFlow::Stencil GriddedFlow::stencil(const Eigen::Vector3d &p) const
+        GriddedFlow::GriddedFlow(const GriddedFlow &flow, Lookup lookup) : GriddedFlow(flow)
         {
-            double a = p.x(), b = p.y();
-            if (mapping_)
-            {
-                const Eigen::Vector2d g = mapping_->toGrid(a, b);
-                a = g.x();
-                b = g.y();
-            }
-            Stencil s;
+            lookup_ = lookup;
+        }
+
+        void GriddedFlow::setSteps(Cell &c) const
+        {
+            c.step[0] = nx_ > 1 ? 1 : 0;
+            c.step[1] = ny_ > 1 ? nx_ : 0;
+            c.step[2] = nz_ > 1 ? nx_ * ny_ : 0;
+        }
+
+        GriddedFlow::Cell GriddedFlow::cellAt(double a, double b, double z) const
+        {
+            Cell c;
             std::size_t ix, iy, iz;
-            double fx, fy, fz;
-            s.inside = x_.locate(a, ix, fx) & y_.locate(b, iy, fy);
-            z_.locate(p.z(), iz, fz);
-            s.base = (iz * ny_ + iy) * nx_ + ix;
-            s.step[0] = nx_ > 1 ? 1 : 0;
-            s.step[1] = ny_ > 1 ? nx_ : 0;
-            s.step[2] = nz_ > 1 ? nx_ * ny_ : 0;
-            const double wx[2] = {1.0 - fx, fx}, wy[2] = {1.0 - fy, fy}, wz[2] = {1.0 - fz, fz};
+            c.inside = x_.locate(a, ix, c.f[0]) & y_.locate(b, iy, c.f[1]);
+            z_.locate(z, iz, c.f[2]);
+            c.base = (iz * ny_ + iy) * nx_ + ix;
+            setSteps(c);
+            return c;
+        }
+
+        GriddedFlow::Cell GriddedFlow::referenceCell(const Eigen::Vector3d &p) const
+        {
+            if (!mapping_)
+                return cellAt(p.x(), p.y(), p.z());
+            const Eigen::Vector2d g = mapping_->toGrid(p.x(), p.y());
+            return cellAt(g.x(), g.y(), p.z());
+        }
+
+        inline bool GriddedFlow::fastHorizontal(const Eigen::Vector3d &p, std::size_t &ix, double &fx, std::size_t &iy,
+                                                double &fy) const
+        {
+            Eigen::Vector2d g(p.x(), p.y());
+            if (geographic_)
+                g = geographic_->toGridTabulated(p.x(), p.y());
+            else if (mapping_)
+                g = mapping_->toGrid(p.x(), p.y());
+            return settleInsideCell(x_.indexFast(g.x()), nx_, ix, fx) && settleInsideCell(y_.indexFast(g.y()), ny_, iy, fy);
+        }
+
+        GriddedFlow::Cell GriddedFlow::fastCell(const Eigen::Vector3d &p) const
+        {
+            Cell c;
+            std::size_t ix, iy, iz;
+            if (!fastHorizontal(p, ix, c.f[0], iy, c.f[1]))
+                return referenceCell(p);
+            c.inside = true;
+            settleInline(z_.indexFast(p.z()), nz_, iz, c.f[2]);
+            c.base = (iz * ny_ + iy) * nx_ + ix;
+            setSteps(c);
+            return c;
+        }
+
+        inline GriddedFlow::Stencil GriddedFlow::stencil(const Cell &cell)
+        {
+            Stencil s;
+            s.base = cell.base;
+            std::copy(cell.step, cell.step + 3, s.step);
+            const double wx[2] = {1.0 - cell.f[0], cell.f[0]}, wy[2] = {1.0 - cell.f[1], cell.f[1]},
+                         wz[2] = {1.0 - cell.f[2], cell.f[2]};
             for (int c = 0; c < 8; ++c)
                 s.weight[c] = wx[c & 1] * wy[(c >> 1) & 1] * wz[(c >> 2) & 1];
             return s;
@@ -288,24 +493,23 @@ namespace ompl
             return touched;
         }
 
-        Eigen::Vector3d GriddedFlow::velocity(const Eigen::Vector3d &p, double t) const
+        void GriddedFlow::checkQuery(const Eigen::Vector3d &p, double t, bool inWindow) const
         {
             if (!p.allFinite() || !std::isfinite(t))
                 throw OutOfDomainError(name_ + ": non-finite query (" + formatSignificant(p.x(), 10) + ", " +
                                        formatSignificant(p.y(), 10) + ", " + formatSignificant(p.z(), 10) + ") at t " +
                                        formatSignificant(t, 10));
-            std::size_t it;
-            double ft;
-            if (!t_.locate(t, it, ft) && beyond_ == BeyondWindow::Error)
+            if (!inWindow && beyond_ == BeyondWindow::Error)
                 throw OutOfDomainError(
                     name_ + ": time " + formatSignificant(t, 10) + " s (" + formatSignificant(t / 86400.0, 10) +
                     " d) from departure is outside the forecast window [" + formatSignificant(times_.front(), 10) +
                     ", " + formatSignificant(times_.back(), 10) + "] s ([" +
                     formatSignificant(times_.front() / 86400.0, 10) + ", " +
                     formatSignificant(times_.back() / 86400.0, 10) + "] d)");
-            Stencil s = stencil(p);
-            if (cellLand_[s.base])
-                landWeights(s);
+        }
+
+        Eigen::Vector3d GriddedFlow::interpolate(const Stencil &s, std::size_t it, double ft) const
+        {
             std::size_t offset[8];
             for (int c = 0; c < 8; ++c)
                 offset[c] = s.base + (c & 1) * s.step[0] + ((c >> 1) & 1) * s.step[1] + ((c >> 2) & 1) * s.step[2];
@@ -326,6 +530,54 @@ namespace ompl
                 }
             }
             return {acc[0], acc[1], acc[2]};
+        }
+
+        Eigen::Vector3d GriddedFlow::velocity(const Eigen::Vector3d &p, double t) const
+        {
+            std::size_t it;
+            double ft;
+            if (lookup_ == Lookup::Reference)
+            {
+                checkQuery(p, t, std::isfinite(t) && t_.locate(t, it, ft));
+                return interpolateCell(referenceCell(p), it, ft);
+            }
+            const double st = t_.indexFast(t);
+            const bool inWindow = st >= -snap && st <= static_cast<double>(t_.size() - 1) + snap;
+            if (!inWindow || !p.allFinite())
+                checkQuery(p, t, inWindow);
+            settleInline(st, t_.size(), it, ft);
+            std::size_t ix, iy, iz;
+            double fx, fy, fz;
+            if (!fastHorizontal(p, ix, fx, iy, fy))
+                return interpolateCell(referenceCell(p), it, ft);
+            settleInline(z_.indexFast(p.z()), nz_, iz, fz);
+            const std::size_t base = (iz * ny_ + iy) * nx_ + ix;
+            if (cellLand_[base])
+                return interpolateCell(fastCell(p), it, ft);
+            // No land: one pass over the eight (time, depth, y) rows, whose x pairs are contiguous.
+            const std::size_t sx = nx_ > 1 ? 3 : 0, sy = ny_ > 1 ? 3 * nx_ : 0, sz = nz_ > 1 ? 3 * nx_ * ny_ : 0;
+            const double wt[2] = {1.0 - ft, ft}, wz[2] = {1.0 - fz, fz}, wy[2] = {1.0 - fy, fy};
+            const int slices = (t_.size() > 1 && ft != 0.0) ? 2 : 1;
+            const float *lower = data_.data() + 3 * (it * spatial_ + base);
+            double acc[3] = {0.0, 0.0, 0.0};
+            for (int k = 0; k < slices; ++k)
+                for (int z = 0; z < 2; ++z)
+                    for (int y = 0; y < 2; ++y)
+                    {
+                        const float *row = lower + k * 3 * spatial_ + z * sz + y * sy;
+                        const double w = wt[k] * wz[z] * wy[y], w1 = w * fx, w0 = w - w1;
+                        for (int c = 0; c < 3; ++c)
+                            acc[c] += w0 * row[c] + w1 * row[sx + c];
+                    }
+            return {acc[0], acc[1], acc[2]};
+        }
+
+        Eigen::Vector3d GriddedFlow::interpolateCell(const Cell &cell, std::size_t it, double ft) const
+        {
+            Stencil s = stencil(cell);
+            if (cellLand_[s.base])
+                landWeights(s);
+            return interpolate(s, it, ft);
         }
 
         template <typename Measure>
@@ -397,14 +649,21 @@ namespace ompl
             return maxOverBox(lower, upper, [](double /*speed*/, double vertical) { return vertical; });
         }
 
+        bool GriddedFlow::isLandAt(const Cell &cell) const
+        {
+            if (!cell.inside)
+                return true;
+            if (!cellLand_[cell.base])
+                return false;
+            Stencil s = stencil(cell);
+            return landWeights(s);
+        }
+
         bool GriddedFlow::isLand(const Eigen::Vector3d &p) const
         {
             if (!p.allFinite())
                 return true;
-            Stencil s = stencil(p);
-            if (!s.inside)
-                return true;
-            return cellLand_[s.base] && landWeights(s);
+            return isLandAt(lookup_ == Lookup::Fast ? fastCell(p) : referenceCell(p));
         }
 
         Eigen::Vector3d GriddedFlow::nodeVelocity(std::size_t it, std::size_t iz, std::size_t iy, std::size_t ix) const

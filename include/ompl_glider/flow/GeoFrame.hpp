@@ -30,6 +30,9 @@ namespace ompl
                 GeographicLib: each iteration costs a few trigonometric functions. One iteration from a guess within
                 ~100 m is exact to well below a millimetre. */
             Eigen::Vector2d refineGeographic(double x, double y, const Eigen::Vector2d &guess, int iterations) const;
+            /** \brief d(lon, lat)/d(x, y) (deg/m) at a point (lon, lat) (deg) on the ellipsoid: the derivatives of
+                toGeographic(), in closed form. */
+            Eigen::Matrix2d geographicJacobian(double lon, double lat) const;
             /** \brief Origin longitude (deg). */
             double lon0() const { return lon0_; }
             /** \brief Origin latitude (deg). */

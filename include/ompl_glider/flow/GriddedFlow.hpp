@@ -1,6 +1,7 @@
 #ifndef OMPL_GLIDER_FLOW_GRIDDED_FLOW_
 #define OMPL_GLIDER_FLOW_GRIDDED_FLOW_
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,27 +26,42 @@ namespace ompl
             virtual Eigen::Vector2d toLocal(double a, double b) const = 0;
         };
 
-        /** \brief (lon, lat) grid coordinates through a GeoFrame, inverted fast: a precomputed table of the exact
-            inverse over the local bounding box of a lon/lat rectangle gives a guess that one GeoFrame Newton step
-            (a few trigonometric functions, no GeographicLib call) makes exact to double precision. */
+        /** \brief (lon, lat) grid coordinates through a GeoFrame, inverted fast in two ways over the local bounding
+            box of a lon/lat rectangle (with a margin): toGrid() refines a bilinear table's guess by one GeoFrame
+            Newton step (a few trigonometric functions, no GeographicLib call), exact to double precision;
+            toGridTabulated() evaluates a bicubic Hermite table of the exact inverse and its derivatives, with no
+            trigonometric function, within tabulatedError() of it. */
         class GeographicMapping : public HorizontalMapping
         {
         public:
             /** \brief Mapping for queries around the rectangle [lonMin, lonMax] x [latMin, latMax] (deg). */
             GeographicMapping(const GeoFrame &frame, double lonMin, double lonMax, double latMin, double latMax);
-            /** \brief Local (x, y) (m) to (lon, lat) (deg). */
+            /** \brief Local (x, y) (m) to (lon, lat) (deg), exact to double precision. */
             Eigen::Vector2d toGrid(double x, double y) const override;
+            /** \brief toGrid() from the Hermite table alone: within tabulatedError() of it inside the table's box,
+                toGrid() itself outside. */
+            Eigen::Vector2d toGridTabulated(double x, double y) const;
+            /** \brief A bound (deg, on lon and on lat) on the error of toGridTabulated() over the rectangle:
+                1e-11 deg (1 um; 1e-12 deg measured over the bundled forecasts). */
+            static constexpr double tabulatedError() { return 1e-11; }
             /** \brief (lon, lat) (deg) to local (x, y) (m). */
             Eigen::Vector2d toLocal(double lon, double lat) const override { return frame_.toLocal(lon, lat); }
             /** \brief The frame. */
             const GeoFrame &frame() const { return frame_; }
 
         private:
+            /** A cell of the Hermite table: the bicubic's coefficients of u^a v^b at [4 a + b], (lon, lat) each,
+                over the cell as the unit square (u, v). */
+            using HermiteCell = std::array<Eigen::Vector2d, 16>;
+
             GeoFrame frame_;
             double x0_, y0_, invStep_;
             int nx_, ny_;
             int newtonSteps_;
             std::vector<Eigen::Vector2d> table_;
+            double hermiteInvStep_;
+            int hermiteNx_, hermiteNy_;
+            std::vector<HermiteCell> hermite_;
         };
 
         /** \brief A current on a (time, depth, y, x) grid: trilinear in space, linear in time, with a land/fill
@@ -64,6 +80,18 @@ namespace ompl
                 Error,
                 /** \brief Hold the nearest field (the thesis's assumption beyond the forecast). */
                 Hold
+            };
+
+            /** \brief How a query finds its interpolation stencil; both give the same land, edge and window
+                decisions and velocities within 1e-9 m/s of each other (tests/test_fast_flow.cpp). */
+            enum class Lookup
+            {
+                /** \brief A GeographicMapping's Hermite table (no trigonometric function; its exact inverse
+                    decides within 1e-6 of a cell of a grid line), one fused pass over the 16 space-time nodes. */
+                Fast,
+                /** \brief The mapping's exact inverse and a per-corner stencil: the fast path's oracle, about five
+                    times slower on a lon/lat forecast (docs/bench/flow.md). */
+                Reference
             };
 
             /** \brief The grid as built by a caller. Axes ascend strictly; a single-value axis is constant along
@@ -95,6 +123,10 @@ namespace ompl
                                  std::shared_ptr<const HorizontalMapping> mapping = nullptr,
                                  std::string typeName = "gridded");
 
+            /** \brief A copy of \a flow that looks its queries up by \a lookup (e.g. the reference, to check or time
+                the fast path against). */
+            GriddedFlow(const GriddedFlow &flow, Lookup lookup);
+
             /** \brief Interpolated velocity; see the class comment for land and edges. */
             Eigen::Vector3d velocity(const Eigen::Vector3d &p, double t) const override;
             /** \brief True if there is more than one time. */
@@ -117,6 +149,8 @@ namespace ompl
 
             /** \brief The data's time window [first, last] (s), whatever the policy. */
             std::pair<double, double> timeWindow() const { return {times_.front(), times_.back()}; }
+            /** \brief How queries are looked up (Fast unless copied with another Lookup). */
+            Lookup lookup() const { return lookup_; }
             /** \brief The policy beyond the time window. */
             BeyondWindow beyondWindow() const { return beyond_; }
             /** \brief Grid times (s). */
@@ -143,21 +177,59 @@ namespace ompl
                 std::vector<double> values;
                 bool uniform{false};
                 double first{0.0}, invStep{0.0};
+                /** For a non-uniform axis, the lower node of every bucket of the finest spacing's width. */
+                std::vector<std::uint32_t> buckets;
+                double invBucket{0.0};
                 void setup(const std::vector<double> &v, const std::string &what, const std::string &name);
-                /** Lower index and fraction in [0, 1], clamped; returns false if q is outside [first, last]. */
-                bool locate(double q, std::size_t &i, double &f) const;
+                /** The continuous index of q (piecewise linear, extended beyond the ends; 0 on a one-value axis). */
+                double index(double q) const;
+                /** Lower index and fraction in [0, 1] of a continuous index, clamped and snapped onto nodes; returns
+                    false if it is outside [0, size - 1]. */
+                bool settle(double s, std::size_t &i, double &f) const;
+                /** settle(index(q)). */
+                bool locate(double q, std::size_t &i, double &f) const { return settle(index(q), i, f); }
+                /** index() through the buckets instead of a binary search: the same value. */
+                double indexFast(double q) const;
                 std::size_t size() const { return values.size(); }
+            };
+
+            /** The lower corner of a query's cell and its fractions along x, y and z. */
+            struct Cell
+            {
+                std::size_t base;     // spatial index of the lower corner
+                std::size_t step[3];  // node offsets along x, y, z (0 on a single-value axis)
+                double f[3];          // fractions along x, y, z
+                bool inside;          // within the horizontal coverage
             };
 
             struct Stencil
             {
-                std::size_t base;     // spatial index of the lower corner
-                std::size_t step[3];  // node offsets along x, y, z (0 on a single-value axis)
-                double weight[8];     // corner weights, corner bits (x, y, z)
-                bool inside;          // within the horizontal coverage
+                std::size_t base;
+                std::size_t step[3];
+                double weight[8];  // corner weights, corner bits (x, y, z)
             };
 
-            Stencil stencil(const Eigen::Vector3d &p) const;
+            /** The cell of a query through the mapping's exact inverse (Lookup::Reference). */
+            Cell referenceCell(const Eigen::Vector3d &p) const;
+            /** Lookup::Fast's horizontal lower node and fractions of a query; false near a grid line or outside the
+                coverage, where the reference decides. */
+            bool fastHorizontal(const Eigen::Vector3d &p, std::size_t &ix, double &fx, std::size_t &iy,
+                                double &fy) const;
+            /** The cell of a query by Lookup::Fast: the same cell and fractions within rounding. */
+            Cell fastCell(const Eigen::Vector3d &p) const;
+            /** The cell at grid coordinates (a, b) and depth z. */
+            Cell cellAt(double a, double b, double z) const;
+            /** The corner's offsets along x, y and z. */
+            void setSteps(Cell &cell) const;
+            static Stencil stencil(const Cell &cell);
+            /** Throws OutOfDomainError for a non-finite query, or a time beyond the window unless holding. */
+            void checkQuery(const Eigen::Vector3d &p, double t, bool inWindow) const;
+            /** The per-corner interpolation of a stencil between slices it and it + 1. */
+            Eigen::Vector3d interpolate(const Stencil &s, std::size_t it, double ft) const;
+            /** interpolate() of a cell's stencil, with land corners taken out. */
+            Eigen::Vector3d interpolateCell(const Cell &cell, std::size_t it, double ft) const;
+            /** isLand() of a query's cell. */
+            bool isLandAt(const Cell &cell) const;
             /** Largest of \a measure over the water nodes, at every time, of the cells the box touches. */
             template <typename Measure>
             double maxOverBox(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper, Measure measure) const;
@@ -175,6 +247,8 @@ namespace ompl
             std::string name_;
             std::string typeName_;
             std::shared_ptr<const HorizontalMapping> mapping_;
+            const GeographicMapping *geographic_{nullptr};  // mapping_ if it has a Hermite table
+            Lookup lookup_{Lookup::Fast};
             double maxSpeed_{0.0};
             double maxVerticalSpeed_{0.0};
             FlowExtent extent_;
