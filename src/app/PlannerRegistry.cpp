@@ -168,6 +168,8 @@ namespace ompl
                                                               mission.flowGraphVehicle());
                 planner->setDeparture(mission.departureTime);
                 planner->setDepartureWindow(mission.departureWindow);
+                // Its defaults are fitted to the limit (planner.params.time_limit_s overrides it).
+                planner->setTimeLimit(mission.timeLimit);
                 return planner;
             }
 

@@ -119,7 +119,15 @@ namespace ompl
                            formatNumber("%.0f partitions; ", stat(PlanStat::GraphPartitions)) +
                            formatNumber("build %.2f s, ", stat(PlanStat::BuildTime)) +
                            formatNumber("solve %.3f s, ", stat(PlanStat::TdspSolveTime)) +
-                           formatNumber("synthesis %.2f s\n", stat(PlanStat::SynthesisTime));
+                           formatNumber("synthesis %.2f s", stat(PlanStat::SynthesisTime)) +
+                           (plan.stats.has(PlanStat::GraphBuildBudget)
+                                ? formatNumber("; fitted to the time limit: build budget %.1f s",
+                                               stat(PlanStat::GraphBuildBudget)) +
+                                      formatNumber(", about %.2f s a partition measured",
+                                                   stat(PlanStat::GraphPartitionCost)) +
+                                      formatNumber(", %.0f partitions evaluated\n",
+                                                   stat(PlanStat::GraphPartitionsEvaluated))
+                                : std::string("\n"));
                 }
                 if (plan.stats.has(PlanStat::ReplayGoalDistance))
                     out +=
