@@ -21,6 +21,47 @@ namespace ompl
                 error is far smaller (GriddedFlow's constructor checks that for the grid's finest step). */
             constexpr double gridLineGuard = 1e-6;
 
+            /** The space-time interpolation of a cell without land in one pass over its eight (time, depth, y) rows,
+                whose x pairs are contiguous. */
+            struct RowSum
+            {
+                const float *lower;                  // the lower corner's node at the lower time
+                std::size_t sx, sy, sz, st;          // float offsets to the next node along x, y, z, t (0: none)
+                double wt[2], wz[2], wy[2], fx;      // weights, and the fraction along x
+                /** The blend of one component (or the (u, v) pair, as T = Eigen::Vector2d) read by \a at. */
+                template <typename T, typename Read>
+                T blend(Read at) const
+                {
+                    // Nested blends (x, then y, z and t) instead of one running sum: the same weights, in a tree
+                    // of independent operations rather than one chain of sixteen additions.
+                    const double gx = 1.0 - fx;
+                    T slice[2];
+                    for (int k = 0; k < (st > 0 ? 2 : 1); ++k)
+                    {
+                        T layer[2];
+                        for (int z = 0; z < 2; ++z)
+                        {
+                            const float *row = lower + k * st + z * sz;
+                            layer[z] = wy[0] * (gx * at(row) + fx * at(row + sx)) +
+                                       wy[1] * (gx * at(row + sy) + fx * at(row + sy + sx));
+                        }
+                        slice[k] = wz[0] * layer[0] + wz[1] * layer[1];
+                    }
+                    return st > 0 ? T(wt[0] * slice[0] + wt[1] * slice[1]) : slice[0];
+                }
+
+                /** The interpolated (u, v, w); w is skipped when it is zero everywhere, as in a forecast without w,
+                    whose sum is then exactly zero. */
+                Eigen::Vector3d sum(bool vertical) const
+                {
+                    const Eigen::Vector2d uv = blend<Eigen::Vector2d>(
+                        [](const float *node) { return Eigen::Map<const Eigen::Vector2f>(node).cast<double>().eval(); });
+                    const double w =
+                        vertical ? blend<double>([](const float *node) { return static_cast<double>(node[2]); }) : 0.0;
+                    return {uv.x(), uv.y(), w};
+                }
+            };
+
             /** Axis::settle() of a continuous index on an axis of n nodes, less its coverage flag and its libm call:
                 the same lower node and fraction. */
             inline void settleInline(double s, std::size_t n, std::size_t &i, double &f)
@@ -178,20 +219,6 @@ namespace ompl
             return exact.allFinite() ? exact : guess;
         }
 
-        Eigen::Vector2d GeographicMapping::toGridTabulated(double x, double y) const
-        {
-            const double sx = (x - x0_) * hermiteInvStep_, sy = (y - y0_) * hermiteInvStep_;
-            if (!(sx >= 0.0 && sx <= hermiteNx_ - 1.0 && sy >= 0.0 && sy <= hermiteNy_ - 1.0))
-                return toGrid(x, y);
-            const int i = std::min(static_cast<int>(sx), hermiteNx_ - 2), j = std::min(static_cast<int>(sy), hermiteNy_ - 2);
-            const double u = sx - i, v = sy - j;
-            const HermiteCell &c = hermite_[static_cast<std::size_t>(j) * (hermiteNx_ - 1) + i];
-            Eigen::Vector2d along[4];
-            for (int a = 0; a < 4; ++a)
-                along[a] = c[4 * a] + v * (c[4 * a + 1] + v * (c[4 * a + 2] + v * c[4 * a + 3]));
-            return along[0] + u * (along[1] + u * (along[2] + u * along[3]));
-        }
-
         // ------------------------------------------------------------------------------ GriddedFlow::Axis
 
         void GriddedFlow::Axis::setup(const std::vector<double> &v, const std::string &what, const std::string &name)
@@ -228,6 +255,10 @@ namespace ompl
                 for (std::size_t i = 1; i < v.size(); ++i)
                     finest = std::min(finest, v[i] - v[i - 1]);
                 const double count = std::min(std::ceil((v.back() - v.front()) / finest), 4096.0);
+                oneStep = count < 4096.0;
+                invSpacing.resize(v.size() - 1);
+                for (std::size_t i = 0; i + 1 < v.size(); ++i)
+                    invSpacing[i] = 1.0 / (v[i + 1] - v[i]);
                 invBucket = count / (v.back() - v.front());
                 buckets.resize(static_cast<std::size_t>(count) + 1);
                 std::size_t k = 0;
@@ -261,10 +292,14 @@ namespace ompl
                 return index(q);
             const double b = std::clamp((q - first) * invBucket, 0.0, static_cast<double>(buckets.size() - 1));
             std::size_t k = buckets[static_cast<std::size_t>(b)];
-            // As upper_bound: the last node at or below q, at most the second last.
-            while (k + 2 < values.size() && values[k + 1] <= q)
-                ++k;
-            return static_cast<double>(k) + (q - values[k]) / (values[k + 1] - values[k]);
+            // As upper_bound: the last node at or below q, at most the second last. A bucket no wider than the
+            // finest spacing needs one step at most, without a branch.
+            if (oneStep)
+                k += (k + 2 < values.size() && values[k + 1] <= q) ? 1 : 0;
+            else
+                while (k + 2 < values.size() && values[k + 1] <= q)
+                    ++k;
+            return static_cast<double>(k) + (q - values[k]) * invSpacing[k];
         }
 
         bool GriddedFlow::Axis::settle(double s, std::size_t &i, double &f) const
@@ -553,23 +588,21 @@ namespace ompl
             settleInline(z_.indexFast(p.z()), nz_, iz, fz);
             const std::size_t base = (iz * ny_ + iy) * nx_ + ix;
             if (cellLand_[base])
-                return interpolateCell(fastCell(p), it, ft);
-            // No land: one pass over the eight (time, depth, y) rows, whose x pairs are contiguous.
-            const std::size_t sx = nx_ > 1 ? 3 : 0, sy = ny_ > 1 ? 3 * nx_ : 0, sz = nz_ > 1 ? 3 * nx_ * ny_ : 0;
-            const double wt[2] = {1.0 - ft, ft}, wz[2] = {1.0 - fz, fz}, wy[2] = {1.0 - fy, fy};
-            const int slices = (t_.size() > 1 && ft != 0.0) ? 2 : 1;
-            const float *lower = data_.data() + 3 * (it * spatial_ + base);
-            double acc[3] = {0.0, 0.0, 0.0};
-            for (int k = 0; k < slices; ++k)
-                for (int z = 0; z < 2; ++z)
-                    for (int y = 0; y < 2; ++y)
-                    {
-                        const float *row = lower + k * 3 * spatial_ + z * sz + y * sy;
-                        const double w = wt[k] * wz[z] * wy[y], w1 = w * fx, w0 = w - w1;
-                        for (int c = 0; c < 3; ++c)
-                            acc[c] += w0 * row[c] + w1 * row[sx + c];
-                    }
-            return {acc[0], acc[1], acc[2]};
+            {
+                Cell c{base, {}, {fx, fy, fz}, true};
+                setSteps(c);
+                return interpolateCell(c, it, ft);
+            }
+            const RowSum rows{data_.data() + 3 * (it * spatial_ + base),
+                              nx_ > 1 ? std::size_t{3} : 0,
+                              ny_ > 1 ? 3 * nx_ : 0,
+                              nz_ > 1 ? 3 * nx_ * ny_ : 0,
+                              (t_.size() > 1 && ft != 0.0) ? 3 * spatial_ : 0,
+                              {1.0 - ft, ft},
+                              {1.0 - fz, fz},
+                              {1.0 - fy, fy},
+                              fx};
+            return rows.sum(maxVerticalSpeed_ > 0.0);
         }
 
         Eigen::Vector3d GriddedFlow::interpolateCell(const Cell &cell, std::size_t it, double ft) const

@@ -1,6 +1,7 @@
 #ifndef OMPL_GLIDER_FLOW_GRIDDED_FLOW_
 #define OMPL_GLIDER_FLOW_GRIDDED_FLOW_
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -63,6 +64,23 @@ namespace ompl
             int hermiteNx_, hermiteNy_;
             std::vector<HermiteCell> hermite_;
         };
+
+        // Inline: the flow's fast lookup runs it on every query, in parallel with its other axes.
+        inline Eigen::Vector2d GeographicMapping::toGridTabulated(double x, double y) const
+        {
+            const double sx = (x - x0_) * hermiteInvStep_, sy = (y - y0_) * hermiteInvStep_;
+            if (!(sx >= 0.0 && sx <= hermiteNx_ - 1.0 && sy >= 0.0 && sy <= hermiteNy_ - 1.0))
+                return toGrid(x, y);
+            const int i = std::min(static_cast<int>(sx), hermiteNx_ - 2), j = std::min(static_cast<int>(sy), hermiteNy_ - 2);
+            const double u = sx - i, v = sy - j;
+            const HermiteCell &c = hermite_[static_cast<std::size_t>(j) * (hermiteNx_ - 1) + i];
+            // Estrin's scheme: the same polynomial as Horner's, with half its chain of dependent operations.
+            const double v2 = v * v, u2 = u * u;
+            Eigen::Vector2d along[4];
+            for (int a = 0; a < 4; ++a)
+                along[a] = (c[4 * a] + v * c[4 * a + 1]) + v2 * (c[4 * a + 2] + v * c[4 * a + 3]);
+            return (along[0] + u * along[1]) + u2 * (along[2] + u * along[3]);
+        }
 
         /** \brief A current on a (time, depth, y, x) grid: trilinear in space, linear in time, with a land/fill
             mask. A query whose interpolation stencil gives non-zero weight to a land node is land (isLand true);
@@ -180,6 +198,8 @@ namespace ompl
                 /** For a non-uniform axis, the lower node of every bucket of the finest spacing's width. */
                 std::vector<std::uint32_t> buckets;
                 double invBucket{0.0};
+                bool oneStep{false};  // no bucket holds two nodes above its lower one
+                std::vector<double> invSpacing;  // 1 / (values[i + 1] - values[i]) for the buckets' lookup
                 void setup(const std::vector<double> &v, const std::string &what, const std::string &name);
                 /** The continuous index of q (piecewise linear, extended beyond the ends; 0 on a one-value axis). */
                 double index(double q) const;
@@ -188,7 +208,7 @@ namespace ompl
                 bool settle(double s, std::size_t &i, double &f) const;
                 /** settle(index(q)). */
                 bool locate(double q, std::size_t &i, double &f) const { return settle(index(q), i, f); }
-                /** index() through the buckets instead of a binary search: the same value. */
+                /** index() through the buckets instead of a binary search: the same value within an ulp. */
                 double indexFast(double q) const;
                 std::size_t size() const { return values.size(); }
             };
