@@ -1,5 +1,5 @@
 # The Python tests (tests/python, pytest) under ctest, run by Debian's /usr/bin/python3: the source package (so the
-# tests see the current .py files) with the build's compiled module, when built, through OMPL_GLIDER_CORE_DIR.
+# tests see the current .py files) with this build's compiled module, when built, through OMPL_GLIDER_BUILD_DIR.
 find_program(OMPL_GLIDER_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(OMPL_GLIDER_TEST_PYTHON)
     execute_process(COMMAND ${OMPL_GLIDER_TEST_PYTHON} -c "import pytest"
@@ -14,7 +14,7 @@ if(OMPL_GLIDER_TEST_PYTHON AND OMPL_GLIDER_HAVE_PYTEST EQUAL 0)
             COMMAND ${OMPL_GLIDER_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${test_file}
             WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
         set_tests_properties(python_${name} PROPERTIES TIMEOUT 600
-            ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR};OMPL_GLIDER_CORE_DIR=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;OMPL_GLIDER_CLI=$<TARGET_FILE:ompl_glider_cli>;OMPL_GLIDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+            ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR};OMPL_GLIDER_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;OMPL_GLIDER_CLI=$<TARGET_FILE:ompl_glider_cli>;OMPL_GLIDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     endforeach()
 else()
     # No pytest: say so in the test log and count as skipped rather than passed.

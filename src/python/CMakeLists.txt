@@ -1,6 +1,7 @@
-# The pybind11 module ompl_glider._core for Debian's /usr/bin/python3. The build tree gets a complete package in
-# ${PROJECT_BINARY_DIR}/python/ompl_glider (the .py files copied next to _core), so that
-# PYTHONPATH=build/python is enough to import it; `make install` puts the same package on Debian's site path.
+# The pybind11 module ompl_glider._core for Debian's /usr/bin/python3, built into
+# ${PROJECT_BINARY_DIR}/python/ompl_glider: there the source package (ompl_glider/__init__.py, run from the
+# repository root) finds it in build/ or $OMPL_GLIDER_BUILD_DIR. The .py files are copied next to it: the directory
+# is then the complete package that `cmake --install` puts on Debian's site path, usable as PYTHONPATH=build/python.
 set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
