@@ -51,6 +51,35 @@ namespace
             }
         return path.back().p;
     }
+    /** A 3 x 3 x 2 truth file of 1 deg cells from (lon0, lat0), 6-hourly, with the same (u, v) everywhere. */
+    std::string writeTruth(const fs::path &dir, const std::string &name, double lon0, double lat0, int times,
+                           const std::string &u, const std::string &v)
+    {
+        std::ostringstream c;
+        c << "netcdf " << name << " {\ndimensions: time = " << times << "; depth = 2; lat = 3; lon = 3;\n"
+          << "variables:\n double time(time); time:units = \"hours since 2024-01-01 00:00:00\";\n"
+          << " double depth(depth); depth:units = \"m\"; depth:positive = \"down\";\n"
+          << " double lat(lat); lat:units = \"degrees_north\";\n double lon(lon); lon:units = \"degrees_east\";\n"
+          << " float water_u(time, depth, lat, lon); water_u:units = \"m/s\";\n"
+          << " float water_v(time, depth, lat, lon); water_v:units = \"m/s\";\ndata:\n time = ";
+        for (int t = 0; t < times; ++t)
+            c << (t ? ", " : "") << 6 * t;
+        c << ";\n depth = 0, 1000;\n lat = " << lat0 << ", " << lat0 + 1 << ", " << lat0 + 2 << ";\n lon = " << lon0
+          << ", " << lon0 + 1 << ", " << lon0 + 2 << ";\n";
+        for (const auto &[variable, value] : {std::make_pair("water_u", u), std::make_pair("water_v", v)})
+        {
+            c << " " << variable << " = ";
+            for (int i = 0; i < times * 18; ++i)
+                c << (i ? ", " : "") << value;
+            c << ";\n";
+        }
+        c << "}\n";
+        writeFile(dir / (name + ".cdl"), c.str());
+        const std::string command =
+            "ncgen -o '" + (dir / (name + ".nc")).string() + "' '" + (dir / (name + ".cdl")).string() + "'";
+        BOOST_REQUIRE_EQUAL(std::system(command.c_str()), 0);
+        return (dir / (name + ".nc")).string();
+    }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(one_surfacing_measures_the_truths_current_and_the_closed_loop_arrives)
@@ -141,32 +170,7 @@ BOOST_AUTO_TEST_CASE(bad_truth_files_are_refused_with_one_line)
 {
     const fs::path dir = scratch("closed_loop_bad_truth");
     auto cdl = [&](const std::string &name, double lon0, double lat0, int times, const std::string &value)
-    {
-        std::ostringstream c;
-        c << "netcdf " << name << " {\ndimensions: time = " << times << "; depth = 2; lat = 3; lon = 3;\n"
-          << "variables:\n double time(time); time:units = \"hours since 2024-01-01 00:00:00\";\n"
-          << " double depth(depth); depth:units = \"m\"; depth:positive = \"down\";\n"
-          << " double lat(lat); lat:units = \"degrees_north\";\n double lon(lon); lon:units = \"degrees_east\";\n"
-          << " float water_u(time, depth, lat, lon); water_u:units = \"m/s\";\n"
-          << " float water_v(time, depth, lat, lon); water_v:units = \"m/s\";\ndata:\n time = ";
-        for (int t = 0; t < times; ++t)
-            c << (t ? ", " : "") << 6 * t;
-        c << ";\n depth = 0, 1000;\n lat = " << lat0 << ", " << lat0 + 1 << ", " << lat0 + 2 << ";\n lon = " << lon0
-          << ", " << lon0 + 1 << ", " << lon0 + 2 << ";\n";
-        for (const char *v : {"water_u", "water_v"})
-        {
-            c << " " << v << " = ";
-            for (int i = 0; i < times * 18; ++i)
-                c << (i ? ", " : "") << value;
-            c << ";\n";
-        }
-        c << "}\n";
-        writeFile(dir / (name + ".cdl"), c.str());
-        const std::string command =
-            "ncgen -o '" + (dir / (name + ".nc")).string() + "' '" + (dir / (name + ".cdl")).string() + "'";
-        BOOST_REQUIRE_EQUAL(std::system(command.c_str()), 0);
-        return (dir / (name + ".nc")).string();
-    };
+    { return writeTruth(dir, name, lon0, lat0, times, value, value); };
     const std::string scenario = std::string(OMPL_GLIDER_SOURCE_DIR) + "/scenarios/default.yaml";
     const std::vector<std::pair<std::string, std::string>> cases = {
         {cdl("elsewhere", -76.0, 34.0, 3, "0.1"), "does not cover the start"},
@@ -184,4 +188,29 @@ BOOST_AUTO_TEST_CASE(bad_truth_files_are_refused_with_one_line)
             BOOST_CHECK_EQUAL(std::count(r.err.begin(), r.err.end(), '\n'), 1);
         }
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_glider_carried_out_of_the_planning_bounds_flies_on_and_is_replanned_from_there)
+{
+    // The forecast has no current north, the truth 0.15 m/s: between fixes the glider drifts over a kilometre
+    // north, out of bounds 1.1 km either side of the route, but still well inside the truth.
+    const fs::path dir = scratch("closed_loop_out_of_bounds");
+    const std::string truth = writeTruth(dir, "north", 151.0, -35.0, 12, "0.3", "0.15");
+    const std::string forecast = writeTruth(dir, "east", 151.0, -35.0, 12, "0.3", "0.0");
+    std::string text = uniformMission("{type: netcdf, path: " + truth + "}");
+    for (const auto &[from, to] :
+         {std::make_pair(std::string("lat: [-34.12, -33.88]"), std::string("lat: [-34.01, -33.99]")),
+          std::make_pair(std::string("{type: uniform, velocity: [0.3, 0.0, 0.0]}"),
+                         "{type: netcdf, path: " + forecast + "}")})
+        text.replace(text.find(from), from.size(), to);
+    const og::Scenario scenario = load(text);
+    og::SimulateOptions options;
+    options.replanTimeLimit = 5.0;
+    const og::SimulationResult r = og::simulateScenario(scenario, options);
+    const double north = scenario.environment->upper().y();
+    bool outside = false;
+    for (const og::SurfacingRecord &s : r.surfacings)
+        outside = outside || s.fix.y() > north;
+    BOOST_CHECK_MESSAGE(outside, "no fix outside the planning bounds");
+    BOOST_CHECK_MESSAGE(r.arrived, "ended " << og::toString(r.end) << " " << r.miss << " m from the goal");
 }

@@ -137,11 +137,54 @@ namespace ompl
                 package.runs = readSlocumRuns(package.files, *scenario.geo);
             }
 
-            /** The scenario as a replan sees it: from \a start at \a departure on \a flow. */
+            /** Where the vehicle may fly: the scenario's environment over the box that both the truth and the first
+                forecast cover, so that a glider carried out of the planning bounds flies on, as it would at sea,
+                until it leaves the forecast. The scenario's own when either flow is unbounded. */
+            std::shared_ptr<Environment> worldEnvironment(const Scenario &scenario, const FlowExtent &truth,
+                                                          const FlowExtent &forecast)
+            {
+                const Environment &env = *scenario.environment;
+                Eigen::Vector3d lower = env.lower(), upper = env.upper();
+                for (int axis = 0; axis < 2; ++axis)
+                {
+                    if (env.isDegenerate(axis))
+                        continue;
+                    const double lo = std::max(truth.lower[axis], forecast.lower[axis]),
+                                 hi = std::min(truth.upper[axis], forecast.upper[axis]);
+                    if (!std::isfinite(lo) || !std::isfinite(hi))
+                        return scenario.environment;
+                    lower[axis] = std::min(lower[axis], lo);
+                    upper[axis] = std::max(upper[axis], hi);
+                }
+                return env.withBounds(lower, upper);
+            }
+
+            /** The planning environment of a replan from \a fix: the scenario's, or, once the vehicle is outside its
+                bounds, those bounds grown to hold the fix a tenth of their size inside, within the world's. */
+            std::shared_ptr<Environment> replanEnvironment(const Scenario &scenario, const Environment &world,
+                                                           const Eigen::Vector2d &fix)
+            {
+                const Environment &env = *scenario.environment;
+                const Eigen::Vector2d lo = env.lower().head<2>(), hi = env.upper().head<2>();
+                if ((fix.array() >= lo.array()).all() && (fix.array() <= hi.array()).all())
+                    return scenario.environment;
+                const double pad = 0.1 * (hi - lo).maxCoeff();
+                Eigen::Vector3d lower = env.lower(), upper = env.upper();
+                for (int axis = 0; axis < 2; ++axis)
+                    if (!env.isDegenerate(axis))
+                    {
+                        lower[axis] = std::max(world.lower()[axis], std::min(lower[axis], fix[axis] - pad));
+                        upper[axis] = std::min(world.upper()[axis], std::max(upper[axis], fix[axis] + pad));
+                    }
+                return env.withBounds(lower, upper);
+            }
+
+            /** The scenario as a replan sees it: from \a start at \a departure on \a flow, in \a world. */
             Scenario replanScenario(const Scenario &scenario, const Eigen::Vector3d &start, double departure,
-                                    const std::shared_ptr<FlowField> &flow)
+                                    const std::shared_ptr<FlowField> &flow, const Environment &world)
             {
                 Scenario s = scenario;
+                s.environment = replanEnvironment(scenario, world, start.head<2>());
                 s.start.position = start;
                 s.start.position.z() =
                     std::clamp(start.z(), scenario.environment->lower().z(), scenario.environment->upper().z());
@@ -280,8 +323,9 @@ namespace ompl
                                             : " (derived: 20 s per 100 km of the remaining distance, 2 s at least)"));
 
             const EnergyModel energy = scenario.energyModel();
-            const VehicleFlight vehicle(scenario.vehicle, glider, energy, scenario.asvSpeed, *truth,
-                                        *scenario.environment, flight);
+            const std::shared_ptr<const Environment> world =
+                worldEnvironment(scenario, truthExtent, first.flow->extent());
+            const VehicleFlight vehicle(scenario.vehicle, glider, energy, scenario.asvSpeed, *truth, *world, flight);
             FlightLimits limits;
             limits.goal = scenario.goal.position;
             limits.goalTolerance = scenario.goal.tolerance;
@@ -379,7 +423,7 @@ namespace ompl
                     ++out.replans;
                     try
                     {
-                        Scenario s = replanScenario(scenario, from, state.t, flow);
+                        Scenario s = replanScenario(scenario, from, state.t, flow, *world);
                         // The replan's forecast over the dive just measured: its level is what the measurement
                         // corrects.
                         const Eigen::Vector2d reference =

@@ -262,6 +262,21 @@ namespace ompl
 
         Environment::~Environment() = default;
 
+        std::shared_ptr<Environment> Environment::withBounds(const Eigen::Vector3d &lower,
+                                                             const Eigen::Vector3d &upper) const
+        {
+            auto copy = std::make_shared<Environment>(lower, upper);
+            copy->setSeabed(seabed_);
+            for (const IslandSpec &island : islands_)
+                copy->addIsland(island);
+            for (const ZoneSpec &zone : zones_)
+                copy->addZone(zone);
+            copy->setSeabedClearance(seabedClearance_);
+            copy->landMask_ = landMask_;
+            copy->landMaskSpacing_ = landMaskSpacing_;
+            return copy;
+        }
+
         void Environment::setSeabed(const SeabedSpec &seabed)
         {
             const double pad = impl_->pad;

@@ -77,6 +77,9 @@ namespace ompl
             /** \brief True if axis (0 x, 1 y, 2 z) has zero extent. */
             bool isDegenerate(int axis) const { return lower_[axis] == upper_[axis]; }
 
+            /** \brief A copy over other bounds: the same seabed, islands, zones, clearance and land mask. */
+            std::shared_ptr<Environment> withBounds(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const;
+
             /** \brief Set the seabed (replaces any previous one). */
             void setSeabed(const SeabedSpec &seabed);
             /** \brief Add an island. */
