@@ -150,3 +150,60 @@ BOOST_AUTO_TEST_CASE(aim_leads_along_the_way)
                                  }()),
                       std::exception);
 }
+
+BOOST_AUTO_TEST_CASE(duration_bound_is_below_zermelos_fastest_time)
+{
+    // In a uniform current the straight line at full speed is the fastest way (Zermelo); the bound lies below it
+    // from every direction, with and against the current, and is not far below it.
+    for (const Eigen::Vector2d &c : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.3, 0.2), Eigen::Vector2d(-0.6, 0.1)})
+    {
+        const testflows::UniformFlow flow(Eigen::Vector3d(c.x(), c.y(), 0.0));
+        for (const Eigen::Vector2d &goal :
+             {Eigen::Vector2d(11000.0, 3000.0), Eigen::Vector2d(1000.0, 5500.0), Eigen::Vector2d(8000.0, 500.0)})
+        {
+            ArrivalQuery q = boxQuery({1000.0, 3000.0}, goal);
+            q.goalTolerance = 200.0;
+            const Eigen::Vector2d d = goal - q.start;
+            const double reach = d.norm() - q.goalTolerance;
+            const double exact = reach / zermelo(c, d.normalized(), q.speed);
+            const double bound = fastestArrivalBound(flow, q, 0.0, 100.0);
+            BOOST_TEST_CONTEXT("current " << c.transpose() << ", goal " << goal.transpose())
+            {
+                BOOST_TEST(bound <= exact);
+                BOOST_TEST(bound >= 0.5 * reach / (q.speed + c.norm()));
+            }
+        }
+    }
+}
+
+namespace
+{
+    /** 0.1 m/s east west of x = 10 km, a 2 m/s jet north beyond it: a strong current off the route. */
+    class JetFlow : public FlowField
+    {
+    public:
+        Eigen::Vector3d velocity(const Eigen::Vector3d &p, double) const override
+        {
+            return p.x() < 10000.0 ? Eigen::Vector3d(0.1, 0.0, 0.0) : Eigen::Vector3d(0.0, 2.0, 0.0);
+        }
+        bool isTimeVarying() const override { return false; }
+        double maxSpeed() const override { return 2.0; }
+        double maxSpeedIn(const Eigen::Vector3d &, const Eigen::Vector3d &upper) const override
+        {
+            return upper.x() < 10000.0 ? 0.1 : 2.0;
+        }
+        std::string typeName() const override { return "test_jet"; }
+    };
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(duration_bound_lets_only_currents_near_the_route_help)
+{
+    // An 8 km route in the 0.1 m/s water 2 km from the jet: the fastest way takes 8000 / 1.1 s; the box's
+    // strongest current would allow 8000 / 3 s.
+    const JetFlow flow;
+    ArrivalQuery q = boxQuery({1000.0, 1000.0}, {9000.0, 1000.0});
+    const double exact = 8000.0 / 1.1, bound = fastestArrivalBound(flow, q, 0.0, 100.0);
+    BOOST_TEST_MESSAGE("bound " << bound << " s, fastest " << exact << " s, box-wide " << 8000.0 / 3.0 << " s");
+    BOOST_TEST(bound <= exact);
+    BOOST_TEST(bound >= 0.75 * exact);
+}

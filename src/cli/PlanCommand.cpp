@@ -102,7 +102,9 @@ namespace ompl
                         out +=
                             "  bound       energy >= " + formatNumber("%.1f J", bound) +
                             " (hotel load at the top ground speed, the pumping the depth band and the flattest glide "
-                            "force)" +
+                            "force, or the hotel load over " +
+                            formatNumber("%.2f h", stat(PlanStat::DurationLowerBound) / 3600.0) +
+                            ", the least time the currents near a route allow)" +
                             (plan.solved && bound > 0.0
                                  ? formatNumber("; plan / bound = %.3f\n", plan.energy.total() / bound)
                                  : std::string("\n"));

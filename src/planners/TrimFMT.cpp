@@ -1660,6 +1660,21 @@ namespace ompl
                 if (!im.guide_->reachesGoal())
                     im.guide_.reset();
             }
+            // Only the currents near a route can help it: the hotel load over the fastest arrival they allow
+            // bounds the energy where the strongest current of the bounds lies off every route.
+            double durationBound = 0.0;
+            if (im.gliderGoal_ && planningFlow_)
+            {
+                ArrivalQuery query;
+                query.lower = bounds.lower.head<2>();
+                query.upper = bounds.upper.head<2>();
+                query.speed = im.horizontalMax_;
+                query.start = im.positions_[im.start_].head<2>();
+                query.goal = im.gliderGoal_->position().head<2>();
+                query.goalTolerance = im.gliderGoal_->tolerance();
+                durationBound = fastestArrivalBound(*planningFlow_, query, bounds.lower.z(), bounds.upper.z());
+                lowerBound_ = std::max(lowerBound_, im.hotelW_ * durationBound);
+            }
             // An edge is about 24 bytes (target, leg, cost, parent, flag); estimate the pairs a batch would make from
             // the reach before sampling it.
             auto pairEstimate = [&](double positions)
@@ -1958,6 +1973,7 @@ namespace ompl
                       {PlanStat::RetimeFailures, static_cast<double>(im.retimeFailures_)},
                       {PlanStat::ChosenTimeStep, timeAware ? c.timeStep : 0.0},
                       {PlanStat::EnergyLowerBound, lowerBound_},
+                      {PlanStat::DurationLowerBound, durationBound},
                       {PlanStat::ChosenEconomicalGlide, c.economicalGlide * 180.0 / M_PI},
                       {PlanStat::ChosenSpacing, c.spacing},
                       {PlanStat::ChosenDepthLevels, static_cast<double>(c.depthLevels.size())},

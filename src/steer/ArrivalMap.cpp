@@ -55,6 +55,7 @@ namespace ompl
                 bool operator>(const Label &o) const { return t > o.t || (t == o.t && cell > o.cell); }
             };
             using LabelQueue = std::priority_queue<Label, std::vector<Label>, std::greater<Label>>;
+            constexpr double kBoundInfinity = std::numeric_limits<double>::infinity();
         }  // namespace
 
         ArrivalMap::ArrivalMap(const FlowField &flow, const Environment &environment, const ArrivalQuery &query,
@@ -239,6 +240,85 @@ namespace ompl
             std::reverse(route_.begin(), route_.end());
             if ((route_.back().xy - query.goal).norm() > 1e-9)
                 route_.push_back({query.goal, route_.back().t});
+        }
+
+        double fastestArrivalBound(const FlowField &flow, const ArrivalQuery &query, double zTop, double zBottom,
+                                   int piece)
+        {
+            if (!(query.speed > 0.0) || query.cellsAcross < 1 || piece < 1)
+                throw InputError("arrival bound: needs a positive speed, a cell across and a piece of a cell");
+            const Eigen::Vector2d extent = (query.upper - query.lower).cwiseMax(0.0);
+            const double cell = std::max(extent.maxCoeff() / query.cellsAcross, 1e-9), length = piece * cell;
+            const int nx = std::max(1, static_cast<int>(std::ceil(extent.x() / cell - 1e-9)));
+            const int ny = std::max(1, static_cast<int>(std::ceil(extent.y() / cell - 1e-9)));
+            auto index = [&](const Eigen::Vector2d &p)
+            {
+                const Eigen::Vector2d s = (p - query.lower) / cell;
+                return std::clamp(static_cast<int>(std::floor(s.y())), 0, ny - 1) * nx +
+                       std::clamp(static_cast<int>(std::floor(s.x())), 0, nx - 1);
+            };
+            // Offsets of the cells within one piece length of a cell (rectangle to rectangle).
+            std::vector<std::array<int, 2>> near;
+            for (int dy = -piece - 1; dy <= piece + 1; ++dy)
+                for (int dx = -piece - 1; dx <= piece + 1; ++dx)
+                {
+                    const double gx = std::max(0, std::abs(dx) - 1), gy = std::max(0, std::abs(dy) - 1);
+                    if (std::hypot(gx, gy) <= piece)
+                        near.push_back({dx, dy});
+                }
+            std::vector<double> current(static_cast<std::size_t>(nx) * ny);
+            for (int j = 0; j < ny; ++j)
+                for (int i = 0; i < nx; ++i)
+                {
+                    const Eigen::Vector2d a = query.lower + cell * Eigen::Vector2d(i, j);
+                    current[j * nx + i] = flow.maxSpeedIn(Eigen::Vector3d(a.x(), a.y(), zTop),
+                                                          Eigen::Vector3d(a.x() + cell, a.y() + cell, zBottom));
+                }
+            std::vector<double> step(current.size());
+            for (int j = 0; j < ny; ++j)
+                for (int i = 0; i < nx; ++i)
+                {
+                    double strongest = 0.0;
+                    for (const auto &o : near)
+                        if (i + o[0] >= 0 && j + o[1] >= 0 && i + o[0] < nx && j + o[1] < ny)
+                            strongest = std::max(strongest, current[(j + o[1]) * nx + i + o[0]]);
+                    step[j * nx + i] = length / (query.speed + strongest);
+                }
+            // A cell within one piece length of the goal circle ends the chain: the path's last, shorter piece is
+            // free.
+            auto atGoal = [&](int c)
+            {
+                const Eigen::Vector2d a = query.lower + cell * Eigen::Vector2d(c % nx, c / nx);
+                const Eigen::Vector2d gap = (a - query.goal).cwiseMax(query.goal - a - Eigen::Vector2d::Constant(cell));
+                return gap.cwiseMax(0.0).norm() <= query.goalTolerance + length;
+            };
+            std::vector<double> best(current.size(), kBoundInfinity);
+            LabelQueue queue;
+            const int start = index(query.start);
+            best[start] = 0.0;
+            queue.push({0.0, start});
+            while (!queue.empty())
+            {
+                const Label label = queue.top();
+                queue.pop();
+                if (label.t > best[label.cell])
+                    continue;
+                if (atGoal(label.cell))
+                    return label.t;
+                const int i = label.cell % nx, j = label.cell / nx;
+                for (const auto &o : near)
+                {
+                    if (i + o[0] < 0 || j + o[1] < 0 || i + o[0] >= nx || j + o[1] >= ny)
+                        continue;
+                    const int to = (j + o[1]) * nx + i + o[0];
+                    if (label.t + step[label.cell] < best[to])
+                    {
+                        best[to] = label.t + step[label.cell];
+                        queue.push({best[to], to});
+                    }
+                }
+            }
+            return kBoundInfinity;
         }
 
         int ArrivalMap::cellOf(const Eigen::Vector2d &p) const

@@ -32,6 +32,8 @@ namespace ompl
                 {S::RetimeFailures, "retime_failures", "count",
                  "TrimFMT: legs that did not land again when re-timed in the time-varying flow"},
                 {S::EnergyLowerBound, "energy_lower_bound_J", "J", "TrimFMT: a lower bound on any plan's energy"},
+                {S::DurationLowerBound, "duration_lower_bound_s", "s",
+                 "TrimFMT: a lower bound on any plan's duration from the currents near the route"},
                 {S::FirstSolutionTime, "first_solution_time_s", "s",
                  "TrimFMT: when the first plan reaching the goal was found"},
                 {S::ChosenTimeStep, "chosen_time_step_s", "s",
@@ -71,7 +73,8 @@ namespace ompl
                 {S::GraphPartitionsEvaluated, "graph_partitions_evaluated", "count",
                  "flow graph: partitions evaluated before the build settled"},
                 {S::GraphPartitionCost, "graph_partition_cost_s", "s",
-                 "flow graph: wall time one departure partition was expected to take, from a timed sample of its tasks"},
+                 "flow graph: wall time one departure partition was expected to take, from a timed sample of its "
+                 "tasks"},
                 {S::GraphBuildBudget, "graph_build_budget_s", "s",
                  "flow graph: the share of the time limit its build was fitted to"},
                 {S::GraphPieces, "graph_pieces", "count",

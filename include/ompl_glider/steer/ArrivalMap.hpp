@@ -38,6 +38,17 @@ namespace ompl
             int cellsAcross{96};
         };
 
+        /** \brief A lower bound (s) on the time a vehicle of horizontal through-water speed \a query.speed takes
+            from query.start to the goal circle within the box, over depths [\a zTop, \a zBottom], whatever it does.
+            A path of length L is \a piece cells long pieces (all but the last); each lies within one piece length of
+            its start and so flies no faster than the speed plus the strongest current (FlowField::maxSpeedIn, any
+            time) of the cells within that distance of its start's cell. The least sum of piece times over chains of
+            cells, each within one piece length of the last, to a cell within one piece length of the goal circle,
+            bounds every path's time from below. Unlike the top ground speed over the whole box, it lets only the
+            currents near a route help. */
+        double fastestArrivalBound(const FlowField &flow, const ArrivalQuery &query, double zTop, double zBottom,
+                                   int piece = 8);
+
         /** \brief A coarse earliest-arrival lattice over a time-varying flow, and the time to go from it: the guide
             of a time-aware search. A forward label-setting search over the cells of the box (16 neighbours, each
             edge flown at full speed, crabbing against the depth-averaged current at its midpoint as it is when the

@@ -54,6 +54,9 @@ namespace ompl
             RetimeFailures,
             /** \brief TrimFMT: a lower bound on any plan's energy (J). */
             EnergyLowerBound,
+            /** \brief TrimFMT: a lower bound on any plan's duration from the currents near the route (s), whose
+                hotel load the energy bound includes. */
+            DurationLowerBound,
             /** \brief TrimFMT: when the first plan reaching the goal was found (s). */
             FirstSolutionTime,
             /** \brief TrimFMT: time step of the time-aware shot cache (s), 0 when not time-aware. */
