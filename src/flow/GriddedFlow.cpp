@@ -62,9 +62,10 @@ namespace ompl
                 }
             };
 
-            /** Axis::settle() of a continuous index on an axis of n nodes, less its coverage flag and its libm call:
-                the same lower node and fraction. */
-            inline void settleInline(double s, std::size_t n, std::size_t &i, double &f)
+            /** Axis::settle() of a continuous index on an axis of n nodes (\a last = n - 1), less its coverage flag
+                and its libm call: the same lower node and fraction. Signed conversions, which are one instruction
+                each where unsigned ones are not. */
+            inline void settleInline(double s, std::size_t n, double last, std::size_t &i, double &f)
             {
                 if (n == 1)
                 {
@@ -72,8 +73,8 @@ namespace ompl
                     f = 0.0;
                     return;
                 }
-                s = std::clamp(s, 0.0, static_cast<double>(n - 1));
-                std::size_t k = static_cast<std::size_t>(s);  // floor, s >= 0
+                s = std::clamp(s, 0.0, last);
+                std::int64_t k = static_cast<std::int64_t>(s);  // floor, s >= 0
                 f = s - static_cast<double>(k);
                 if (f < snap)
                     f = 0.0;
@@ -82,22 +83,23 @@ namespace ompl
                     ++k;
                     f = 0.0;
                 }
-                if (k > n - 2)
+                if (static_cast<double>(k) > last - 1.0)
                 {
-                    k = n - 2;
+                    k = static_cast<std::int64_t>(n) - 2;
                     f = 1.0;
                 }
-                i = k;
+                i = static_cast<std::size_t>(k);
             }
 
             /** The lower node and fraction of a horizontal index well inside a cell (more than the guard from its
                 grid lines, hence inside the coverage), where no snapping applies; false anywhere else. */
-            inline bool settleInsideCell(double s, std::size_t n, std::size_t &i, double &f)
+            inline bool settleInsideCell(double s, double last, std::size_t &i, double &f)
             {
-                if (!(s > gridLineGuard && s < static_cast<double>(n - 1) - gridLineGuard))
+                if (!(s > gridLineGuard && s < last - gridLineGuard))
                     return false;
-                i = static_cast<std::size_t>(s);
-                f = s - static_cast<double>(i);
+                const std::int64_t k = static_cast<std::int64_t>(s);
+                i = static_cast<std::size_t>(k);
+                f = s - static_cast<double>(k);
                 return f > gridLineGuard && f < 1.0 - gridLineGuard;
             }
         }  // namespace
@@ -149,6 +151,8 @@ namespace ompl
             hermiteNx_ = static_cast<int>(std::ceil((xMax - xMin) / hermiteStep)) + 1;
             hermiteNy_ = static_cast<int>(std::ceil((yMax - yMin) / hermiteStep)) + 1;
             hermiteInvStep_ = 1.0 / hermiteStep;
+            hermiteLastX_ = hermiteNx_ - 1.0;
+            hermiteLastY_ = hermiteNy_ - 1.0;
             // Per node: (lon, lat) and its derivatives along x, y and xy, scaled by the step to their powers.
             // d2/dxdy has no handy closed form: a central difference of the exact Jacobian, whose O(delta^2) error
             // the cross term's small basis (at most 1/81) leaves far below the bound.
@@ -236,6 +240,7 @@ namespace ompl
             }
             values = v;
             first = v.front();
+            last = static_cast<double>(v.size() - 1);
             uniform = false;
             if (v.size() > 1)
             {
@@ -261,6 +266,7 @@ namespace ompl
                     invSpacing[i] = 1.0 / (v[i + 1] - v[i]);
                 invBucket = count / (v.back() - v.front());
                 buckets.resize(static_cast<std::size_t>(count) + 1);
+                lastBucket = count;
                 std::size_t k = 0;
                 for (std::size_t b = 0; b < buckets.size(); ++b)
                 {
@@ -290,8 +296,8 @@ namespace ompl
                 return (q - first) * invStep;
             if (buckets.empty())
                 return index(q);
-            const double b = std::clamp((q - first) * invBucket, 0.0, static_cast<double>(buckets.size() - 1));
-            std::size_t k = buckets[static_cast<std::size_t>(b)];
+            const double b = std::clamp((q - first) * invBucket, 0.0, lastBucket);
+            std::size_t k = buckets[static_cast<std::uint32_t>(b)];
             // As upper_bound: the last node at or below q, at most the second last. A bucket no wider than the
             // finest spacing needs one step at most, without a branch.
             if (oneStep)
@@ -299,7 +305,7 @@ namespace ompl
             else
                 while (k + 2 < values.size() && values[k + 1] <= q)
                     ++k;
-            return static_cast<double>(k) + (q - values[k]) * invSpacing[k];
+            return static_cast<double>(static_cast<std::int64_t>(k)) + (q - values[k]) * invSpacing[k];
         }
 
         bool GriddedFlow::Axis::settle(double s, std::size_t &i, double &f) const
@@ -477,7 +483,8 @@ namespace ompl
                 g = geographic_->toGridTabulated(p.x(), p.y());
             else if (mapping_)
                 g = mapping_->toGrid(p.x(), p.y());
-            return settleInsideCell(x_.indexFast(g.x()), nx_, ix, fx) && settleInsideCell(y_.indexFast(g.y()), ny_, iy, fy);
+            return settleInsideCell(x_.indexFast(g.x()), x_.last, ix, fx) &&
+                   settleInsideCell(y_.indexFast(g.y()), y_.last, iy, fy);
         }
 
         GriddedFlow::Cell GriddedFlow::fastCell(const Eigen::Vector3d &p) const
@@ -487,7 +494,7 @@ namespace ompl
             if (!fastHorizontal(p, ix, c.f[0], iy, c.f[1]))
                 return referenceCell(p);
             c.inside = true;
-            settleInline(z_.indexFast(p.z()), nz_, iz, c.f[2]);
+            settleInline(z_.indexFast(p.z()), nz_, z_.last, iz, c.f[2]);
             c.base = (iz * ny_ + iy) * nx_ + ix;
             setSteps(c);
             return c;
@@ -577,15 +584,15 @@ namespace ompl
                 return interpolateCell(referenceCell(p), it, ft);
             }
             const double st = t_.indexFast(t);
-            const bool inWindow = st >= -snap && st <= static_cast<double>(t_.size() - 1) + snap;
+            const bool inWindow = st >= -snap && st <= t_.last + snap;
             if (!inWindow || !p.allFinite())
                 checkQuery(p, t, inWindow);
-            settleInline(st, t_.size(), it, ft);
+            settleInline(st, t_.size(), t_.last, it, ft);
             std::size_t ix, iy, iz;
             double fx, fy, fz;
             if (!fastHorizontal(p, ix, fx, iy, fy))
                 return interpolateCell(referenceCell(p), it, ft);
-            settleInline(z_.indexFast(p.z()), nz_, iz, fz);
+            settleInline(z_.indexFast(p.z()), nz_, z_.last, iz, fz);
             const std::size_t base = (iz * ny_ + iy) * nx_ + ix;
             if (cellLand_[base])
             {

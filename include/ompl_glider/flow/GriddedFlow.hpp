@@ -60,7 +60,7 @@ namespace ompl
             int nx_, ny_;
             int newtonSteps_;
             std::vector<Eigen::Vector2d> table_;
-            double hermiteInvStep_;
+            double hermiteInvStep_, hermiteLastX_, hermiteLastY_;
             int hermiteNx_, hermiteNy_;
             std::vector<HermiteCell> hermite_;
         };
@@ -69,7 +69,7 @@ namespace ompl
         inline Eigen::Vector2d GeographicMapping::toGridTabulated(double x, double y) const
         {
             const double sx = (x - x0_) * hermiteInvStep_, sy = (y - y0_) * hermiteInvStep_;
-            if (!(sx >= 0.0 && sx <= hermiteNx_ - 1.0 && sy >= 0.0 && sy <= hermiteNy_ - 1.0))
+            if (!(sx >= 0.0 && sx <= hermiteLastX_ && sy >= 0.0 && sy <= hermiteLastY_))
                 return toGrid(x, y);
             const int i = std::min(static_cast<int>(sx), hermiteNx_ - 2), j = std::min(static_cast<int>(sy), hermiteNy_ - 2);
             const double u = sx - i, v = sy - j;
@@ -195,9 +195,10 @@ namespace ompl
                 std::vector<double> values;
                 bool uniform{false};
                 double first{0.0}, invStep{0.0};
+                double last{0.0};  // size() - 1
                 /** For a non-uniform axis, the lower node of every bucket of the finest spacing's width. */
                 std::vector<std::uint32_t> buckets;
-                double invBucket{0.0};
+                double invBucket{0.0}, lastBucket{0.0};
                 bool oneStep{false};  // no bucket holds two nodes above its lower one
                 std::vector<double> invSpacing;  // 1 / (values[i + 1] - values[i]) for the buckets' lookup
                 void setup(const std::vector<double> &v, const std::string &what, const std::string &name);
