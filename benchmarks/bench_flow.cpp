@@ -1,9 +1,10 @@
-// Velocity look-ups per second on the bundled HYCOM-layout forecast (geographic grid through the fast lon/lat
-// mapping), next to the analytic taylor_green and to a local-metre grid of the same shape, in the same run.
+// Velocity and isLand look-ups per second on the bundled HYCOM-layout forecast (geographic grid), by the fast lookup
+// against the reference (the mapping's exact inverse and a per-corner stencil, the path before the fast one) in the
+// same run, with the analytic taylor_green and a local-metre grid of the same shape beside them.
 // Usage: bench_flow [queries]   (default 2000000)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <vector>
@@ -37,6 +38,30 @@ namespace
         }
         return best;
     }
+
+    /** The reference's and the fast lookup's rates of one kind of query, and the largest difference of results. */
+    struct Comparison
+    {
+        double reference{0.0}, fast{0.0}, maxDifference{0.0};
+    };
+
+    template <typename F>
+    Comparison compare(const std::vector<Query> &queries, const GriddedFlow &reference, const GriddedFlow &fast,
+                       F &&f, double &checksum)
+    {
+        Comparison c;
+        c.reference = rate(queries, [&](const Query &q) { return f(reference, q); }, checksum);
+        c.fast = rate(queries, [&](const Query &q) { return f(fast, q); }, checksum);
+        for (const Query &q : queries)
+            c.maxDifference = std::max(c.maxDifference, std::abs(f(reference, q) - f(fast, q)));
+        return c;
+    }
+
+    void print(const char *label, const Comparison &c)
+    {
+        std::printf("  %-38s %8.2f %8.2f   x%5.2f   %.2g\n", label, c.reference / 1e6, c.fast / 1e6,
+                    c.fast / c.reference, c.maxDifference);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -48,7 +73,9 @@ int main(int argc, char **argv)
     const auto loadStart = std::chrono::steady_clock::now();
     const auto hycom = std::dynamic_pointer_cast<GriddedFlow>(loadNetcdfFlow(options, frame));
     const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
+    const GriddedFlow hycomReference(*hycom, GriddedFlow::Lookup::Reference);
     const auto tg = makeAnalyticFlow("taylor_green", {});
+    const auto &geographic = dynamic_cast<const GeographicMapping &>(*hycom->mapping());
 
     // The same grid shape on local metres (no lon/lat mapping), to separate the mapping's cost.
     GriddedFlow::Grid g;
@@ -62,6 +89,7 @@ int main(int argc, char **argv)
     g.u.assign(total, 0.3f);
     g.v.assign(total, -0.2f);
     const GriddedFlow local(g);
+    const GriddedFlow localReference(local, GriddedFlow::Lookup::Reference);
 
     // Queries over the Newcastle-Sydney region (about 150 x 170 km), 0-900 m, the first 14 days.
     std::mt19937 rng(42);
@@ -87,35 +115,35 @@ int main(int argc, char **argv)
             track[i].p.z() = std::clamp(track[i].p.z(), 0.0, 990.0);
         }
     }
+    auto speed = [](const GriddedFlow &flow, const Query &q) { return flow.velocity(q.p, q.t).norm(); };
+    auto land = [](const GriddedFlow &flow, const Query &q) { return flow.isLand(q.p) ? 1.0 : 0.0; };
     double checksum = 0.0;
-    const double tgRate = rate(
-        queries, [&](const Query &q) { return tg->velocity(q.p, q.t).x(); }, checksum);
-    const double hycomRate = rate(
-        queries, [&](const Query &q) { return hycom->velocity(q.p, q.t).x(); }, checksum);
-    const double landRate = rate(
-        queries, [&](const Query &q) { return hycom->isLand(q.p) ? 1.0 : 0.0; }, checksum);
-    const double trackRate = rate(
-        track, [&](const Query &q) { return hycom->velocity(q.p, q.t).x(); }, checksum);
-    const double tgTrackRate = rate(
-        track, [&](const Query &q) { return tg->velocity(q.p, q.t).x(); }, checksum);
-    const double mappingRate = rate(
-        queries, [&](const Query &q) { return hycom->mapping()->toGrid(q.p.x(), q.p.y()).x(); }, checksum);
-    const double localRate = rate(
-        localQueries, [&](const Query &q) { return local.velocity(q.p, q.t).x(); }, checksum);
+    const double tgRate = rate(queries, [&](const Query &q) { return tg->velocity(q.p, q.t).x(); }, checksum);
+    const Comparison random = compare(queries, hycomReference, *hycom, speed, checksum);
+    const Comparison randomLand = compare(queries, hycomReference, *hycom, land, checksum);
+    const Comparison along = compare(track, hycomReference, *hycom, speed, checksum);
+    const Comparison alongLand = compare(track, hycomReference, *hycom, land, checksum);
+    const Comparison localRandom = compare(localQueries, localReference, local, speed, checksum);
+    Comparison mapping;
+    mapping.reference = rate(queries, [&](const Query &q) { return geographic.toGrid(q.p.x(), q.p.y()).x(); }, checksum);
+    mapping.fast =
+        rate(queries, [&](const Query &q) { return geographic.toGridTabulated(q.p.x(), q.p.y()).x(); }, checksum);
+    for (const Query &q : queries)
+        mapping.maxDifference =
+            std::max(mapping.maxDifference, (geographic.toGrid(q.p.x(), q.p.y()) -
+                                             geographic.toGridTabulated(q.p.x(), q.p.y())).cwiseAbs().maxCoeff());
 
-    std::printf("bench_flow: %zu random queries (x, y, z, t), best of 3 passes, one thread\n", n);
-    std::printf("  load eac_hycom.nc (101 x 181 x 7 x 16)      %8.3f s\n", loadSeconds);
-    std::printf("  taylor_green velocity (baseline)            %8.2f M/s\n", tgRate / 1e6);
-    std::printf("  eac_hycom.nc velocity (lon/lat grid)        %8.2f M/s   ratio to taylor_green %.3f\n",
-                hycomRate / 1e6, hycomRate / tgRate);
-    std::printf("  eac_hycom.nc isLand                         %8.2f M/s   ratio to taylor_green %.3f\n",
-                landRate / 1e6, landRate / tgRate);
-    std::printf("  along-track: taylor_green velocity           %8.2f M/s\n", tgTrackRate / 1e6);
-    std::printf("  along-track: eac_hycom.nc velocity          %8.2f M/s   ratio to taylor_green %.3f\n",
-                trackRate / 1e6, trackRate / tgTrackRate);
-    std::printf("  lon/lat mapping alone (table + Newton step) %8.2f M/s\n", mappingRate / 1e6);
-    std::printf("  same grid on local metres velocity          %8.2f M/s   ratio to taylor_green %.3f\n",
-                localRate / 1e6, localRate / tgRate);
+    std::printf("bench_flow: %zu queries (x, y, z, t), best of 3 passes, one thread\n", n);
+    std::printf("  load eac_hycom.nc (101 x 181 x 7 x 16)  %8.3f s\n", loadSeconds);
+    std::printf("  taylor_green velocity (analytic)        %8.2f M/s\n", tgRate / 1e6);
+    std::printf("  %-38s %8s %8s   %6s   %s\n", "eac_hycom.nc look-up, M/s", "old", "new", "ratio",
+                "max |new - old|");
+    print("velocity |v| (m/s), random", random);
+    print("isLand, random", randomLand);
+    print("velocity |v| (m/s), along-track", along);
+    print("isLand, along-track", alongLand);
+    print("lon/lat mapping alone (deg), random", mapping);
+    print("same grid on local metres |v|, random", localRandom);
     std::printf("  (checksum %g)\n", checksum);
     return 0;
 }

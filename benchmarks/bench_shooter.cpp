@@ -1,5 +1,7 @@
 // Shooting-method benchmark: Newton (default) against the thesis's lookup table on the same random targets, in the
-// same run. Reports shots per second, feasibility and the end-point residual distribution, and their ratios.
+// same run. Reports shots per second, feasibility and the end-point residual distribution, and their ratios. Then
+// Newton in the bundled forecast (data/eac_hycom.nc) by the gridded flow's fast lookup against its reference lookup,
+// in the same run.
 //
 //   bench_shooter [targets-per-flow (default 100)] [seed (default 1)]
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 #include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/flow/GriddedFlow.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
 
 using namespace ompl::glider;
@@ -196,5 +199,32 @@ int main(int argc, char **argv)
                 byStatus[1]);
     std::printf("    %.1f shots/s against %.1f on the aligned targets (x%.2f)\n", planner.shotsPerSecond(),
                 aligned.shotsPerSecond(), planner.shotsPerSecond() / aligned.shotsPerSecond());
+
+    // The same targets around the default mission's start in the bundled forecast, with Newton, by the flow's
+    // reference lookup and by its fast one: the shots must agree, only their rate changes.
+    NetcdfFlowOptions options;
+    options.path = std::string(OMPL_GLIDER_SOURCE_DIR) + "/data/eac_hycom.nc";
+    const auto fast = std::dynamic_pointer_cast<const GriddedFlow>(loadNetcdfFlow(options, GeoFrame(152.5, -33.23)));
+    const auto reference = std::make_shared<const GriddedFlow>(*fast, GriddedFlow::Lookup::Reference);
+    const Run byReference = run(TrimShooter(model, energy, reference, nullptr), cases, 1.0);
+    const Run byFast = run(TrimShooter(model, energy, fast, nullptr), cases, 1.0);
+    int feasibleReference = 0, feasibleFast = 0;
+    double endDifference = 0.0;
+    for (std::size_t i = 0; i < cases.size(); ++i)
+    {
+        feasibleReference += byReference.shots[i].feasible() ? 1 : 0;
+        feasibleFast += byFast.shots[i].feasible() ? 1 : 0;
+        if (!byReference.shots[i].trajectory.empty() && !byFast.shots[i].trajectory.empty())
+            endDifference = std::max(endDifference, (byReference.shots[i].trajectory.back().p -
+                                                     byFast.shots[i].trajectory.back().p)
+                                                        .norm());
+    }
+    std::printf("\n  flow eac_hycom.nc (lon/lat forecast, from (152.5, -33.23) at t = 0), newton:\n");
+    std::printf("    reference lookup: %8.1f shots/s  feasible %3d / %zu\n", byReference.shotsPerSecond(),
+                feasibleReference, cases.size());
+    std::printf("    fast lookup:      %8.1f shots/s  feasible %3d / %zu\n", byFast.shotsPerSecond(), feasibleFast,
+                cases.size());
+    std::printf("    ratio fast/reference: x%.2f; largest end-point difference %.2g m\n",
+                byFast.shotsPerSecond() / byReference.shotsPerSecond(), endDifference);
     return 0;
 }
