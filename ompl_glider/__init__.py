@@ -46,8 +46,8 @@ def _core_directory():
     other = _glob.glob(_os.path.join(_glob.escape(candidate), "_core.*"))
     if other:
         # A pyenv or venv python3 ahead of Debian's on PATH: the build is for /usr/bin/python3.
-        return None, "%s is built for another Python than %s (the build's is /usr/bin/python3 unless " \
-            "-DPython_EXECUTABLE names another)" % (other[0], _sys.executable)
+        return None, ("%s is built for another Python than %s (the build's is /usr/bin/python3 unless "
+                      "-DPython_EXECUTABLE names another)" % (other[0], _sys.executable))
     return None, "no compiled module in %s" % origin
 
 

@@ -73,3 +73,9 @@ def test_without_the_compiled_module_the_helpers_work_and_the_api_says_how(tmp_p
     assert run.stderr.count("Traceback") == 1
     run = python("import ompl_glider as og; print(hasattr(og, 'no_such_name'))", ROOT, **env)
     assert run.stdout.strip() == "False", run.stderr
+    # A module built for another interpreter (a pyenv python3 ahead of Debian's) is named as such.
+    built = tmp_path / "python" / "ompl_glider"
+    built.mkdir(parents=True)
+    (built / "_core.cpython-29-x86_64-linux-gnu.so").touch()
+    run = python("import ompl_glider as og; og.plan", ROOT, **env)
+    assert "is built for another Python than" in run.stderr.strip().splitlines()[-1]
