@@ -46,12 +46,14 @@ namespace
     };
 
     template <typename F>
-    Comparison compare(const std::vector<Query> &queries, const GriddedFlow &reference, const GriddedFlow &fast,
-                       F &&f, double &checksum)
+    Comparison compare(const std::vector<Query> &queries, const GriddedFlow &reference, const GriddedFlow &fast, F &&f,
+                       double &checksum)
     {
         Comparison c;
-        c.reference = rate(queries, [&](const Query &q) { return f(reference, q); }, checksum);
-        c.fast = rate(queries, [&](const Query &q) { return f(fast, q); }, checksum);
+        c.reference = rate(
+            queries, [&](const Query &q) { return f(reference, q); }, checksum);
+        c.fast = rate(
+            queries, [&](const Query &q) { return f(fast, q); }, checksum);
         for (const Query &q : queries)
             c.maxDifference = std::max(c.maxDifference, std::abs(f(reference, q) - f(fast, q)));
         return c;
@@ -118,26 +120,27 @@ int main(int argc, char **argv)
     auto speed = [](const GriddedFlow &flow, const Query &q) { return flow.velocity(q.p, q.t).norm(); };
     auto land = [](const GriddedFlow &flow, const Query &q) { return flow.isLand(q.p) ? 1.0 : 0.0; };
     double checksum = 0.0;
-    const double tgRate = rate(queries, [&](const Query &q) { return tg->velocity(q.p, q.t).x(); }, checksum);
+    const double tgRate = rate(
+        queries, [&](const Query &q) { return tg->velocity(q.p, q.t).x(); }, checksum);
     const Comparison random = compare(queries, hycomReference, *hycom, speed, checksum);
     const Comparison randomLand = compare(queries, hycomReference, *hycom, land, checksum);
     const Comparison along = compare(track, hycomReference, *hycom, speed, checksum);
     const Comparison alongLand = compare(track, hycomReference, *hycom, land, checksum);
     const Comparison localRandom = compare(localQueries, localReference, local, speed, checksum);
     Comparison mapping;
-    mapping.reference = rate(queries, [&](const Query &q) { return geographic.toGrid(q.p.x(), q.p.y()).x(); }, checksum);
-    mapping.fast =
-        rate(queries, [&](const Query &q) { return geographic.toGridTabulated(q.p.x(), q.p.y()).x(); }, checksum);
+    mapping.reference = rate(
+        queries, [&](const Query &q) { return geographic.toGrid(q.p.x(), q.p.y()).x(); }, checksum);
+    mapping.fast = rate(
+        queries, [&](const Query &q) { return geographic.toGridTabulated(q.p.x(), q.p.y()).x(); }, checksum);
     for (const Query &q : queries)
-        mapping.maxDifference =
-            std::max(mapping.maxDifference, (geographic.toGrid(q.p.x(), q.p.y()) -
-                                             geographic.toGridTabulated(q.p.x(), q.p.y())).cwiseAbs().maxCoeff());
+        mapping.maxDifference = std::max(
+            mapping.maxDifference,
+            (geographic.toGrid(q.p.x(), q.p.y()) - geographic.toGridTabulated(q.p.x(), q.p.y())).cwiseAbs().maxCoeff());
 
     std::printf("bench_flow: %zu queries (x, y, z, t), best of 3 passes, one thread\n", n);
     std::printf("  load eac_hycom.nc (101 x 181 x 7 x 16)  %8.3f s\n", loadSeconds);
     std::printf("  taylor_green velocity (analytic)        %8.2f M/s\n", tgRate / 1e6);
-    std::printf("  %-38s %8s %8s   %6s   %s\n", "eac_hycom.nc look-up, M/s", "old", "new", "ratio",
-                "max |new - old|");
+    std::printf("  %-38s %8s %8s   %6s   %s\n", "eac_hycom.nc look-up, M/s", "old", "new", "ratio", "max |new - old|");
     print("velocity |v| (m/s), random", random);
     print("isLand, random", randomLand);
     print("velocity |v| (m/s), along-track", along);

@@ -215,9 +215,8 @@ int main(int argc, char **argv)
         feasibleReference += byReference.shots[i].feasible() ? 1 : 0;
         feasibleFast += byFast.shots[i].feasible() ? 1 : 0;
         if (!byReference.shots[i].trajectory.empty() && !byFast.shots[i].trajectory.empty())
-            endDifference = std::max(endDifference, (byReference.shots[i].trajectory.back().p -
-                                                     byFast.shots[i].trajectory.back().p)
-                                                        .norm());
+            endDifference = std::max(
+                endDifference, (byReference.shots[i].trajectory.back().p - byFast.shots[i].trajectory.back().p).norm());
     }
     std::printf("\n  flow eac_hycom.nc (lon/lat forecast, from (152.5, -33.23) at t = 0), newton:\n");
     std::printf("    reference lookup: %8.1f shots/s  feasible %3d / %zu\n", byReference.shotsPerSecond(),

@@ -143,6 +143,52 @@ BOOST_AUTO_TEST_CASE(cmems_fast_lookup_matches_the_reference)
     checkAgainstReference("eac_cmems.nc", true);
 }
 
+BOOST_AUTO_TEST_CASE(non_uniform_axes_and_land_on_local_metres_match_the_reference)
+{
+    // Every axis non-uniform (the buckets' lookup), a land mask and w, on local metres (no mapping).
+    GriddedFlow::Grid g;
+    g.times = {0.0, 3600.0, 4000.0, 86400.0, 90000.0};
+    g.depths = {0.0, 5.0, 50.0, 51.0, 400.0};
+    g.ys = {0.0, 700.0, 1000.0, 5000.0, 5001.0, 9000.0};
+    g.xs = {-3000.0, 0.0, 10.0, 2500.0, 8000.0, 8100.0, 12000.0};
+    const std::size_t spatial = g.depths.size() * g.ys.size() * g.xs.size(), total = spatial * g.times.size();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<float> speed(-1.0f, 1.0f);
+    for (std::size_t n = 0; n < total; ++n)
+    {
+        g.u.push_back(speed(rng));
+        g.v.push_back(speed(rng));
+        g.w.push_back(0.01f * speed(rng));
+    }
+    g.land.assign(spatial, 0);
+    for (std::size_t n = 0; n < spatial; n += 7)
+        g.land[n] = 1;
+    for (auto beyond : {GriddedFlow::BeyondWindow::Error, GriddedFlow::BeyondWindow::Hold})
+    {
+        const GriddedFlow fast(g, beyond);
+        const GriddedFlow reference(fast, GriddedFlow::Lookup::Reference);
+        std::uniform_real_distribution<double> ux(-4000.0, 13000.0), uy(-1000.0, 10000.0), uz(-5.0, 450.0),
+            ut(-3600.0, 95000.0);
+        std::uniform_int_distribution<std::size_t> pick(0, 6);
+        for (int i = 0; i < 100000; ++i)
+        {
+            // Half the coordinates exactly on a node, where the stencil snaps.
+            Eigen::Vector3d p(ux(rng), uy(rng), uz(rng));
+            double t = ut(rng);
+            if (i % 2)
+            {
+                p.x() = g.xs[pick(rng) % g.xs.size()];
+                p.z() = g.depths[pick(rng) % g.depths.size()];
+                t = g.times[pick(rng) % g.times.size()];
+            }
+            checkSame(fast, reference, p, t);
+        }
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        checkSame(fast, reference, {100.0, 100.0, 10.0}, nan);
+        checkSame(fast, reference, {100.0, nan, 10.0}, 0.0);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(tabulated_inverse_is_within_its_bound)
 {
     // Over the grid's coverage, against the exact inverse and against the reference's.

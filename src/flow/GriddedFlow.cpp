@@ -25,9 +25,9 @@ namespace ompl
                 whose x pairs are contiguous. */
             struct RowSum
             {
-                const float *lower;                  // the lower corner's node at the lower time
-                std::size_t sx, sy, sz, st;          // float offsets to the next node along x, y, z, t (0: none)
-                double wt[2], wz[2], wy[2], fx;      // weights, and the fraction along x
+                const float *lower;              // the lower corner's node at the lower time
+                std::size_t sx, sy, sz, st;      // float offsets to the next node along x, y, z, t (0: none)
+                double wt[2], wz[2], wy[2], fx;  // weights, and the fraction along x
                 /** The blend of one component (or the (u, v) pair, as T = Eigen::Vector2d) read by \a at. */
                 template <typename T, typename Read>
                 T blend(Read at) const
@@ -55,7 +55,8 @@ namespace ompl
                 Eigen::Vector3d sum(bool vertical) const
                 {
                     const Eigen::Vector2d uv = blend<Eigen::Vector2d>(
-                        [](const float *node) { return Eigen::Map<const Eigen::Vector2f>(node).cast<double>().eval(); });
+                        [](const float *node)
+                        { return Eigen::Map<const Eigen::Vector2f>(node).cast<double>().eval(); });
                     const double w =
                         vertical ? blend<double>([](const float *node) { return static_cast<double>(node[2]); }) : 0.0;
                     return {uv.x(), uv.y(), w};
@@ -432,7 +433,8 @@ namespace ompl
             geographic_ = dynamic_cast<const GeographicMapping *>(mapping_.get());
             for (const Axis *axis : {&x_, &y_})
                 for (std::size_t i = 1; i < axis->size(); ++i)
-                    if (axis->values[i] - axis->values[i - 1] < 100.0 * GeographicMapping::tabulatedError() / gridLineGuard)
+                    if (axis->values[i] - axis->values[i - 1] <
+                        100.0 * GeographicMapping::tabulatedError() / gridLineGuard)
                         geographic_ = nullptr;
 
             extent_.lower.z() = std::min(0.0, depths_.front());
@@ -583,10 +585,12 @@ namespace ompl
                 checkQuery(p, t, std::isfinite(t) && t_.locate(t, it, ft));
                 return interpolateCell(referenceCell(p), it, ft);
             }
+            if (!p.allFinite() || !std::isfinite(t))
+                checkQuery(p, t, false);
             const double st = t_.indexFast(t);
             const bool inWindow = st >= -snap && st <= t_.last + snap;
-            if (!inWindow || !p.allFinite())
-                checkQuery(p, t, inWindow);
+            if (!inWindow)
+                checkQuery(p, t, false);
             settleInline(st, t_.size(), t_.last, it, ft);
             std::size_t ix, iy, iz;
             double fx, fy, fz;

@@ -71,7 +71,8 @@ namespace ompl
             const double sx = (x - x0_) * hermiteInvStep_, sy = (y - y0_) * hermiteInvStep_;
             if (!(sx >= 0.0 && sx <= hermiteLastX_ && sy >= 0.0 && sy <= hermiteLastY_))
                 return toGrid(x, y);
-            const int i = std::min(static_cast<int>(sx), hermiteNx_ - 2), j = std::min(static_cast<int>(sy), hermiteNy_ - 2);
+            const int i = std::min(static_cast<int>(sx), hermiteNx_ - 2),
+                      j = std::min(static_cast<int>(sy), hermiteNy_ - 2);
             const double u = sx - i, v = sy - j;
             const HermiteCell &c = hermite_[static_cast<std::size_t>(j) * (hermiteNx_ - 1) + i];
             // Estrin's scheme: the same polynomial as Horner's, with half its chain of dependent operations.
@@ -107,8 +108,8 @@ namespace ompl
                 /** \brief A GeographicMapping's Hermite table (no trigonometric function; its exact inverse
                     decides within 1e-6 of a cell of a grid line), one fused pass over the 16 space-time nodes. */
                 Fast,
-                /** \brief The mapping's exact inverse and a per-corner stencil: the fast path's oracle, about five
-                    times slower on a lon/lat forecast (docs/bench/flow.md). */
+                /** \brief The mapping's exact inverse and a per-corner stencil, as before the fast lookup: its
+                    oracle, two to four times slower on a lon/lat forecast (docs/bench/flow.md). */
                 Reference
             };
 
@@ -199,7 +200,7 @@ namespace ompl
                 /** For a non-uniform axis, the lower node of every bucket of the finest spacing's width. */
                 std::vector<std::uint32_t> buckets;
                 double invBucket{0.0}, lastBucket{0.0};
-                bool oneStep{false};  // no bucket holds two nodes above its lower one
+                bool oneStep{false};             // no bucket holds two nodes above its lower one
                 std::vector<double> invSpacing;  // 1 / (values[i + 1] - values[i]) for the buckets' lookup
                 void setup(const std::vector<double> &v, const std::string &what, const std::string &name);
                 /** The continuous index of q (piecewise linear, extended beyond the ends; 0 on a one-value axis). */
