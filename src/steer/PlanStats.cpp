@@ -72,10 +72,10 @@ namespace ompl
                 {S::GraphPartitions, "graph_partitions", "count", "flow graph: departure-time partitions"},
                 {S::GraphPartitionsEvaluated, "graph_partitions_evaluated", "count",
                  "flow graph: partitions evaluated before the build settled"},
-                {S::GraphPartitionCost, "graph_partition_cost_s", "s",
+                {S::GraphPartitionCost, "graph_partition_time_s", "s",
                  "flow graph: wall time one departure partition was expected to take, from a timed sample of its "
                  "tasks"},
-                {S::GraphBuildBudget, "graph_build_budget_s", "s",
+                {S::GraphBuildBudget, "graph_build_budget_time_s", "s",
                  "flow graph: the share of the time limit its build was fitted to"},
                 {S::GraphPieces, "graph_pieces", "count",
                  "flow graph: pieces of the edge travel-time functions after merging"},
