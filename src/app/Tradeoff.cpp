@@ -66,6 +66,8 @@ namespace ompl
                     priced.timeLimit = *timeLimit;
                 Solved s;
                 s.plan = solveMission(priced, &s.replay);
+                // The limit the command keeps is the mission's; a solve's share of it depends on the clock.
+                s.plan.stats.set(PlanStat::TimeLimit, mission.timeLimit);
                 if (price > 0.0)
                 {
                     const EnergyModel energy = mission.energyModel();
