@@ -124,6 +124,10 @@ BOOST_AUTO_TEST_CASE(an_impossible_deadline_names_the_fastest_plan)
     BOOST_TEST(!outcome.plan.solved);
     BOOST_TEST(outcome.plan.failureReason.rfind("no plan arrives by t = ", 0) == 0, outcome.plan.failureReason);
     BOOST_TEST(outcome.plan.failureReason.find("the fastest takes") != std::string::npos);
+    // Half the top speed's time is below the planner's duration bound, which proves it at the first solve.
+    BOOST_TEST(outcome.plan.failureReason.find("none can, every flight takes at least") != std::string::npos,
+               outcome.plan.failureReason);
+    BOOST_TEST(hasNote(outcome, "deadline   departing at t = 0 s: ", "1 solves at time prices up to 0 W"));
     BOOST_TEST(outcome.plan.failureReason.find('\n') == std::string::npos);
     BOOST_TEST(outcome.plan.duration() >= fastest);
     requireMonotone(outcome.extras.front);

@@ -90,6 +90,8 @@ namespace ompl
                 double topPrice{0.0};
                 /** Whether the budget ended the price search before its highest price. */
                 bool cut{false};
+                /** Whether the duration bound proved the deadline unmeetable, so no price was tried. */
+                bool proven{false};
                 /** Wall time (s) of the search. */
                 double seconds{0.0};
             };
@@ -134,7 +136,12 @@ namespace ompl
                     r.seconds = secondsSince(started);
                     return r;
                 }
-                if (!record(first, 0.0) && priced)
+                // The planner's duration bound holds for every plan: past the deadline, no price can meet it.
+                const double durationBound = first.plan.stats.has(PlanStat::DurationLowerBound)
+                                                 ? first.plan.stats.get(PlanStat::DurationLowerBound)
+                                                 : 0.0;
+                r.proven = mission.departureTime + durationBound > deadline;
+                if (!record(first, 0.0) && priced && !r.proven)
                 {
                     // The price at which an hour costs what the plan's average power is: the scale of the trade.
                     double late = 0.0;
@@ -165,10 +172,13 @@ namespace ompl
                     r.best = *fastest;
                     r.best.plan.solved = false;
                     r.best.plan.approximate = true;
-                    r.best.plan.failureReason = std::string(r.cut ? "within the time limit, " : "") +
-                                                "no plan arrives by " + hours(deadline) + "; the fastest takes " +
-                                                secondsAndHours(fastest->plan.duration()) + ", arriving at " +
-                                                hours(arrival(fastest->plan));
+                    r.best.plan.failureReason =
+                        std::string(r.cut ? "within the time limit, " : "") + "no plan arrives by " + hours(deadline) +
+                        (r.proven ? "; none can, every flight takes at least " + secondsAndHours(durationBound) +
+                                        " (the currents near any route at the top speed)"
+                                  : std::string()) +
+                        "; the fastest takes " + secondsAndHours(fastest->plan.duration()) + ", arriving at " +
+                        hours(arrival(fastest->plan));
                 }
                 r.front = nondominated(std::move(r.front));
                 r.seconds = secondsSince(started);
