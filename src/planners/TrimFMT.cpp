@@ -1633,13 +1633,11 @@ namespace ompl
             }
 
             SampleBounds bounds{space->lowerBounds(), space->upperBounds()};
-            // A current a quarter of the glider's speed bends the fastest way far from the straight line (and a
-            // stronger one closes it): a lattice over the flow as it evolves then says where the glider can go.
-            if (im.gliderGoal_ && planningFlow_ && im.env_ && sampler_ != "grid" &&
-                c.currentMax >= 0.25 * im.horizontalMax_)
+            // The glider at its top speed from the start to the goal circle, over the bounds: what the guide and
+            // the duration bound are asked.
+            ArrivalQuery query;
+            if (im.gliderGoal_)
             {
-                const auto guideStart = std::chrono::steady_clock::now();
-                ArrivalQuery query;
                 query.lower = bounds.lower.head<2>();
                 query.upper = bounds.upper.head<2>();
                 query.depths =
@@ -1649,6 +1647,13 @@ namespace ompl
                 query.departure = departureTime_;
                 query.goal = im.gliderGoal_->position().head<2>();
                 query.goalTolerance = im.gliderGoal_->tolerance();
+            }
+            // A current a quarter of the glider's speed bends the fastest way far from the straight line (and a
+            // stronger one closes it): a lattice over the flow as it evolves then says where the glider can go.
+            if (im.gliderGoal_ && planningFlow_ && im.env_ && sampler_ != "grid" &&
+                c.currentMax >= 0.25 * im.horizontalMax_)
+            {
+                const auto guideStart = std::chrono::steady_clock::now();
                 im.guide_ = std::make_unique<ArrivalMap>(*planningFlow_, *im.env_, query,
                                                          [&] { return static_cast<bool>(ptc()); });
                 im.guideAhead_ = std::max(3.0 * im.guide_->cellSize(), c.fullBandGlide);
@@ -1665,13 +1670,6 @@ namespace ompl
             double durationBound = 0.0;
             if (im.gliderGoal_ && planningFlow_)
             {
-                ArrivalQuery query;
-                query.lower = bounds.lower.head<2>();
-                query.upper = bounds.upper.head<2>();
-                query.speed = im.horizontalMax_;
-                query.start = im.positions_[im.start_].head<2>();
-                query.goal = im.gliderGoal_->position().head<2>();
-                query.goalTolerance = im.gliderGoal_->tolerance();
                 durationBound = fastestArrivalBound(*planningFlow_, query, bounds.lower.z(), bounds.upper.z());
                 lowerBound_ = std::max(lowerBound_, im.hotelW_ * durationBound);
             }
