@@ -9,6 +9,7 @@
 #include "ompl_glider/flow/CorrectedFlow.hpp"
 #include "ompl_glider/io/Exporters.hpp"
 #include "ompl_glider/io/SlocumMission.hpp"
+#include "ompl_glider/tdsp/Synthesis.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Format.hpp"
 #include "ompl_glider/util/Interrupt.hpp"
@@ -20,11 +21,6 @@ namespace ompl
         namespace
         {
             using Clock = std::chrono::steady_clock;
-
-            double secondsSince(Clock::time_point start)
-            {
-                return std::chrono::duration<double>(Clock::now() - start).count();
-            }
 
             /** A replan's time limit when the scenario gives none: 20 s for a 100 km mission, less for a shorter
                 remainder (the planners' defaults scale with the distance), at least 2 s, never more than the

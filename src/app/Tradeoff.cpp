@@ -7,6 +7,7 @@
 #include "ompl_glider/app/Replay.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/flow/GriddedFlow.hpp"
+#include "ompl_glider/tdsp/Synthesis.hpp"
 #include "ompl_glider/util/Format.hpp"
 #include "ompl_glider/util/Interrupt.hpp"
 
@@ -28,11 +29,6 @@ namespace ompl
             constexpr double firstShare = 0.4, laterShare = 0.35, leastShare = 0.05;
 
             using Clock = std::chrono::steady_clock;
-
-            double secondsSince(Clock::time_point start)
-            {
-                return std::chrono::duration<double>(Clock::now() - start).count();
-            }
 
             double arrival(const Plan &plan)
             {

@@ -48,6 +48,21 @@ namespace ompl
                 return ground;
             }
 
+            /** Square cells, query.cellsAcross along the box's longer side, and how many cover each side. */
+            struct LatticeShape
+            {
+                double cell;
+                int nx, ny;
+            };
+
+            LatticeShape latticeShape(const ArrivalQuery &query)
+            {
+                const Eigen::Vector2d extent = (query.upper - query.lower).cwiseMax(0.0);
+                const double cell = std::max(extent.maxCoeff() / query.cellsAcross, 1e-9);
+                return {cell, std::max(1, static_cast<int>(std::ceil(extent.x() / cell - 1e-9))),
+                        std::max(1, static_cast<int>(std::ceil(extent.y() / cell - 1e-9)))};
+            }
+
             struct Label
             {
                 double t;
@@ -64,10 +79,10 @@ namespace ompl
         {
             if (!(query.speed > 0.0) || query.depths.empty() || query.cellsAcross < 1)
                 throw InputError("arrival map: needs a positive speed, a depth and at least one cell across");
-            const Eigen::Vector2d extent = (query.upper - query.lower).cwiseMax(0.0);
-            cell_ = std::max(extent.maxCoeff() / query.cellsAcross, 1e-9);
-            nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell_ - 1e-9)));
-            ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_ - 1e-9)));
+            const LatticeShape shape = latticeShape(query);
+            cell_ = shape.cell;
+            nx_ = shape.nx;
+            ny_ = shape.ny;
             const int cells = nx_ * ny_;
 
             std::vector<char> open(cells, 0);
@@ -247,10 +262,9 @@ namespace ompl
         {
             if (!(query.speed > 0.0) || query.cellsAcross < 1 || piece < 1)
                 throw InputError("arrival bound: needs a positive speed, a cell across and a piece of a cell");
-            const Eigen::Vector2d extent = (query.upper - query.lower).cwiseMax(0.0);
-            const double cell = std::max(extent.maxCoeff() / query.cellsAcross, 1e-9), length = piece * cell;
-            const int nx = std::max(1, static_cast<int>(std::ceil(extent.x() / cell - 1e-9)));
-            const int ny = std::max(1, static_cast<int>(std::ceil(extent.y() / cell - 1e-9)));
+            const LatticeShape shape = latticeShape(query);
+            const double cell = shape.cell, length = piece * cell;
+            const int nx = shape.nx, ny = shape.ny;
             auto index = [&](const Eigen::Vector2d &p)
             {
                 const Eigen::Vector2d s = (p - query.lower) / cell;
