@@ -29,7 +29,7 @@ int main()
     const Vector3d lower(-50000, -60000, 0), upper(50000, 60000, 700);
     Environment env(lower, upper);
     SeabedSpec grid;
-    grid.type = "grid";
+    grid.type = SeabedType::Grid;
     for (double x = lower.x(); x <= upper.x(); x += 1000)
         grid.gridX.push_back(x);
     for (double y = lower.y(); y <= upper.y(); y += 1000)

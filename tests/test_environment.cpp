@@ -21,7 +21,7 @@ namespace
     SeabedSpec dunes(double depth, double amplitude, double count)
     {
         SeabedSpec s;
-        s.type = "dunes";
+        s.type = SeabedType::Dunes;
         s.depth = depth;
         s.amplitude = amplitude;
         s.count = count;
@@ -31,7 +31,7 @@ namespace
     SeabedSpec flat(double depth)
     {
         SeabedSpec s;
-        s.type = "flat";
+        s.type = SeabedType::Flat;
         s.depth = depth;
         return s;
     }
@@ -225,7 +225,7 @@ BOOST_AUTO_TEST_CASE(grid_seabed_sweeps_agree_with_an_exact_oracle)
     for (std::size_t k = 0; k < oracle.xs.size() * oracle.ys.size(); ++k)
         oracle.depth.push_back(80 + 60 * u(rng));
     SeabedSpec grid;
-    grid.type = "grid";
+    grid.type = SeabedType::Grid;
     grid.gridX = oracle.xs;
     grid.gridY = oracle.ys;
     grid.gridDepth = oracle.depth;
@@ -261,7 +261,7 @@ BOOST_AUTO_TEST_CASE(grid_seabed_sweeps_agree_with_an_exact_oracle)
 BOOST_AUTO_TEST_CASE(grid_land_cells_are_obstacles)
 {
     SeabedSpec grid;
-    grid.type = "grid";
+    grid.type = SeabedType::Grid;
     grid.gridX = {0, 1000, 2000};
     grid.gridY = {0, 1000};
     grid.gridDepth = {200, -20, 200, 200, -20, 200};  // a north-south ridge of land at x = 1000
@@ -298,7 +298,7 @@ BOOST_AUTO_TEST_CASE(clearance_matches_hand_computed_distances)
     // a sloping grid seabed: depth = 100 + 0.5 x, so the distance to the plane is |100 + 0.5 x - c - z| / sqrt(1.25)
     Environment slope(Vector3d(0, 0, 0), Vector3d(200, 100, 300));
     SeabedSpec grid;
-    grid.type = "grid";
+    grid.type = SeabedType::Grid;
     grid.gridX = {0, 200};
     grid.gridY = {0, 100};
     grid.gridDepth = {100, 200, 100, 200};
@@ -368,19 +368,16 @@ BOOST_AUTO_TEST_CASE(bad_geometry_is_an_input_error)
     BOOST_CHECK_THROW(env.setSeabed(flat(-3)), InputError);
     BOOST_CHECK_THROW(env.setSeabed(dunes(100, 20, 0)), InputError);
     SeabedSpec grid;
-    grid.type = "grid";
+    grid.type = SeabedType::Grid;
     grid.gridX = {0, 1};
     grid.gridY = {0, 1};
     grid.gridDepth = {1, 2, 3};
     BOOST_CHECK_THROW(env.setSeabed(grid), InputError);
-    SeabedSpec unknown;
-    unknown.type = "lava";
-    BOOST_CHECK_THROW(env.setSeabed(unknown), InputError);
     Environment line(Vector3d(5, 0, 0), Vector3d(5, 100, 50));
     BOOST_CHECK_THROW(line.setSeabed(dunes(100, 20, 2)), InputError);
     BOOST_TEST(env.islands().empty());
     BOOST_TEST(env.zones().empty());
-    BOOST_TEST(env.seabed().type == "none");
+    BOOST_TEST((env.seabed().type == SeabedType::None));
 }
 
 BOOST_AUTO_TEST_CASE(concurrent_queries_agree)

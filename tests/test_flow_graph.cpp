@@ -207,9 +207,8 @@ BOOST_AUTO_TEST_CASE(bad_settings_are_input_errors)
     BOOST_CHECK_THROW(buildFlowGraph(problem, settings), InputError);
     settings = staticGrid(1, 1);
     BOOST_CHECK_THROW(buildFlowGraph(problem, settings), InputError);
-    settings = staticGrid(9, 3);
-    settings.kind = "hexagons";
-    BOOST_CHECK_THROW(buildFlowGraph(problem, settings), InputError);
+    BOOST_CHECK(!graphKindFromName("hexagons"));
+    BOOST_CHECK(graphKindFromName(graphKindName(GraphKind::Roadmap)) == GraphKind::Roadmap);
     auto outside = problem;
     outside.goal = {10, 2, 0};
     BOOST_CHECK_THROW(buildFlowGraph(outside, staticGrid(9, 3)), InputError);
@@ -225,7 +224,7 @@ BOOST_AUTO_TEST_CASE(prm_roadmap_radius_and_shot_edges)
     auto problem = asvProblem(flow, {0.5, 0.5, 0}, {9, 6, 0}, {3 * 3.14159265358979, 2 * 3.14159265358979, 0});
     problem.goalTolerance = 0.05;
     FlowGraphSettings settings = staticGrid(9, 3);
-    settings.kind = "prm";
+    settings.kind = GraphKind::Roadmap;
     settings.samples = 60;
     settings.shooter.tolerance = 0.01;
     const FlowGraph graph = buildFlowGraph(problem, settings);
@@ -303,7 +302,7 @@ BOOST_AUTO_TEST_CASE(roadmap_shots_iterate_roughly_and_land_at_the_asked_toleran
     auto flow = std::make_shared<testsupport::TurningFlow>(0.3, 2.0 * 3.14159265358979 / 30.0);
     const auto problem = asvProblem(flow, {0.5, 0.5, 0}, {8.5, 2.5, 0}, {9, 3, 0});
     FlowGraphSettings settings = staticGrid(9, 3);
-    settings.kind = "prm";
+    settings.kind = GraphKind::Roadmap;
     settings.samples = 30;
     settings.partitions = 4;
     settings.horizon = 40.0;

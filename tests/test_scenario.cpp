@@ -107,7 +107,7 @@ BOOST_AUTO_TEST_CASE(base_scenario_builds_what_it_says)
     BOOST_TEST(s.flow->velocity(Vector3d(1, 2, 3), 0).x() == 0.1);
     BOOST_TEST(s.environment->lower() == Vector3d(0, -200, 0));
     BOOST_TEST(s.environment->upper() == Vector3d(1000, 200, 200));
-    BOOST_TEST(s.environment->seabed().type == "flat");
+    BOOST_TEST((s.environment->seabed().type == SeabedType::Flat));
     BOOST_TEST(s.environment->seabedClearance() == 0.0);
     BOOST_TEST(s.environment->islands().size() == 1u);
     BOOST_TEST(s.environment->zones().size() == 1u);
@@ -185,7 +185,7 @@ benchmark: {planners: [TrimFMT, RRTstar], runs: 5, time_limit_s: 2.5, memory_lim
     BOOST_TEST(s.maxGlideChange == 20 * deg, tt::tolerance(1e-12));
     BOOST_TEST(s.maxHeadingChange == 60 * deg, tt::tolerance(1e-12));
     BOOST_TEST(s.environment->isDegenerate(1));
-    BOOST_TEST(s.environment->seabed().type == "dunes");
+    BOOST_TEST((s.environment->seabed().type == SeabedType::Dunes));
     BOOST_TEST(s.environment->seabedDepth(250, 0) == 125.0, tt::tolerance(1e-12));
     BOOST_TEST(s.environment->seabedClearance() == 5.0);
     BOOST_TEST(s.environment->landMaskSpacing() == 20.0);

@@ -327,7 +327,7 @@ BOOST_AUTO_TEST_CASE(collisions_are_reported)
     island.semiAxes = {40, 40};
     env->addIsland(island);
     SeabedSpec seabed;
-    seabed.type = "flat";
+    seabed.type = SeabedType::Flat;
     seabed.depth = 300.0;
     env->setSeabed(seabed);
     const auto still = std::make_shared<UniformFlow>(Eigen::Vector3d::Zero());

@@ -169,11 +169,11 @@ namespace ompl
 
             const SeabedSpec &seabed = env.seabed();
             out << "seabed     ";
-            if (seabed.type == "none")
+            if (seabed.type == SeabedType::None)
                 out << "none";
-            else if (seabed.type == "flat")
+            else if (seabed.type == SeabedType::Flat)
                 out << "flat at " << length(seabed.depth);
-            else if (seabed.type == "dunes")
+            else if (seabed.type == SeabedType::Dunes)
                 out << formatNumber("%g", seabed.count) << " cosine dunes, mean depth " << length(seabed.depth)
                     << ", amplitude " << length(seabed.amplitude);
             else

@@ -191,7 +191,7 @@ namespace ompl
             const double span = std::max(upper.x() - lower.x(), upper.y() - lower.y());
             const double step = std::max({std::min(latStep, lonStep), span / 1023.0, 1e-3});
             SeabedSpec seabed;
-            seabed.type = "grid";
+            seabed.type = SeabedType::Grid;
             seabed.gridX = nodes(lower.x(), upper.x(), step);
             seabed.gridY = nodes(lower.y(), upper.y(), step);
             seabed.gridDepth.resize(seabed.gridX.size() * seabed.gridY.size());

@@ -195,12 +195,12 @@ namespace ompl
             double depthOf(const SeabedSpec &seabed, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper,
                            double x, double y)
             {
-                if (seabed.type == "flat")
+                if (seabed.type == SeabedType::Flat)
                     return seabed.depth;
-                if (seabed.type == "dunes")
+                if (seabed.type == SeabedType::Dunes)
                     return seabed.depth + seabed.amplitude * std::cos(twoPi * seabed.count * (x - lower.x()) /
                                                                       (upper.x() - lower.x()));
-                if (seabed.type == "grid")
+                if (seabed.type == SeabedType::Grid)
                 {
                     std::size_t i, i1, j, j1;
                     double s, t;
@@ -230,6 +230,22 @@ namespace ompl
                 return mesh;
             }
         }  // namespace
+
+        const char *seabedTypeName(SeabedType type)
+        {
+            switch (type)
+            {
+                case SeabedType::Flat:
+                    return "flat";
+                case SeabedType::Dunes:
+                    return "dunes";
+                case SeabedType::Grid:
+                    return "grid";
+                case SeabedType::None:
+                    break;
+            }
+            return "none";
+        }
 
         struct Environment::Impl
         {
@@ -283,10 +299,7 @@ namespace ompl
             const double xLo = lower_.x() - pad, xHi = upper_.x() + pad;
             const std::vector<double> ys{lower_.y() - pad, upper_.y() + pad};
             MeshPtr mesh;
-            if (seabed.type == "none")
-            {
-            }
-            else if (seabed.type == "flat")
+            if (seabed.type == SeabedType::Flat)
             {
                 checkFinite(seabed.depth, "seabed depth");
                 if (seabed.depth <= 0.0)
@@ -294,7 +307,7 @@ namespace ompl
                                      formatSignificant(seabed.depth, 6));
                 mesh = heightFieldMesh({xLo, xHi}, ys, [&](double, double) { return seabed.depth; });
             }
-            else if (seabed.type == "dunes")
+            else if (seabed.type == SeabedType::Dunes)
             {
                 checkFinite(seabed.depth, "seabed depth");
                 checkFinite(seabed.amplitude, "seabed amplitude");
@@ -327,7 +340,7 @@ namespace ompl
                 mesh = heightFieldMesh(
                     xs, ys, [&](double x, double y) { return depthOf(seabed, lower_, upper_, x, y) - lift; });
             }
-            else if (seabed.type == "grid")
+            else if (seabed.type == SeabedType::Grid)
             {
                 const std::size_t nx = seabed.gridX.size(), ny = seabed.gridY.size();
                 if (nx == 0 || ny == 0)
@@ -347,8 +360,6 @@ namespace ompl
                 mesh = heightFieldMesh(meshAxis(seabed.gridX, xLo, xHi), meshAxis(seabed.gridY, ys[0], ys[1]),
                                        [&](double x, double y) { return depthOf(seabed, lower_, upper_, x, y); });
             }
-            else
-                throw InputError("unknown seabed type '" + seabed.type + "' (none, flat, dunes, grid)");
             seabed_ = seabed;
             impl_->seabed = mesh;
         }

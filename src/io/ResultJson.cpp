@@ -74,7 +74,7 @@ namespace ompl
                                  {"upper", json::array({finiteOrNull(e.upper().x()), finiteOrNull(e.upper().y()),
                                                         finiteOrNull(e.upper().z())})}};
                 const SeabedSpec &seabed = e.seabed();
-                env["seabed"] = {{"type", seabed.type},
+                env["seabed"] = {{"type", seabedTypeName(seabed.type)},
                                  {"depth_m", seabed.depth},
                                  {"amplitude_m", seabed.amplitude},
                                  {"count", seabed.count},

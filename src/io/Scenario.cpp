@@ -652,23 +652,27 @@ namespace ompl
                 if (auto seabed = block->get("seabed"))
                 {
                     SeabedSpec spec;
-                    spec.type = seabed->require("type").oneOf({"none", "flat", "dunes", "grid", "netcdf"});
-                    if (spec.type == "none")
+                    // The file's names become the type here, once; a NetCDF bathymetry is read into a grid.
+                    const std::string type = seabed->require("type").oneOf({"none", "flat", "dunes", "grid", "netcdf"});
+                    if (type == "none")
                         seabed->allowOnly({"type"});
-                    else if (spec.type == "flat")
+                    else if (type == "flat")
                     {
+                        spec.type = SeabedType::Flat;
                         seabed->allowOnly({"type", "depth"});
                         spec.depth = seabed->require("depth").positive();
                     }
-                    else if (spec.type == "dunes")
+                    else if (type == "dunes")
                     {
+                        spec.type = SeabedType::Dunes;
                         seabed->allowOnly({"type", "depth", "amplitude", "count"});
                         spec.depth = seabed->require("depth").positive();
                         spec.amplitude = seabed->require("amplitude").nonNegative();
                         spec.count = seabed->require("count").positive();
                     }
-                    else if (spec.type == "grid")
+                    else if (type == "grid")
                     {
+                        spec.type = SeabedType::Grid;
                         seabed->allowOnly({"type", "x", "y", "depth"});
                         spec.gridX = seabed->require("x").numbers();
                         spec.gridY = seabed->require("y").numbers();

@@ -80,18 +80,21 @@ namespace ompl
             graphSettings_.shooter.tolerance = 0.0;
 
             auto &p = params();
-            p.declareParam<std::string>(
-                "graph",
+            declareRangedParam<std::string>(
+                p, "graph", graphs_ == Graphs::GridOnly ? "grid" : "grid,prm",
                 [this](const std::string &v)
                 {
-                    if (graphs_ == Graphs::GridOnly && v != "grid")
+                    const auto kind = graphKindFromName(v);
+                    if (!kind)
+                        throw InputError(getName() + ": parameter 'graph': '" + v + "' is not grid or prm");
+                    if (graphs_ == Graphs::GridOnly && *kind != GraphKind::Grid)
                         throw InputError(getName() + ": parameter 'graph': '" + v +
                                          "': its synthesis needs the state-line grid");
-                    graphSettings_.kind = v;
+                    graphSettings_.kind = *kind;
                 },
-                [this] { return graphSettings_.kind; });
-            p.declareParam<std::string>(
-                "cells",
+                [this] { return std::string(graphKindName(graphSettings_.kind)); });
+            declareRangedParam<std::string>(
+                p, "cells", "auto or nx,ny with 1:1:400 each",
                 [this](const std::string &v)
                 {
                     if (v == "auto")
@@ -112,22 +115,22 @@ namespace ompl
                                ? std::string("auto")
                                : std::to_string(graphSettings_.cellsX) + "," + std::to_string(graphSettings_.cellsY);
                 });
-            p.declareParam<int>(
-                "partitions", [this](int v) { graphSettings_.partitions = v; },
+            declareRangedParam<int>(
+                p, "partitions", "0:1:10000", [this](int v) { graphSettings_.partitions = v; },
                 [this] { return graphSettings_.partitions; });
-            p.declareParam<double>(
-                "horizon_s", [this](double v) { graphSettings_.horizon = v; },
+            declareRangedParam<double>(
+                p, "horizon_s", "0.:3600.:31536000.", [this](double v) { graphSettings_.horizon = v; },
                 [this] { return graphSettings_.horizon; });
-            p.declareParam<int>(
-                "headings",
+            declareRangedParam<int>(
+                p, "headings", "1:1:720",
                 [this](int v)
                 {
                     vehicle_.headings = v;
                     headingsSet_ = true;
                 },
                 [this] { return vehicle_.headings; });
-            p.declareParam<std::string>(
-                "glide_angles_deg",
+            declareRangedParam<std::string>(
+                p, "glide_angles_deg", "|gamma| list, each 0.:1.:90.",
                 [this](const std::string &v)
                 {
                     vehicle_.glideAngles.clear();
@@ -141,8 +144,8 @@ namespace ompl
                         text += (text.empty() ? "" : ",") + std::to_string(a / kDegree);
                     return text;
                 });
-            p.declareParam<std::string>(
-                "depth_band_m",
+            declareRangedParam<std::string>(
+                p, "depth_band_m", "min,max with 0.:10.:11000. each",
                 [this](const std::string &v)
                 {
                     const auto n = parseNumbers(v, getName(), "depth_band_m");
@@ -155,34 +158,34 @@ namespace ompl
                 [this] { return std::to_string(vehicle_.depthMin) + "," + std::to_string(vehicle_.depthMax); });
             if (graphs_ == Graphs::GridOrRoadmap)
             {
-                p.declareParam<int>(
-                    "samples", [this](int v) { graphSettings_.samples = v; },
+                declareRangedParam<int>(
+                    p, "samples", "1:10:1000000", [this](int v) { graphSettings_.samples = v; },
                     [this] { return graphSettings_.samples; });
-                p.declareParam<double>(
-                    "radius", [this](double v) { graphSettings_.radius = v; },
+                declareRangedParam<double>(
+                    p, "radius", "0.:1.:10000000.", [this](double v) { graphSettings_.radius = v; },
                     [this] { return graphSettings_.radius; });
-                p.declareParam<double>(
-                    "beta", [this](double v) { graphSettings_.beta = v; }, [this] { return graphSettings_.beta; });
+                declareRangedParam<double>(
+                    p, "beta", "0.:0.1:1000.", [this](double v) { graphSettings_.beta = v; }, [this] { return graphSettings_.beta; });
             }
-            p.declareParam<double>(
-                "time_resolution_s", [this](double v) { graphSettings_.timeResolution = v; },
+            declareRangedParam<double>(
+                p, "time_resolution_s", "0.:1.:86400.", [this](double v) { graphSettings_.timeResolution = v; },
                 [this] { return graphSettings_.timeResolution; });
-            p.declareParam<double>(
-                "merge_tolerance_s", [this](double v) { graphSettings_.mergeTolerance = v; },
+            declareRangedParam<double>(
+                p, "merge_tolerance_s", "0.:1.:86400.", [this](double v) { graphSettings_.mergeTolerance = v; },
                 [this] { return graphSettings_.mergeTolerance; });
-            p.declareParam<double>(
-                "max_edge_duration_s",
+            declareRangedParam<double>(
+                p, "max_edge_duration_s", "0.:60.:31536000.",
                 [this](double v)
                 {
                     graphSettings_.maxEdgeDuration = v;
                     branching_.maxStageDuration = v;
                 },
                 [this] { return graphSettings_.maxEdgeDuration; });
-            p.declareParam<double>(
-                "shot_tolerance_m", [this](double v) { graphSettings_.shooter.tolerance = v; },
+            declareRangedParam<double>(
+                p, "shot_tolerance_m", "0.:1.:100000.", [this](double v) { graphSettings_.shooter.tolerance = v; },
                 [this] { return graphSettings_.shooter.tolerance; });
-            p.declareParam<double>(
-                "integrator_tolerance",
+            declareRangedParam<double>(
+                p, "integrator_tolerance", "1e-12:1e-7:1.",
                 [this](double v)
                 {
                     if (!(v > 0.0) || !std::isfinite(v))
@@ -190,16 +193,16 @@ namespace ompl
                     graphSettings_.integrator.absTol = graphSettings_.integrator.relTol = v;
                 },
                 [this] { return graphSettings_.integrator.absTol; });
-            p.declareParam<double>(
-                "integrator_max_step_s",
+            declareRangedParam<double>(
+                p, "integrator_max_step_s", "1e-6:1.:inf",
                 [this](double v)
                 {
                     graphSettings_.integrator.maxStep = v;
                     graphSettings_.integrator.initialStep = std::min(graphSettings_.integrator.initialStep, v);
                 },
                 [this] { return graphSettings_.integrator.maxStep; });
-            p.declareParam<double>(
-                "step_fraction",
+            declareRangedParam<double>(
+                p, "step_fraction", "0.01:0.01:1.",
                 [this](double v)
                 {
                     if (!(v > 0.0 && v <= 1.0))
@@ -207,14 +210,14 @@ namespace ompl
                     graphSettings_.stepFraction = v;
                 },
                 [this] { return graphSettings_.stepFraction; });
-            p.declareParam<bool>(
-                "prune_by_bound", [this](bool v) { graphSettings_.pruneByBound = v; },
+            declareRangedParam<bool>(
+                p, "prune_by_bound", "0,1", [this](bool v) { graphSettings_.pruneByBound = v; },
                 [this] { return graphSettings_.pruneByBound; });
-            p.declareParam<bool>(
-                "until_settled", [this](bool v) { graphSettings_.untilSettled = v; },
+            declareRangedParam<bool>(
+                p, "until_settled", "0,1", [this](bool v) { graphSettings_.untilSettled = v; },
                 [this] { return graphSettings_.untilSettled; });
-            p.declareParam<double>(
-                "shot_rough_fraction",
+            declareRangedParam<double>(
+                p, "shot_rough_fraction", "0.:0.001:1.",
                 [this](double v)
                 {
                     if (!(v >= 0.0 && v <= 1.0))
@@ -222,20 +225,20 @@ namespace ompl
                     graphSettings_.shooter.roughFraction = v;
                 },
                 [this] { return graphSettings_.shooter.roughFraction; });
-            p.declareParam<bool>(
-                "shortcut", [this](bool v) { shortcut_ = v; }, [this] { return shortcut_; });
-            p.declareParam<unsigned>(
-                "threads",
+            declareRangedParam<bool>(
+                p, "shortcut", "0,1", [this](bool v) { shortcut_ = v; }, [this] { return shortcut_; });
+            declareRangedParam<unsigned>(
+                p, "threads", "0:1:256",
                 [this](unsigned v)
                 {
                     graphSettings_.threads = v;
                     branching_.threads = v;
                 },
                 [this] { return graphSettings_.threads; });
-            p.declareParam<unsigned long>(
-                "seed", [this](unsigned long v) { graphSettings_.seed = v; }, [this] { return graphSettings_.seed; });
-            p.declareParam<double>(
-                "time_limit_s",
+            declareRangedParam<unsigned long>(
+                p, "seed", "0:1:4294967295", [this](unsigned long v) { graphSettings_.seed = v; }, [this] { return graphSettings_.seed; });
+            declareRangedParam<double>(
+                p, "time_limit_s", "0.:1.:31536000.",
                 [this](double v)
                 {
                     if (!(v >= 0.0) || !std::isfinite(v))
@@ -243,8 +246,8 @@ namespace ompl
                     timeLimit_ = v;
                 },
                 [this] { return timeLimit_; });
-            p.declareParam<double>(
-                "build_fraction",
+            declareRangedParam<double>(
+                p, "build_fraction", "0.05:0.05:0.95",
                 [this](double v)
                 {
                     if (!(v > 0.0 && v < 1.0))
@@ -252,10 +255,10 @@ namespace ompl
                     buildFraction_ = v;
                 },
                 [this] { return buildFraction_; });
-            p.declareParam<double>(
-                "departure_s", [this](double v) { departure_ = v; }, [this] { return departure_; });
-            p.declareParam<std::string>(
-                "departure_window_s",
+            declareRangedParam<double>(
+                p, "departure_s", "-31536000.:3600.:31536000.", [this](double v) { departure_ = v; }, [this] { return departure_; });
+            declareRangedParam<std::string>(
+                p, "departure_window_s", "earliest,latest with -31536000.:3600.:31536000. each, or empty",
                 [this](const std::string &v)
                 {
                     const auto n = parseNumbers(v, getName(), "departure_window_s");
@@ -271,43 +274,35 @@ namespace ompl
                     return window_ ? std::to_string(window_->first) + "," + std::to_string(window_->second)
                                    : std::string();
                 });
-            p.declareParam<bool>(
-                "goal_any_depth", [this](bool v) { goalAnyDepth_ = v; }, [this] { return goalAnyDepth_; });
+            declareRangedParam<bool>(
+                p, "goal_any_depth", "0,1", [this](bool v) { goalAnyDepth_ = v; }, [this] { return goalAnyDepth_; });
             // 0 (or "auto") leaves a setting to the scenario's scales; lists are comma-separated.
-            setRangeSuggestions(
-                p, {{"graph", graphs_ == Graphs::GridOnly ? "grid" : "grid,prm"},
-                    {"cells", "auto or nx,ny with 1:1:400 each"},
-                    {"partitions", "0:1:10000"},
-                    {"horizon_s", "0.:3600.:31536000."},
-                    {"headings", "1:1:720"},
-                    {"glide_angles_deg", "|gamma| list, each 0.:1.:90."},
-                    {"depth_band_m", "min,max with 0.:10.:11000. each"},
-                    {"time_resolution_s", "0.:1.:86400."},
-                    {"merge_tolerance_s", "0.:1.:86400."},
-                    {"max_edge_duration_s", "0.:60.:31536000."},
-                    {"shot_tolerance_m", "0.:1.:100000."},
-                    {"integrator_tolerance", "1e-12:1e-7:1."},
-                    {"integrator_max_step_s", "1e-6:1.:inf"},
-                    {"step_fraction", "0.01:0.01:1."},
-                    {"prune_by_bound", "0,1"},
-                    {"until_settled", "0,1"},
-                    {"shot_rough_fraction", "0.:0.001:1."},
-                    {"shortcut", "0,1"},
-                    {"threads", "0:1:256"},
-                    {"seed", "0:1:4294967295"},
-                    {"time_limit_s", "0.:1.:31536000."},
-                    {"build_fraction", "0.05:0.05:0.95"},
-                    {"departure_s", "-31536000.:3600.:31536000."},
-                    {"departure_window_s", "earliest,latest with -31536000.:3600.:31536000. each, or empty"},
-                    {"goal_any_depth", "0,1"}});
-            if (graphs_ == Graphs::GridOrRoadmap)
-            {
-                setRangeSuggestions(
-                    p, {{"samples", "1:10:1000000"}, {"radius", "0.:1.:10000000."}, {"beta", "0.:0.1:1000."}});
-            }
         }
 
         FlowGraphPlanner::~FlowGraphPlanner() = default;
+
+        void FlowGraphPlanner::declareSynthesisParams(int &branches, SynthesisMode &mode)
+        {
+            declareRangedParam<int>(
+                params(), "branches", "1:1:10000",
+                [this, &branches](int v)
+                {
+                    if (v < 1)
+                        throw InputError(getName() + ": parameter 'branches': must be at least 1");
+                    branches = v;
+                },
+                [&branches] { return branches; });
+            declareRangedParam<std::string>(
+                params(), "synthesis", "policy,schedule",
+                [this, &mode](const std::string &v)
+                {
+                    const auto parsed = synthesisModeFromName(v);
+                    if (!parsed)
+                        throw InputError(getName() + ": parameter 'synthesis': '" + v + "' is not policy or schedule");
+                    mode = *parsed;
+                },
+                [&mode] { return std::string(synthesisModeName(mode)); });
+        }
 
         void FlowGraphPlanner::clear()
         {
@@ -419,7 +414,7 @@ namespace ompl
             if (settings.cellsX > 0)
                 cells = std::make_pair(settings.cellsX, settings.cellsY);
             const bool partitionsFree = settings.partitions <= 0 && flow_->isTimeVarying();
-            const bool cellsFree = !cells && settings.kind == "grid";
+            const bool cellsFree = !cells && settings.kind == GraphKind::Grid;
             TimeOptimalDefaults defaults = chooseTimeOptimalDefaults(problem, settings.t0, window_, cells);
             if (!(settings.horizon > 0.0))
                 settings.horizon = defaults.horizon;
@@ -446,9 +441,9 @@ namespace ompl
                 settings.buildBudget = std::max(0.0, buildFraction_ * timeLimit_ - secondsSince(begin));
             }
 
-            if (graphs_ == Graphs::GridOnly && settings.kind != "grid")
-                throw InputError(getName() + ": its synthesis needs a state-line grid, not graph '" + settings.kind +
-                                 "'");
+            if (graphs_ == Graphs::GridOnly && settings.kind != GraphKind::Grid)
+                throw InputError(getName() + ": its synthesis needs a state-line grid, not graph '" +
+                                 graphKindName(settings.kind) + "'");
             // The query's answer is settled once the partitions cover its latest departure plus its travel time,
             // with a quarter of that time to spare for synthesis, whose branches may run later than the schedule.
             const SettledBefore settled = [&](const FlowGraph &graph)

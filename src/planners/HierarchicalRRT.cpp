@@ -17,28 +17,10 @@ namespace ompl
                                Graphs::GridOnly)
         {
             specs_.optimizingPaths = false;
+            declareSynthesisParams(rrtSettings_.branches, rrtSettings_.mode);
             auto &p = params();
-            p.declareParam<int>(
-                "branches",
-                [this](int v)
-                {
-                    if (v < 1)
-                        throw InputError("HierarchicalRRT: parameter 'branches': must be at least 1");
-                    rrtSettings_.branches = v;
-                },
-                [this] { return rrtSettings_.branches; });
-            p.declareParam<std::string>(
-                "synthesis",
-                [this](const std::string &v)
-                {
-                    if (v != "schedule" && v != "policy")
-                        throw InputError("HierarchicalRRT: parameter 'synthesis': '" + v +
-                                         "' is not policy or schedule");
-                    rrtSettings_.mode = v;
-                },
-                [this] { return rrtSettings_.mode; });
-            p.declareParam<int>(
-                "rrt_samples",
+            declareRangedParam<int>(
+                p, "rrt_samples", "1:10:1000000",
                 [this](int v)
                 {
                     if (v < 1)
@@ -46,8 +28,8 @@ namespace ompl
                     rrtSettings_.samplesPerStage = v;
                 },
                 [this] { return rrtSettings_.samplesPerStage; });
-            p.declareParam<double>(
-                "rrt_edge_duration_s",
+            declareRangedParam<double>(
+                p, "rrt_edge_duration_s", "1e-6:1.:31536000.",
                 [this](double v)
                 {
                     if (!(v > 0.0) || !std::isfinite(v))
@@ -55,8 +37,8 @@ namespace ompl
                     rrtSettings_.maxEdgeDuration = v;
                 },
                 [this] { return rrtSettings_.maxEdgeDuration; });
-            p.declareParam<double>(
-                "rrt_goal_bias",
+            declareRangedParam<double>(
+                p, "rrt_goal_bias", "0.:0.01:1.",
                 [this](double v)
                 {
                     if (!(v >= 0.0 && v <= 1.0))
@@ -64,8 +46,8 @@ namespace ompl
                     rrtSettings_.goalBias = v;
                 },
                 [this] { return rrtSettings_.goalBias; });
-            p.declareParam<int>(
-                "rrt_extend_headings",
+            declareRangedParam<int>(
+                p, "rrt_extend_headings", "0:1:720",
                 [this](int v)
                 {
                     if (v < 0)
@@ -73,8 +55,8 @@ namespace ompl
                     rrtSettings_.extendHeadings = v;
                 },
                 [this] { return rrtSettings_.extendHeadings; });
-            p.declareParam<double>(
-                "rrt_integrator_tolerance",
+            declareRangedParam<double>(
+                p, "rrt_integrator_tolerance", "1e-12:1e-7:1.",
                 [this](double v)
                 {
                     if (!(v > 0.0) || !std::isfinite(v))
@@ -82,20 +64,11 @@ namespace ompl
                     rrtSettings_.integratorTolerance = v;
                 },
                 [this] { return rrtSettings_.integratorTolerance; });
-            p.declareParam<bool>(
-                "obstacles_in_graph", [this](bool v) { obstaclesInGraph_ = v; }, [this] { return obstaclesInGraph_; });
-            p.declareParam<bool>(
-                "compete_with_branching", [this](bool v) { competeWithBranching_ = v; },
+            declareRangedParam<bool>(
+                p, "obstacles_in_graph", "0,1", [this](bool v) { obstaclesInGraph_ = v; }, [this] { return obstaclesInGraph_; });
+            declareRangedParam<bool>(
+                p, "compete_with_branching", "0,1", [this](bool v) { competeWithBranching_ = v; },
                 [this] { return competeWithBranching_; });
-            setRangeSuggestions(p, {{"branches", "1:1:10000"},
-                                    {"synthesis", "policy,schedule"},
-                                    {"rrt_samples", "1:10:1000000"},
-                                    {"rrt_edge_duration_s", "1e-6:1.:31536000."},
-                                    {"rrt_goal_bias", "0.:0.01:1."},
-                                    {"rrt_extend_headings", "0:1:720"},
-                                    {"rrt_integrator_tolerance", "1e-12:1e-7:1."},
-                                    {"obstacles_in_graph", "0,1"},
-                                    {"compete_with_branching", "0,1"}});
         }
 
         HierarchicalRRT::~HierarchicalRRT() = default;

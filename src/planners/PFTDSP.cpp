@@ -13,27 +13,10 @@ namespace ompl
                        const FlowGraphVehicle &vehicle)
             : FlowGraphPlanner(si, std::move(flow), std::move(environment), vehicle, "PFTDSP", Graphs::GridOrRoadmap)
         {
+            declareSynthesisParams(branchingSettings().branches, branchingSettings().mode);
             auto &p = params();
-            p.declareParam<int>(
-                "branches",
-                [this](int v)
-                {
-                    if (v < 1)
-                        throw InputError(getName() + ": parameter 'branches': must be at least 1");
-                    branchingSettings().branches = v;
-                },
-                [this] { return branchingSettings().branches; });
-            p.declareParam<std::string>(
-                "synthesis",
-                [this](const std::string &v)
-                {
-                    if (v != "schedule" && v != "policy")
-                        throw InputError(getName() + ": parameter 'synthesis': '" + v + "' is not policy or schedule");
-                    branchingSettings().mode = v;
-                },
-                [this] { return branchingSettings().mode; });
-            p.declareParam<double>(
-                "heuristic_weight",
+            declareRangedParam<double>(
+                p, "heuristic_weight", "1.:0.1:100.",
                 [this](double v)
                 {
                     if (!(v >= 1.0) || !std::isfinite(v))
@@ -41,8 +24,8 @@ namespace ompl
                     branchingSettings().heuristicWeight = v;
                 },
                 [this] { return branchingSettings().heuristicWeight; });
-            p.declareParam<int>(
-                "max_expansions",
+            declareRangedParam<int>(
+                p, "max_expansions", "1:1000:2147483647",
                 [this](int v)
                 {
                     if (v < 1)
@@ -50,8 +33,8 @@ namespace ompl
                     branchingSettings().maxExpansions = static_cast<std::size_t>(v);
                 },
                 [this] { return static_cast<int>(branchingSettings().maxExpansions); });
-            p.declareParam<double>(
-                "max_stage_duration_s",
+            declareRangedParam<double>(
+                p, "max_stage_duration_s", "1e-6:60.:31536000.",
                 [this](double v)
                 {
                     if (!(v > 0.0) || !std::isfinite(v))
@@ -59,11 +42,6 @@ namespace ompl
                     branchingSettings().maxStageDuration = v;
                 },
                 [this] { return branchingSettings().maxStageDuration; });
-            setRangeSuggestions(p, {{"branches", "1:1:10000"},
-                                    {"synthesis", "policy,schedule"},
-                                    {"heuristic_weight", "1.:0.1:100."},
-                                    {"max_expansions", "1:1000:2147483647"},
-                                    {"max_stage_duration_s", "1e-6:60.:31536000."}});
         }
 
         PFTDSP::~PFTDSP() = default;

@@ -522,33 +522,26 @@ namespace ompl
                     throw InputError("TimeExpandedDijkstra: parameter '" + name + "': must be positive");
                 return v;
             };
-            p.declareParam<int>(
-                "cells_x", [this, positive](int v) { settings_.cellsX = static_cast<int>(positive("cells_x", v)); },
+            declareRangedParam<int>(
+                p, "cells_x", "1:1:4000", [this, positive](int v) { settings_.cellsX = static_cast<int>(positive("cells_x", v)); },
                 [this] { return settings_.cellsX; });
-            p.declareParam<int>(
-                "cells_y", [this, positive](int v) { settings_.cellsY = static_cast<int>(positive("cells_y", v)); },
+            declareRangedParam<int>(
+                p, "cells_y", "1:1:4000", [this, positive](int v) { settings_.cellsY = static_cast<int>(positive("cells_y", v)); },
                 [this] { return settings_.cellsY; });
-            p.declareParam<double>(
-                "time_step_s", [this, positive](double v) { settings_.timeStep = positive("time_step_s", v); },
+            declareRangedParam<double>(
+                p, "time_step_s", "1e-6:1.:86400.", [this, positive](double v) { settings_.timeStep = positive("time_step_s", v); },
                 [this] { return settings_.timeStep; });
-            p.declareParam<double>(
-                "horizon_s", [this, positive](double v) { settings_.horizon = positive("horizon_s", v); },
+            declareRangedParam<double>(
+                p, "horizon_s", "1e-6:3600.:31536000.", [this, positive](double v) { settings_.horizon = positive("horizon_s", v); },
                 [this] { return settings_.horizon; });
-            p.declareParam<int>(
-                "move_radius",
+            declareRangedParam<int>(
+                p, "move_radius", "1:1:8",
                 [this, positive](int v) { settings_.moveRadius = static_cast<int>(positive("move_radius", v)); },
                 [this] { return settings_.moveRadius; });
-            p.declareParam<double>(
-                "departure_s", [this](double v) { departure_ = v; }, [this] { return departure_; });
-            p.declareParam<bool>(
-                "shortcut", [this](bool v) { settings_.shortcut = v; }, [this] { return settings_.shortcut; });
-            setRangeSuggestions(p, {{"cells_x", "1:1:4000"},
-                                    {"cells_y", "1:1:4000"},
-                                    {"time_step_s", "1e-6:1.:86400."},
-                                    {"horizon_s", "1e-6:3600.:31536000."},
-                                    {"move_radius", "1:1:8"},
-                                    {"departure_s", "-31536000.:3600.:31536000."},
-                                    {"shortcut", "0,1"}});
+            declareRangedParam<double>(
+                p, "departure_s", "-31536000.:3600.:31536000.", [this](double v) { departure_ = v; }, [this] { return departure_; });
+            declareRangedParam<bool>(
+                p, "shortcut", "0,1", [this](bool v) { settings_.shortcut = v; }, [this] { return settings_.shortcut; });
             settings_.shortcut = true;
         }
 

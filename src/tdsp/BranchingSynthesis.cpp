@@ -138,7 +138,7 @@ namespace ompl
                     bool complete;
                     double limit;  // the longest hold of the propagation that reached it, to rebuild it exactly
                 };
-                const bool roadmap = graph.kind() == "prm";
+                const bool roadmap = graph.kind() == GraphKind::Roadmap;
                 const bool glider = graph.problem().vehicle.isGlider();
                 // Deques: the tree grows to millions of entries, and a vector's doubling copies them all at once,
                 // where the stop cannot be polled (0.09 s on test_termination's 60 x 10 grid).
@@ -357,7 +357,7 @@ namespace ompl
                 return result;
             }
             const bool glider = graph.problem().vehicle.isGlider();
-            const bool roadmap = graph.kind() == "prm";
+            const bool roadmap = graph.kind() == GraphKind::Roadmap;
             const auto controls = graph.controls();
             const auto count = static_cast<std::size_t>(std::max(1, settings.branches));
             std::atomic<std::size_t> integrations{0};
@@ -380,7 +380,7 @@ namespace ompl
                 }
             };
 
-            if (settings.mode == "schedule")
+            if (settings.mode == SynthesisMode::Schedule)
             {
                 // Thesis 6.1.2: follow Lambda line by line, keeping the N arrivals closest to the schedule. On a
                 // roadmap every stage is a shot to the next node at the actual time.
@@ -434,7 +434,7 @@ namespace ompl
                 else if (requested.maxExpansions == 0)
                 {
                     SynthesisSettings schedule = settings;
-                    schedule.mode = "schedule";
+                    schedule.mode = SynthesisMode::Schedule;
                     scheduled = synthesiseBranching(graph, discrete, schedule, stop);
                     integrations += scheduled.integrations;
                     if (scheduled.reached)
@@ -535,7 +535,7 @@ namespace ompl
                 {
                     std::size_t replays = 0;
                     std::optional<SynthesisBranch> known;
-                    if (previous && next.discrete.reachable && settings.mode == "policy")
+                    if (previous && next.discrete.reachable && settings.mode == SynthesisMode::Policy)
                         known = replayAt(graph, out[*previous].synthesis.best, departure, replays);
                     next.synthesis = synthesiseBranching(graph, next.discrete, settings, stop, known);
                     next.synthesis.integrations += replays;

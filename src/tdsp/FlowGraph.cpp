@@ -67,6 +67,20 @@ namespace ompl
             }
         }  // namespace
 
+        const char *graphKindName(GraphKind kind)
+        {
+            return kind == GraphKind::Roadmap ? "prm" : "grid";
+        }
+
+        std::optional<GraphKind> graphKindFromName(const std::string &name)
+        {
+            if (name == "grid")
+                return GraphKind::Grid;
+            if (name == "prm")
+                return GraphKind::Roadmap;
+            return std::nullopt;
+        }
+
         bool parallelFor(std::size_t n, unsigned threads, const std::function<void(std::size_t)> &task,
                          const StopRequest &stop)
         {
@@ -401,15 +415,13 @@ namespace ompl
             {
                 const auto &s = settings();
                 const auto &p = problem();
-                if (s.kind != "grid" && s.kind != "prm")
-                    throw InputError(invalidSetting("graph", "'" + s.kind + "' is not grid or prm"));
                 if (s.partitions < 1)
                     throw InputError(invalidSetting("partitions", "must be at least 1"));
                 if (!(s.horizon > 0.0) || !std::isfinite(s.horizon))
                     throw InputError(invalidSetting("horizon_s", "must be positive and finite"));
-                if (s.kind == "grid" && (s.cellsX < 1 || s.cellsY < 1 || s.cellsX * s.cellsY < 2))
+                if (s.kind == GraphKind::Grid && (s.cellsX < 1 || s.cellsY < 1 || s.cellsX * s.cellsY < 2))
                     throw InputError(invalidSetting("cells", "need at least two regions"));
-                if (s.kind == "prm" && s.samples < 1)
+                if (s.kind == GraphKind::Roadmap && s.samples < 1)
                     throw InputError(invalidSetting("samples", "must be at least 1"));
                 if (s.timeResolution < 0.0 || !std::isfinite(s.timeResolution))
                     throw InputError(invalidSetting("time_resolution_s", "must be a finite number >= 0"));
@@ -895,7 +907,7 @@ namespace ompl
                 validate();
                 const auto &s = settings();
                 // The geometry first: a roadmap's step follows from its connection radius.
-                if (s.kind == "grid")
+                if (s.kind == GraphKind::Grid)
                     buildGridGeometry();
                 else
                     buildRoadmapGeometry();
@@ -907,7 +919,7 @@ namespace ompl
                     (v.isGlider() ? v.glider.maxSpeed() : v.asvSpeed) + currentSpeedBound(problem(), s.t0, s.horizon);
                 const double wx = problem().upper.x() - problem().lower.x();
                 const double wy = problem().upper.y() - problem().lower.y();
-                double feature = s.kind == "grid" ? std::min(wx / s.cellsX, wy / s.cellsY) : graph.stats_.radius;
+                double feature = s.kind == GraphKind::Grid ? std::min(wx / s.cellsX, wy / s.cellsY) : graph.stats_.radius;
                 if (v.isGlider())
                     feature = std::min(feature, v.depthMax - v.depthMin);
                 if (std::isfinite(feature) && feature > 0.0 && speed > 0.0)
@@ -947,8 +959,8 @@ namespace ompl
                 prepare();
                 const auto &s = settings();
                 auto &stats = graph.stats_;
-                const auto pairs = s.kind == "grid" ? std::vector<std::pair<int, int>>() : roadmapPairs();
-                const GridSources sources = s.kind == "grid" ? gridSources() : GridSources();
+                const auto pairs = s.kind == GraphKind::Grid ? std::vector<std::pair<int, int>>() : roadmapPairs();
+                const GridSources sources = s.kind == GraphKind::Grid ? gridSources() : GridSources();
                 // Partitions in time order, a chunk at a time when the caller can tell that its answer is settled:
                 // no edge departing at or after the first partition not yet evaluated can change an answer
                 // reached before it.
@@ -961,7 +973,7 @@ namespace ompl
                 {
                     const auto chunkBegin = std::chrono::steady_clock::now();
                     const std::size_t last = std::min(q, first + chunk);
-                    if (s.kind == "grid")
+                    if (s.kind == GraphKind::Grid)
                         evaluateGrid(sources, profiles, first, last);
                     else
                         evaluateRoadmap(pairs, profiles, first, last);
@@ -999,7 +1011,7 @@ namespace ompl
                 const auto begin = std::chrono::steady_clock::now();
                 prepare();
                 const auto &s = settings();
-                const bool grid = s.kind == "grid";
+                const bool grid = s.kind == GraphKind::Grid;
                 const auto pairs = grid ? std::vector<std::pair<int, int>>() : roadmapPairs();
                 const GridSources sources = grid ? gridSources() : GridSources();
                 const auto controls = graph.controls();

@@ -467,11 +467,9 @@ namespace ompl
                 result.failure = "the goal cannot be reached on the graph from this departure";
                 return result;
             }
-            if (graph.kind() != "grid")
+            if (graph.kind() != GraphKind::Grid)
                 throw InputError("HierarchicalRRT: RRT synthesis needs a state-line grid (graph: grid)");
-            if (settings.mode != "policy" && settings.mode != "schedule")
-                throw InputError("HierarchicalRRT: synthesis mode '" + settings.mode + "' is not policy or schedule");
-            const bool policy = settings.mode == "policy";
+            const bool policy = settings.mode == SynthesisMode::Policy;
             const auto count = static_cast<std::size_t>(std::max(1, settings.branches));
             const std::size_t scheduled = discrete.nodes.size() - 1;
             // The policy may loop more or less often than Lambda does; this only bounds a branch that never ends.

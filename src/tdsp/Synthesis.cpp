@@ -99,6 +99,20 @@ namespace ompl
             }
         }  // namespace
 
+        const char *synthesisModeName(SynthesisMode mode)
+        {
+            return mode == SynthesisMode::Schedule ? "schedule" : "policy";
+        }
+
+        std::optional<SynthesisMode> synthesisModeFromName(const std::string &name)
+        {
+            if (name == "policy")
+                return SynthesisMode::Policy;
+            if (name == "schedule")
+                return SynthesisMode::Schedule;
+            return std::nullopt;
+        }
+
         DiscreteSolution solveDiscrete(const FlowGraph &graph, double departure,
                                        const std::optional<std::pair<double, double>> &window, const StopRequest &stop)
         {
@@ -268,12 +282,12 @@ namespace ompl
             plan.stats.set(PlanStat::GraphHorizon, graph.settings().horizon);
             plan.stats.set(PlanStat::GraphMaxEdgeDuration, graph.settings().maxEdgeDuration);
             plan.stats.set(PlanStat::GraphShotTolerance, graph.settings().shooter.tolerance);
-            if (graph.kind() == "grid")
+            if (graph.kind() == GraphKind::Grid)
             {
                 plan.stats.set(PlanStat::GraphCellsX, graph.settings().cellsX);
                 plan.stats.set(PlanStat::GraphCellsY, graph.settings().cellsY);
             }
-            if (graph.kind() == "prm")
+            if (graph.kind() == GraphKind::Roadmap)
                 plan.stats.set(PlanStat::PrmRadius, graph.stats().radius);
             return plan;
         }

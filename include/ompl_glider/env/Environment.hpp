@@ -12,10 +12,26 @@ namespace ompl
     namespace glider
     {
         /** \brief A seabed as depth (m, positive down) over (x, y). */
+        /** \brief The seabed's shape. */
+        enum class SeabedType
+        {
+            /** \brief Bottomless. */
+            None,
+            /** \brief One depth everywhere. */
+            Flat,
+            /** \brief Cosine dunes across x (thesis 4.4.2). */
+            Dunes,
+            /** \brief Depths on a rectilinear grid (from a scenario or a bathymetry file). */
+            Grid
+        };
+
+        /** \brief The seabed type's name in scenarios and result.json: "none", "flat", "dunes" or "grid". */
+        const char *seabedTypeName(SeabedType type);
+
         struct SeabedSpec
         {
-            /** \brief "none" (bottomless), "flat", "dunes" (cosine, thesis 4.4.2) or "grid". */
-            std::string type{"none"};
+            /** \brief The shape, which says which of the fields below hold it. */
+            SeabedType type{SeabedType::None};
             /** \brief Flat depth, or the mean depth of the dunes (m). The dunes follow
                 depth(x) = depth + amplitude * cos(2 pi count (x - x_lo) / (x_hi - x_lo)) over the bounds' x extent:
                 troughs (depth + amplitude) at both x bounds, crests (depth - amplitude) at x_lo + (k + 1/2) L / count.
@@ -25,9 +41,9 @@ namespace ompl
             double amplitude{0.0};
             /** \brief Number of dunes (crests) across the x extent of the bounds. */
             double count{0.0};
-            /** \brief Grid x coordinates (m), ascending, for type "grid". */
+            /** \brief Grid x coordinates (m), ascending, for SeabedType::Grid. */
             std::vector<double> gridX;
-            /** \brief Grid y coordinates (m), ascending, for type "grid". */
+            /** \brief Grid y coordinates (m), ascending, for SeabedType::Grid. */
             std::vector<double> gridY;
             /** \brief Row-major depth values [iy * nx + ix] (m, positive down; <= 0 means land). Between nodes the
                 depth is linear on each cell's two triangles (split along the (ix, iy)-(ix+1, iy+1) diagonal), exactly

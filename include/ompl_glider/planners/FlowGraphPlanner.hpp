@@ -73,6 +73,10 @@ namespace ompl
             void setGoalAnyDepth(bool anyDepth) { goalAnyDepth_ = anyDepth; }
 
         protected:
+            /** \brief Declare the synthesis's "branches" (N, at least 1) and "synthesis" (policy or schedule)
+                parameters, writing into \a branches and \a mode, which must outlive the planner's parameters. */
+            void declareSynthesisParams(int &branches, SynthesisMode &mode);
+
             /** \brief Which graphs a synthesis can work on. */
             enum class Graphs
             {

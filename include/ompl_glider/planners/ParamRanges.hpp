@@ -4,20 +4,21 @@
 #include <ompl/base/GenericParam.h>
 #include <string>
 #include <utility>
-#include <vector>
 
 namespace ompl
 {
     namespace glider
     {
-        /** \brief Give each declared parameter of \a params its range suggestion (OMPL's "lo:step:hi" or a
-            comma-separated list), for planners that declare their parameters with lambdas, where declareParam takes
-            no range. */
-        inline void setRangeSuggestions(ompl::base::ParamSet &params,
-                                        const std::vector<std::pair<std::string, std::string>> &ranges)
+        /** \brief Declare parameter \a name of \a params with its \a range suggestion (OMPL's "lo:step:hi" or a
+            comma-separated list), setter and getter in one call, for planners that declare parameters with lambdas:
+            ompl::base::ParamSet::declareParam takes no range, and a range listed apart from its parameter drifts
+            from it. */
+        template <typename T, typename Setter, typename Getter>
+        void declareRangedParam(ompl::base::ParamSet &params, const std::string &name, const std::string &range,
+                                Setter &&setter, Getter &&getter)
         {
-            for (const auto &[name, range] : ranges)
-                params[name].setRangeSuggestion(range);
+            params.declareParam<T>(name, std::forward<Setter>(setter), std::forward<Getter>(getter));
+            params[name].setRangeSuggestion(range);
         }
     }  // namespace glider
 }  // namespace ompl

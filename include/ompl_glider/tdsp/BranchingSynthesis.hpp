@@ -22,7 +22,7 @@ namespace ompl
                 crossed the same one of N stretches of that line earlier in the same time partition. "schedule":
                 the thesis's 6.1.2 exactly: follow Lambda line by line, keeping the N arrivals closest to the
                 schedule T_Lambda_k. */
-            std::string mode{"policy"};
+            SynthesisMode mode{SynthesisMode::Policy};
             /** \brief w >= 1 in the policy search's ranking t' + w T_s'(t'): the discrete travel times measure from
                 line midpoints and are optimistic, so w slightly above 1 trades a little optimality for far fewer
                 expansions. */

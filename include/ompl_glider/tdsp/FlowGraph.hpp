@@ -155,11 +155,26 @@ namespace ompl
             EdgeProfile travelTime;
         };
 
+        /** \brief The graph over a problem: state lines (thesis 6.1.1) or a PRM* roadmap with shot edges (5.4.2). */
+        enum class GraphKind
+        {
+            /** \brief State lines between the regions of a grid. */
+            Grid,
+            /** \brief A PRM* roadmap of sampled nodes. */
+            Roadmap
+        };
+
+        /** \brief The kind's name in scenarios, params and result.json: "grid" or "prm". */
+        const char *graphKindName(GraphKind kind);
+
+        /** \brief The kind named \a name ("grid" or "prm"); none for any other name. */
+        std::optional<GraphKind> graphKindFromName(const std::string &name);
+
         /** \brief Settings of the graph builders. */
         struct FlowGraphSettings
         {
-            /** \brief "grid" (state lines, 6.1.1) or "prm" (PRM* roadmap with shot edges, 5.4.2). */
-            std::string kind{"grid"};
+            /** \brief State lines or a roadmap. */
+            GraphKind kind{GraphKind::Grid};
             /** \brief Reference time t0 (s): the first partition starts here. */
             double t0{0.0};
             /** \brief Horizon length tH - t0 (s); Q partitions of it, the last value holds beyond tH. */
@@ -305,8 +320,8 @@ namespace ompl
         class FlowGraph
         {
         public:
-            /** \brief "grid" or "prm". */
-            const std::string &kind() const { return settings_.kind; }
+            /** \brief State lines or a roadmap. */
+            GraphKind kind() const { return settings_.kind; }
             /** \brief The nodes. */
             const std::vector<FlowGraphNode> &nodes() const { return nodes_; }
             /** \brief The edges, sorted by (from, to). */

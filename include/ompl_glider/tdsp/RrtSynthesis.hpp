@@ -29,7 +29,7 @@ namespace ompl
                 branch that falls behind the schedule is routed as the policy would route it (a late branch skips a
                 loop it no longer needs). "schedule": the thesis's 7.3 exactly: follow Lambda stage by stage and keep
                 the N arrivals closest to the schedule T_Lambda_k. */
-            std::string mode{"policy"};
+            SynthesisMode mode{SynthesisMode::Policy};
             /** \brief Headings tried per extension besides the one steered at the sample (evenly spaced from it);
                 the one ending closest to the sample is kept. Steering alone fails where the current is stronger
                 than the vehicle. */

@@ -13,6 +13,21 @@ namespace ompl
 {
     namespace glider
     {
+        /** \brief How a synthesis follows the discrete solution. */
+        enum class SynthesisMode
+        {
+            /** \brief Each branch follows the solved policy from where and when it actually is. */
+            Policy,
+            /** \brief The thesis exactly: follow Lambda stage by stage, keeping the arrivals nearest its schedule. */
+            Schedule
+        };
+
+        /** \brief The mode's name in params and result.json: "policy" or "schedule". */
+        const char *synthesisModeName(SynthesisMode mode);
+
+        /** \brief The mode named \a name ("policy" or "schedule"); none for any other name. */
+        std::optional<SynthesisMode> synthesisModeFromName(const std::string &name);
+
         /** \brief The discrete answer of the PF-TDSP solver for one departure: the node sequence Lambda and its
             schedule. */
         struct DiscreteSolution
