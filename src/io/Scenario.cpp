@@ -93,8 +93,6 @@ namespace ompl
                 return Eigen::Vector2d(v.require("x").number(), v.require("y").number());
             }
 
-
-
             void Reader::vehicle(const YamlValue &root)
             {
                 {

@@ -282,5 +282,5 @@ namespace ompl
                 }
             }
         }  // namespace scenario_io
-    }  // namespace glider
+    }      // namespace glider
 }  // namespace ompl

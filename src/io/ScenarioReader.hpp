@@ -68,7 +68,7 @@ namespace ompl
                 void checkPlacement(const YamlValue &block, const Eigen::Vector3d &p, bool anyDepth) const;
             };
         }  // namespace scenario_io
-    }  // namespace glider
+    }      // namespace glider
 }  // namespace ompl
 
 #endif

@@ -79,6 +79,14 @@ namespace ompl
             graphSettings_.maxEdgeDuration = 0.0;
             graphSettings_.shooter.tolerance = 0.0;
 
+            // In the ranges, 0 (or "auto") leaves a setting to the scenario's scales; lists are comma-separated.
+            declareShapeParams();
+            declareBuildParams();
+            declareRunParams();
+        }
+
+        void FlowGraphPlanner::declareShapeParams()
+        {
             auto &p = params();
             declareRangedParam<std::string>(
                 p, "graph", graphs_ == Graphs::GridOnly ? "grid" : "grid,prm",
@@ -156,6 +164,11 @@ namespace ompl
                     vehicle_.depthMax = n[1];
                 },
                 [this] { return std::to_string(vehicle_.depthMin) + "," + std::to_string(vehicle_.depthMax); });
+        }
+
+        void FlowGraphPlanner::declareBuildParams()
+        {
+            auto &p = params();
             if (graphs_ == Graphs::GridOrRoadmap)
             {
                 declareRangedParam<int>(
@@ -165,7 +178,8 @@ namespace ompl
                     p, "radius", "0.:1.:10000000.", [this](double v) { graphSettings_.radius = v; },
                     [this] { return graphSettings_.radius; });
                 declareRangedParam<double>(
-                    p, "beta", "0.:0.1:1000.", [this](double v) { graphSettings_.beta = v; }, [this] { return graphSettings_.beta; });
+                    p, "beta", "0.:0.1:1000.", [this](double v) { graphSettings_.beta = v; },
+                    [this] { return graphSettings_.beta; });
             }
             declareRangedParam<double>(
                 p, "time_resolution_s", "0.:1.:86400.", [this](double v) { graphSettings_.timeResolution = v; },
@@ -227,6 +241,11 @@ namespace ompl
                 [this] { return graphSettings_.shooter.roughFraction; });
             declareRangedParam<bool>(
                 p, "shortcut", "0,1", [this](bool v) { shortcut_ = v; }, [this] { return shortcut_; });
+        }
+
+        void FlowGraphPlanner::declareRunParams()
+        {
+            auto &p = params();
             declareRangedParam<unsigned>(
                 p, "threads", "0:1:256",
                 [this](unsigned v)
@@ -236,7 +255,8 @@ namespace ompl
                 },
                 [this] { return graphSettings_.threads; });
             declareRangedParam<unsigned long>(
-                p, "seed", "0:1:4294967295", [this](unsigned long v) { graphSettings_.seed = v; }, [this] { return graphSettings_.seed; });
+                p, "seed", "0:1:4294967295", [this](unsigned long v) { graphSettings_.seed = v; },
+                [this] { return graphSettings_.seed; });
             declareRangedParam<double>(
                 p, "time_limit_s", "0.:1.:31536000.",
                 [this](double v)
@@ -256,7 +276,8 @@ namespace ompl
                 },
                 [this] { return buildFraction_; });
             declareRangedParam<double>(
-                p, "departure_s", "-31536000.:3600.:31536000.", [this](double v) { departure_ = v; }, [this] { return departure_; });
+                p, "departure_s", "-31536000.:3600.:31536000.", [this](double v) { departure_ = v; },
+                [this] { return departure_; });
             declareRangedParam<std::string>(
                 p, "departure_window_s", "earliest,latest with -31536000.:3600.:31536000. each, or empty",
                 [this](const std::string &v)
@@ -276,7 +297,6 @@ namespace ompl
                 });
             declareRangedParam<bool>(
                 p, "goal_any_depth", "0,1", [this](bool v) { goalAnyDepth_ = v; }, [this] { return goalAnyDepth_; });
-            // 0 (or "auto") leaves a setting to the scenario's scales; lists are comma-separated.
         }
 
         FlowGraphPlanner::~FlowGraphPlanner() = default;
@@ -522,14 +542,13 @@ namespace ompl
         }
 
         std::string FlowGraphPlanner::fitToTimeLimit(FlowGraphProblem &problem, FlowGraphSettings &settings,
-                                                     TimeOptimalDefaults &defaults, bool partitionsFree,
-                                                     bool cellsFree, std::chrono::steady_clock::time_point begin,
+                                                     TimeOptimalDefaults &defaults, bool partitionsFree, bool cellsFree,
+                                                     std::chrono::steady_clock::time_point begin,
                                                      const StopRequest &stop)
         {
             // The sample may take a twentieth of the limit: a few tasks per thread, timed under the machine's load.
             const double settleSpan = expectedSettleSpan(defaults, settings.t0, window_);
-            const FlowGraphCost cost =
-                measureBuildCost(problem, settings, settleSpan, 0.05 * timeLimit_, stop);
+            const FlowGraphCost cost = measureBuildCost(problem, settings, settleSpan, 0.05 * timeLimit_, stop);
             const double budget = buildFraction_ * timeLimit_ - secondsSince(begin);
             double partitionSeconds = cost.partitionSeconds;
             const int firstPartitions = settings.partitions;
@@ -543,19 +562,18 @@ namespace ompl
             {
                 // Coarser than the flow's own time scale, edge times would describe another flow than the one the
                 // synthesis meets: the partitions go no coarser than this floor, and the cells take the rest.
-                const int fewest =
-                    partitionsFree ? std::min(settings.partitions, fewestPartitions(defaults, settings.horizon,
-                                                                                    settleSpan))
-                                   : settings.partitions;
+                const int fewest = partitionsFree ? std::min(settings.partitions,
+                                                             fewestPartitions(defaults, settings.horizon, settleSpan))
+                                                  : settings.partitions;
                 const int floorSettling = partitionsToSettle(fewest, settings.horizon, settleSpan);
                 // Then fewer headings, down to one every 15 degrees: a task's cost is its controls', and on the
                 // lines of a box a coarser fan loses less than coarser cells do.
                 int &headings = problem.vehicle.headings;
                 if (!headingsSet_ && headings > kFewestHeadings && partitionSeconds * floorSettling > budget)
                 {
-                    const int fewer = std::max(
-                        kFewestHeadings,
-                        static_cast<int>(std::floor(headings * budget / (partitionSeconds * floorSettling))));
+                    const int fewer =
+                        std::max(kFewestHeadings,
+                                 static_cast<int>(std::floor(headings * budget / (partitionSeconds * floorSettling))));
                     partitionSeconds *= static_cast<double>(fewer) / headings;
                     headings = fewer;
                 }
@@ -582,9 +600,9 @@ namespace ompl
                 if (partitionsFree)
                 {
                     const int finest = settings.partitions;
-                    settings.partitions = std::max(
-                        std::min(finest, fewest),
-                        partitionsWithin(finest, settings.horizon, settleSpan, partitionSeconds, budget));
+                    settings.partitions =
+                        std::max(std::min(finest, fewest),
+                                 partitionsWithin(finest, settings.horizon, settleSpan, partitionSeconds, budget));
                     // Fewer partitions need not mean coarser edge times: keep the lattice the finest would have.
                     if (settings.partitions < finest && !(settings.timeResolution > 0.0))
                         settings.timeResolution = settings.horizon / finest / 16.0;
@@ -600,8 +618,8 @@ namespace ompl
                           reason.c_str(), timeLimit_, budget, 100.0 * buildFraction_, settings.partitions,
                           settings.cellsX, settings.cellsY, problem.vehicle.headings, partitionSeconds,
                           partitionsToSettle(settings.partitions, settings.horizon, settleSpan), settleSpan,
-                          cost.partitionSeconds, firstPartitions, firstCells.first, firstCells.second,
-                          firstHeadings, cost.sampled, cost.seconds);
+                          cost.partitionSeconds, firstPartitions, firstCells.first, firstCells.second, firstHeadings,
+                          cost.sampled, cost.seconds);
             return text;
         }
 

@@ -65,7 +65,8 @@ namespace ompl
                 },
                 [this] { return rrtSettings_.integratorTolerance; });
             declareRangedParam<bool>(
-                p, "obstacles_in_graph", "0,1", [this](bool v) { obstaclesInGraph_ = v; }, [this] { return obstaclesInGraph_; });
+                p, "obstacles_in_graph", "0,1", [this](bool v) { obstaclesInGraph_ = v; },
+                [this] { return obstaclesInGraph_; });
             declareRangedParam<bool>(
                 p, "compete_with_branching", "0,1", [this](bool v) { competeWithBranching_ = v; },
                 [this] { return competeWithBranching_; });

@@ -523,25 +523,31 @@ namespace ompl
                 return v;
             };
             declareRangedParam<int>(
-                p, "cells_x", "1:1:4000", [this, positive](int v) { settings_.cellsX = static_cast<int>(positive("cells_x", v)); },
+                p, "cells_x", "1:1:4000",
+                [this, positive](int v) { settings_.cellsX = static_cast<int>(positive("cells_x", v)); },
                 [this] { return settings_.cellsX; });
             declareRangedParam<int>(
-                p, "cells_y", "1:1:4000", [this, positive](int v) { settings_.cellsY = static_cast<int>(positive("cells_y", v)); },
+                p, "cells_y", "1:1:4000",
+                [this, positive](int v) { settings_.cellsY = static_cast<int>(positive("cells_y", v)); },
                 [this] { return settings_.cellsY; });
             declareRangedParam<double>(
-                p, "time_step_s", "1e-6:1.:86400.", [this, positive](double v) { settings_.timeStep = positive("time_step_s", v); },
+                p, "time_step_s", "1e-6:1.:86400.",
+                [this, positive](double v) { settings_.timeStep = positive("time_step_s", v); },
                 [this] { return settings_.timeStep; });
             declareRangedParam<double>(
-                p, "horizon_s", "1e-6:3600.:31536000.", [this, positive](double v) { settings_.horizon = positive("horizon_s", v); },
+                p, "horizon_s", "1e-6:3600.:31536000.",
+                [this, positive](double v) { settings_.horizon = positive("horizon_s", v); },
                 [this] { return settings_.horizon; });
             declareRangedParam<int>(
                 p, "move_radius", "1:1:8",
                 [this, positive](int v) { settings_.moveRadius = static_cast<int>(positive("move_radius", v)); },
                 [this] { return settings_.moveRadius; });
             declareRangedParam<double>(
-                p, "departure_s", "-31536000.:3600.:31536000.", [this](double v) { departure_ = v; }, [this] { return departure_; });
+                p, "departure_s", "-31536000.:3600.:31536000.", [this](double v) { departure_ = v; },
+                [this] { return departure_; });
             declareRangedParam<bool>(
-                p, "shortcut", "0,1", [this](bool v) { settings_.shortcut = v; }, [this] { return settings_.shortcut; });
+                p, "shortcut", "0,1", [this](bool v) { settings_.shortcut = v; },
+                [this] { return settings_.shortcut; });
             settings_.shortcut = true;
         }
 

@@ -25,10 +25,10 @@ namespace ompl
             samples give the goal position, its threshold the tolerance. It declares the graph's, the vehicle's
             controls', the departure's and the threads' parameters; the settings that depend on the problem's size
             (horizon_s, partitions, cells, max_edge_duration_s, shot_tolerance_m) start at 0 or "auto" and are then
-            chosen from the scenario's scales by chooseTimeOptimalDefaults and, given the time limit (time_limit_s), fitted
-            to it from the measured cost of the build's tasks; the plan's stats record what was used. A
-            failure anywhere in the pipeline (a worker thread's included) is returned as the plan's failure reason,
-            never thrown. */
+            chosen from the scenario's scales by chooseTimeOptimalDefaults and, given the time limit (time_limit_s),
+           fitted to it from the measured cost of the build's tasks; the plan's stats record what was used. A failure
+           anywhere in the pipeline (a worker thread's included) is returned as the plan's failure reason, never thrown.
+         */
         class FlowGraphPlanner : public ompl::base::Planner
         {
         public:
@@ -103,6 +103,14 @@ namespace ompl
             const EnvironmentPtr &environment() const { return environment_; }
 
         private:
+            /** \brief Declare the parameters of the graph's kind and shape, and the vehicle's headings, glide angles
+             * and depth band. */
+            void declareShapeParams();
+            /** \brief Declare the parameters of the roadmap, time resolution, edge integration and shooting of the
+             * graph's build. */
+            void declareBuildParams();
+            /** \brief Declare the parameters of threads, seed, time limit, departure and goal rule of a solve. */
+            void declareRunParams();
             /** Choose the defaults, build, solve and synthesise for \a problem; may throw (solve() turns any exception
                 into the plan's failure reason). */
             ompl::base::PlannerStatus solveProblem(const FlowGraphProblem &problem,
