@@ -27,7 +27,7 @@
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/model/GliderModel.hpp"
-#include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"

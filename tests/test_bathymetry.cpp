@@ -77,7 +77,7 @@ namespace
 
     void checkSeabed(const SeabedSpec &s, const GeoFrame &frame)
     {
-        BOOST_CHECK_EQUAL(s.type, "grid");
+        BOOST_CHECK(s.type == SeabedType::Grid);
         BOOST_REQUIRE_EQUAL(s.gridDepth.size(), s.gridX.size() * s.gridY.size());
         int water = 0, land = 0, nearFill = 0;
         for (std::size_t iy = 0; iy < s.gridY.size(); ++iy)

@@ -55,7 +55,7 @@ planner: {name: TrimFMT, seed: 2, params: {sampler: random, num_positions: 150}}
 
     ob::ProblemDefinitionPtr problem(const ob::SpaceInformationPtr &si, const PlannerInputs &inputs)
     {
-        auto pdef = makeProblemDefinition(si, inputs);
+        auto pdef = inputs.problem->problemDefinition(si);
         // Stop at the first solution: this is about set-up.
         pdef->getOptimizationObjective()->setCostThreshold(ob::Cost(1e12));
         return pdef;
@@ -95,8 +95,8 @@ BOOST_AUTO_TEST_CASE(defaults_hold_ours_and_the_stock_planners_by_kind)
 
     const Mission mission = makeMission(testScenario()), timed = makeMission(testScenario("time"));
     const PlannerInputs energyInputs = makePlannerInputs(mission), timeInputs = makePlannerInputs(timed);
-    const auto gsi = makeSpaceInformation(SetupKind::Geometric, energyInputs);
-    const auto csi = makeSpaceInformation(SetupKind::Control, energyInputs);
+    const auto gsi = energyInputs.problem->spaceInformation(SetupKind::Geometric);
+    const auto csi = energyInputs.problem->spaceInformation(SetupKind::Control);
     for (const auto &[name, kind] : expected)
     {
         BOOST_TEST_CONTEXT(name)
@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(unknown_names_and_parameters_are_errors_that_name_them)
 
     const Mission mission = makeMission(testScenario());
     const PlannerInputs inputs = makePlannerInputs(mission);
-    const auto si = makeSpaceInformation(SetupKind::Geometric, inputs);
+    const auto si = inputs.problem->spaceInformation(SetupKind::Geometric);
     const std::string badKey = messageOf(
         [&] {
             registry.make("ompl::geometric::RRTstar", si, inputs, {{"ranje", "5", "f.yaml:3: "}});
@@ -157,7 +157,7 @@ BOOST_AUTO_TEST_CASE(unknown_names_and_parameters_are_errors_that_name_them)
     const Mission timed = makeMission(testScenario("time"));
     const PlannerInputs timedInputs = makePlannerInputs(timed);
     const std::string objective = messageOf(
-        [&] { registry.make("TrimFMT", makeSpaceInformation(SetupKind::Geometric, timedInputs), timedInputs); });
+        [&] { registry.make("TrimFMT", timedInputs.problem->spaceInformation(SetupKind::Geometric), timedInputs); });
     BOOST_CHECK_NE(objective.find("registry_test.yaml:"), std::string::npos);
     BOOST_CHECK_NE(objective.find("objective"), std::string::npos);
 }
@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(downstream_code_adds_its_own_planner)
                   {
                       auto planner = std::make_shared<og::RRTConnect>(si);
                       planner->setRange(
-                          0.1 * (inputs.context.space->upperBounds() - inputs.context.space->lowerBounds()).norm());
+                          0.1 * (inputs.context().space->upperBounds() - inputs.context().space->lowerBounds()).norm());
                       return planner;
                   },
                   {},
@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(downstream_code_adds_its_own_planner)
 
     const Mission mission = makeMission(testScenario());
     const PlannerInputs inputs = makePlannerInputs(mission);
-    const auto si = makeSpaceInformation(SetupKind::Geometric, inputs);
+    const auto si = inputs.problem->spaceInformation(SetupKind::Geometric);
     const ob::PlannerAllocator allocate = registry.allocator("my::RRTConnect", inputs);
     const ob::PlannerPtr planner = allocate(si);
     BOOST_CHECK_EQUAL(planner->getName(), "my::RRTConnect");
@@ -214,7 +214,7 @@ BOOST_AUTO_TEST_CASE(downstream_code_adds_its_own_planner)
     const PlanCheckReport report =
         checkPlan(plan, *mission.flow, mission.glider, mission.energyModel(), mission.checkTarget());
     BOOST_CHECK_MESSAGE(report.ok(), report.summary());
-    BOOST_CHECK_EQUAL(plan.stats.get(PlanStat::Shots), static_cast<double>(inputs.context.cache->misses()));
+    BOOST_CHECK_EQUAL(plan.stats.get(PlanStat::Shots), static_cast<double>(inputs.context().cache->misses()));
 }
 
 BOOST_AUTO_TEST_CASE(a_planner_added_to_the_global_registry_plans_a_scenario_with_no_other_edit)
@@ -248,8 +248,8 @@ BOOST_AUTO_TEST_CASE(ours_and_a_control_planner_give_consistent_plans)
         BOOST_TEST_CONTEXT(name)
         {
             const SetupKind kind = registry.at(name).kind;
-            const auto si = makeSpaceInformation(kind, inputs);
-            inputs.context.cache->clear();
+            const auto si = inputs.problem->spaceInformation(kind);
+            inputs.context().cache->clear();
             const ob::PlannerPtr planner = registry.make(
                 name, si, inputs, name == std::string("TrimFMT") ? mission.params : std::vector<PlannerSetting>{});
             planner->setProblemDefinition(problem(si, inputs));
@@ -274,7 +274,7 @@ BOOST_AUTO_TEST_CASE(bitstar_reports_only_its_best_cost_as_progress)
     const Mission mission = makeMission(testScenario());
     const PlannerInputs inputs = makePlannerInputs(mission);
     const auto bit =
-        registry.make("ompl::geometric::BITstar", makeSpaceInformation(SetupKind::Geometric, inputs), inputs);
+        registry.make("ompl::geometric::BITstar", inputs.problem->spaceInformation(SetupKind::Geometric), inputs);
     const auto &progress = bit->getPlannerProgressProperties();
     BOOST_REQUIRE_EQUAL(progress.size(), 1u);
     BOOST_CHECK_EQUAL(progress.begin()->first, "best cost DOUBLE");  // OMPL 1.5.2 BIT*'s own type name

@@ -6,7 +6,7 @@
 #include "FlowPlanTestSupport.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
-#include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/util/Error.hpp"
 

@@ -11,7 +11,7 @@
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/app/ScenarioSummary.hpp"
-#include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"

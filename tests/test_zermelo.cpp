@@ -2,7 +2,7 @@
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
-#include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 
 // Zermelo's navigation problem against its analytic optima, with PFTDSP at its default settings: a time-optimal

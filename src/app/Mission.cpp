@@ -84,6 +84,25 @@ namespace ompl
             return v;
         }
 
+        GliderQuery Mission::query() const
+        {
+            GliderQuery q;
+            q.vehicle = vehicle;
+            q.glider = glider;
+            q.energy = energy;
+            q.shooter = shooter;
+            q.flow = planningFlow(*this);
+            q.environment = environment;
+            q.start = start;
+            q.goal = goal.position;
+            q.goalTolerance = goal.tolerance;
+            q.goalAnyDepth = goal.anyDepth;
+            q.goalAttitude = goal.attitude;
+            q.objective = objective;
+            q.departureTime = departureTime;
+            return q;
+        }
+
         PlanCheckTarget Mission::checkTarget() const
         {
             return PlanCheckTarget{start.position, goal.position, goal.tolerance, goal.anyDepth};

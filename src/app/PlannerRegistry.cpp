@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <mutex>
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
 #include <ompl/config.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>
@@ -16,8 +15,6 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/RandomNumbers.h>
 #include "ompl_glider/base/GliderControlSpace.hpp"
-#include "ompl_glider/base/GliderGoal.hpp"
-#include "ompl_glider/planners/AsvQuery.hpp"
 #include "ompl_glider/planners/FlowGraphPlanner.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
@@ -41,23 +38,13 @@ namespace ompl
                 return out;
             }
 
-            double boundsDiagonal(const PlannerInputs &inputs)
-            {
-                return (inputs.context.space->upperBounds() - inputs.context.space->lowerBounds()).norm();
-            }
-
-            PlanBuilder builderOf(const PlannerInputs &inputs)
-            {
-                const TrimShooter &shooter = inputs.context.cache->shooter();
-                return PlanBuilder(shooter.model(), shooter.energyModel(), inputs.planningFlow,
-                                   shooter.settings().integrator);
-            }
-
-            /** The chain as a Plan, with the fields every extractor fills the same way. */
-            Plan chainPlan(const PlannerInputs &inputs, const std::vector<VehicleState> &nodes,
+            /** The chain as a Plan built in \a flow, with the fields every extractor fills the same way. */
+            Plan chainPlan(const PlannerInputs &inputs, const FlowFieldPtr &flow, const std::vector<VehicleState> &nodes,
                            const std::vector<PlanLeg> &legs, bool exact, const std::string &name, std::size_t shots)
             {
-                Plan plan = builderOf(inputs).build(nodes, legs, inputs.context.cache->departureTime());
+                const TrimShooter &shooter = inputs.context().cache->shooter();
+                const PlanBuilder builder(shooter.model(), shooter.energyModel(), flow, shooter.settings().integrator);
+                Plan plan = builder.build(nodes, legs, inputs.context().cache->departureTime());
                 plan.solved = exact;
                 plan.approximate = !exact;
                 plan.planner = name;
@@ -98,10 +85,9 @@ namespace ompl
                 {
                     // The plan is built in the flow the chain was planned in, so that each leg integrated from its
                     // own start time lands on the next node.
-                    PlannerInputs planned = inputs;
-                    planned.planningFlow = fmt.planningFlow();
                     const TrimFMTSolution &chain = *fmt.solution();
-                    plan = chainPlan(planned, chain.nodes, chain.legs, chain.exact, planner.getName(), shots);
+                    plan = chainPlan(inputs, fmt.planningFlow(), chain.nodes, chain.legs, chain.exact,
+                                     planner.getName(), shots);
                 }
                 plan.stats.addMissing(fmt.statistics());
                 if (plan.approximate)
@@ -139,7 +125,7 @@ namespace ompl
             ompl::base::PlannerPtr makeTrimFmt(const ompl::base::SpaceInformationPtr &si, const PlannerInputs &inputs)
             {
                 const Mission &mission = *inputs.mission;
-                const auto &shooter = inputs.context.cache->shooterPtr();
+                const auto &shooter = inputs.context().cache->shooterPtr();
                 if (!mission.flow->isTimeVarying())
                     return std::make_shared<TrimFMT>(si, shooter, mission.departureTime);
                 auto forecast =
@@ -147,7 +133,7 @@ namespace ompl
                                                         shooter->environment(), shooter->settings());
                 auto planner = std::make_shared<TrimFMT>(
                     si, forecast, mission.departureTime,
-                    mission.frozenFlowTime ? frozenFlow(mission.flow, *mission.frozenFlowTime) : inputs.planningFlow);
+                    mission.frozenFlowTime ? frozenFlow(mission.flow, *mission.frozenFlowTime) : inputs.planningFlow());
                 planner->setFrozen(mission.frozenFlowTime.has_value());
                 return planner;
             }
@@ -237,11 +223,6 @@ namespace ompl
             }
         }  // namespace
 
-        const char *toString(SetupKind kind)
-        {
-            return kind == SetupKind::Geometric ? "geometric" : "control";
-        }
-
         std::string omplVersion()
         {
 #ifdef OMPL_GLIDER_OMPL_VERSION
@@ -254,66 +235,7 @@ namespace ompl
 
         PlannerInputs makePlannerInputs(const Mission &mission)
         {
-            PlannerInputs inputs;
-            inputs.mission = &mission;
-            inputs.planningFlow = planningFlow(mission);
-            if (mission.vehicle != VehicleKind::Glider)
-                return inputs;
-            ShooterSettings settings = mission.shooter;
-            // An hour's glide is a tenth of a 1 km thesis domain but 2% of a 100 km EAC one; let one shot cross a
-            // fifth of the bounds' diagonal at top speed, so that long-edge planners are not capped on large domains.
-            const Eigen::Vector3d lower = mission.environment->lower(), upper = mission.environment->upper();
-            settings.maxDuration =
-                std::max(settings.maxDuration, 0.2 * (upper - lower).norm() / mission.glider.maxHorizontalSpeed());
-            inputs.context = makeGliderContext(mission.glider, mission.energyModel(), inputs.planningFlow,
-                                               mission.environment, settings, mission.departureTime, lower, upper);
-            return inputs;
-        }
-
-        ompl::base::SpaceInformationPtr makeSpaceInformation(SetupKind kind, const PlannerInputs &inputs)
-        {
-            const Mission &mission = *inputs.mission;
-            if (mission.vehicle == VehicleKind::Asv)
-            {
-                if (kind != SetupKind::Geometric)
-                    throw InputError(mission.where("vehicle.type") +
-                                     "a surface vessel has no control-based setup; plan it with PFTDSP, "
-                                     "HierarchicalRRT or TimeExpandedDijkstra");
-                const auto &env = mission.environment;
-                return makeAsvQuery(env->lower().head<2>(), env->upper().head<2>(), mission.start.position.head<2>(),
-                                    mission.goal.position.head<2>(), mission.goal.tolerance, env,
-                                    mission.start.position.z())
-                    .si;
-            }
-            if (kind == SetupKind::Geometric)
-                return makeGeometricSpaceInformation(inputs.context);
-            ControlSettings settings;
-            settings.propagationStep = boundsDiagonal(inputs) / (50.0 * inputs.context.space->model().maxSpeed());
-            return makeControlSpaceInformation(inputs.context, settings);
-        }
-
-        ompl::base::ProblemDefinitionPtr makeProblemDefinition(const ompl::base::SpaceInformationPtr &si,
-                                                               const PlannerInputs &inputs, bool anyStartAttitude)
-        {
-            const Mission &mission = *inputs.mission;
-            if (mission.vehicle == VehicleKind::Asv)
-                return makeAsvProblem(si, mission.start.position.head<2>(), mission.goal.position.head<2>(),
-                                      mission.goal.tolerance);
-            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-            VehicleState start = mission.start;
-            const GliderModel &model = mission.glider;
-            if (anyStartAttitude && !model.admitsSteadyGlide(start.attitude.glideAngle, start.attitude.ballast))
-            {
-                start.attitude.glideAngle = -model.glideAngleMax();
-                start.attitude.ballast = model.params().mbMax;
-            }
-            ompl::base::ScopedState<> state(si);
-            inputs.context.space->fromVehicleState(start, state.get());
-            pdef->addStartState(state);
-            pdef->setGoal(std::make_shared<GliderGoal>(si, mission.goal.position, mission.goal.tolerance,
-                                                       mission.goal.anyDepth, mission.goal.attitude));
-            pdef->setOptimizationObjective(makeObjective(si, inputs.context, mission.objective));
-            return pdef;
+            return PlannerInputs{&mission, std::make_shared<const GliderProblem>(mission.query())};
         }
 
         void seedPlanner(ompl::base::Planner &planner, unsigned long seed)
@@ -332,14 +254,14 @@ namespace ompl
 
         Plan planFromGeometricPath(const ompl::base::Planner &planner, const PlannerInputs &inputs)
         {
-            const std::size_t shots = inputs.context.cache->misses();
+            const std::size_t shots = inputs.context().cache->misses();
             const auto &pdef = planner.getProblemDefinition();
             if (!pdef || !pdef->hasSolution())
                 return noPlan(inputs, planner.getName(), shots, "no solution path");
             const auto *path = dynamic_cast<const ompl::geometric::PathGeometric *>(pdef->getSolutionPath().get());
             if (!path || path->getStateCount() < 2)
                 return noPlan(inputs, planner.getName(), shots, "no geometric path of two or more states");
-            const GliderTrimStateSpace &space = *inputs.context.space;
+            const GliderTrimStateSpace &space = *inputs.context().space;
             std::vector<VehicleState> nodes{space.toVehicleState(path->getState(0))};
             std::vector<PlanLeg> legs;
             for (std::size_t i = 1; i < path->getStateCount(); ++i)
@@ -347,7 +269,7 @@ namespace ompl
                 const VehicleState next = space.toVehicleState(path->getState(i));
                 if (ShotKey(nodes.back(), nodes.back()) == ShotKey(next, next))
                     continue;  // a repeated state is no edge
-                const auto shot = inputs.context.cache->get(nodes.back(), next);
+                const auto shot = inputs.context().cache->get(nodes.back(), next);
                 if (!shot->feasible())
                     return noPlan(inputs, planner.getName(), shots,
                                   "edge " + std::to_string(legs.size()) + " is no feasible shot (" +
@@ -355,20 +277,20 @@ namespace ompl
                 legs.push_back({shot->trim, shot->duration});
                 nodes.push_back(next);
             }
-            return chainPlan(inputs, nodes, legs, pdef->hasExactSolution(), planner.getName(), shots);
+            return chainPlan(inputs, inputs.planningFlow(), nodes, legs, pdef->hasExactSolution(), planner.getName(), shots);
         }
 
         Plan planFromControlPath(const ompl::base::Planner &planner, const PlannerInputs &inputs)
         {
             // The propagator records every propagation step in the cache instead of shooting.
-            const std::size_t shots = inputs.context.cache->size();
+            const std::size_t shots = inputs.context().cache->size();
             const auto &pdef = planner.getProblemDefinition();
             if (!pdef || !pdef->hasSolution())
                 return noPlan(inputs, planner.getName(), shots, "no solution path");
             const auto *path = dynamic_cast<const ompl::control::PathControl *>(pdef->getSolutionPath().get());
             if (!path || path->getControlCount() == 0)
                 return noPlan(inputs, planner.getName(), shots, "no control path");
-            const GliderTrimStateSpace &space = *inputs.context.space;
+            const GliderTrimStateSpace &space = *inputs.context().space;
             std::vector<VehicleState> nodes{space.toVehicleState(path->getState(0))};
             std::vector<PlanLeg> legs;
             for (std::size_t i = 0; i < path->getControlCount(); ++i)
@@ -376,7 +298,7 @@ namespace ompl
                 legs.push_back({GliderControlSpace::toTrim(path->getControl(i)), path->getControlDuration(i)});
                 nodes.push_back(space.toVehicleState(path->getState(i + 1)));
             }
-            return chainPlan(inputs, nodes, legs, pdef->hasExactSolution(), planner.getName(), shots);
+            return chainPlan(inputs, inputs.planningFlow(), nodes, legs, pdef->hasExactSolution(), planner.getName(), shots);
         }
 
         PlannerRegistry PlannerRegistry::withDefaults()
@@ -409,7 +331,7 @@ namespace ompl
                     auto planner = std::make_shared<og::RRTstar>(si);
                     // OMPL's default range (a fifth of the space's extent, attitude included) gives it few solved
                     // runs in a short budget; a tenth of the bounds' diagonal is a glide of a few cycles.
-                    planner->setRange(0.1 * boundsDiagonal(inputs));
+                    planner->setRange(0.1 * inputs.problem->boundsDiagonal());
                     return planner;
                 },
                 "OMPL RRT*, range a tenth of the bounds' diagonal"));

@@ -63,8 +63,8 @@ namespace ompl
                 return plan;
             }
             const PlannerInputs inputs = makePlannerInputs(mission);
-            const ompl::base::SpaceInformationPtr si = makeSpaceInformation(entry.kind, inputs);
-            const ompl::base::ProblemDefinitionPtr pdef = makeProblemDefinition(si, inputs, entry.anyStartAttitude);
+            const ompl::base::SpaceInformationPtr si = inputs.problem->spaceInformation(entry.kind);
+            const ompl::base::ProblemDefinitionPtr pdef = inputs.problem->problemDefinition(si, entry.anyStartAttitude);
             const ompl::base::PlannerPtr planner = registry.make(mission.planner, si, inputs, mission.params);
             planner->setProblemDefinition(pdef);
             planner->setup();

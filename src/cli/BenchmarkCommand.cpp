@@ -138,7 +138,7 @@ namespace ompl
                 bool anyStartAttitude = true;
                 for (const auto &name : planners)
                     anyStartAttitude = anyStartAttitude && registry.at(name).anyStartAttitude;
-                ss.getProblemDefinition() = makeProblemDefinition(si, inputs, anyStartAttitude);
+                ss.getProblemDefinition() = inputs.problem->problemDefinition(si, anyStartAttitude);
 
                 ompl::tools::Benchmark benchmark(ss, mission.name);
                 benchmark.addExperimentParameter("scenario", "TEXT", mission.name);
@@ -159,8 +159,8 @@ namespace ompl
                 benchmark.setPreRunEvent(
                     [&inputs, &mission, runIndex, shard](const ompl::base::PlannerPtr &planner)
                     {
-                        if (inputs.context.cache)
-                            inputs.context.cache->clear();
+                        if (inputs.context().cache)
+                            inputs.context().cache->clear();
                         seedPlanner(*planner, mission.seed + shard.index + shard.count * (*runIndex)++);
                     });
                 benchmark.setPostRunEvent([&registry, &inputs](const ompl::base::PlannerPtr &planner,
@@ -221,13 +221,13 @@ namespace ompl
                     (registry.at(name).kind == SetupKind::Geometric ? geometric : control).push_back(name);
                 if (!geometric.empty())
                 {
-                    ompl::geometric::SimpleSetup ss(makeSpaceInformation(SetupKind::Geometric, inputs));
+                    ompl::geometric::SimpleSetup ss(inputs.problem->spaceInformation(SetupKind::Geometric));
                     runKind(ss, SetupKind::Geometric, geometric, inputs, options, shard, runs, scenario.benchmark);
                 }
                 if (!control.empty())
                 {
                     auto si = std::static_pointer_cast<ompl::control::SpaceInformation>(
-                        makeSpaceInformation(SetupKind::Control, inputs));
+                        inputs.problem->spaceInformation(SetupKind::Control));
                     ompl::control::SimpleSetup ss(si);
                     runKind(ss, SetupKind::Control, control, inputs, options, shard, runs, scenario.benchmark);
                 }

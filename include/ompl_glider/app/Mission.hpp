@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "ompl_glider/base/GliderProblem.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowField.hpp"
 #include "ompl_glider/io/Scenario.hpp"
@@ -92,6 +93,8 @@ namespace ompl
             EnergyModel energyModel() const { return EnergyModel(glider, energy); }
             /** \brief The vehicle a flow graph is built for. */
             FlowGraphVehicle flowGraphVehicle() const;
+            /** \brief The query of its OMPL problem, in the planning flow (planningFlow()). */
+            GliderQuery query() const;
             /** \brief The start and goal of the consistency check. */
             PlanCheckTarget checkTarget() const;
             /** \brief The prefix "FILE:LINE: key 'path': " for a scenario key (see Scenario::where). */

@@ -3,13 +3,14 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 #include <string>
 #include <utility>
 #include <vector>
 #include "ompl_glider/app/Mission.hpp"
-#include "ompl_glider/base/GliderSetup.hpp"
+#include "ompl_glider/base/GliderProblem.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 #include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
 
@@ -17,32 +18,23 @@ namespace ompl
 {
     namespace glider
     {
-        /** \brief Which SpaceInformation a planner runs on. */
-        enum class SetupKind
-        {
-            /** \brief ompl::base::SpaceInformation with GliderValidityChecker and TrimMotionValidator (edges are
-                shots). */
-            Geometric,
-            /** \brief ompl::control::SpaceInformation with trims as controls, propagated by the glider ODE. */
-            Control
-        };
-
-        /** \brief "geometric" or "control". */
-        const char *toString(SetupKind kind);
-
         /** \brief What a planner factory sees besides its SpaceInformation: the mission (the true flow, the
-            departure, the goal) and the context every planner on it shares (state space, environment, one ShotCache).
-            The mission must outlive the planners made from it. */
+            departure, the goal) and its OMPL problem, whose context (state space, environment, one ShotCache) every
+            planner on it shares. The mission must outlive the planners made from it. */
         struct PlannerInputs
         {
             /** \brief The mission (never null). */
             const Mission *mission{nullptr};
+            /** \brief The mission's OMPL problem over its planning flow (never null). */
+            std::shared_ptr<const GliderProblem> problem;
             /** \brief The flow the shot-based planners plan in: planningFlow(*mission). */
-            FlowFieldPtr planningFlow;
-            /** \brief The shared context over planningFlow (a glider mission's; an ASV mission has no state space
-                here). */
-            GliderContext context;
+            const FlowFieldPtr &planningFlow() const { return problem->query().flow; }
+            /** \brief The shared context (a glider mission's; an ASV mission has no state space). */
+            const GliderContext &context() const { return problem->context(); }
         };
+
+        /** \brief The inputs of \a mission's planners: its GliderProblem, built once from Mission::query(). */
+        PlannerInputs makePlannerInputs(const Mission &mission);
 
         /** \brief Allocate a planner on a SpaceInformation of the entry's kind (a control SpaceInformation for
             SetupKind::Control). */
@@ -56,26 +48,6 @@ namespace ompl
         /** \brief The control-side equivalent of ompl::base::PlannerAllocator. */
         using ControlPlannerAllocator =
             std::function<ompl::base::PlannerPtr(const ompl::control::SpaceInformationPtr &)>;
-
-        /** \brief Build the shared context of a mission: for a glider, GliderTrimStateSpace over its bounds, a
-            TrimShooter over planningFlow(mission) with its change limits and a longest shot of max(1 h, a fifth of
-            the bounds' diagonal at the glider's top horizontal speed), one ShotCache at its departure time; for an
-            ASV only the mission and its planning flow. */
-        PlannerInputs makePlannerInputs(const Mission &mission);
-
-        /** \brief The SpaceInformation of a kind for the mission. Glider: makeGeometricSpaceInformation on the
-            shared context, or makeControlSpaceInformation with a propagation step of 1/50 of the bounds' diagonal
-            at the glider's top speed (so that a control path has tens of steps on any scenario scale), held 1 to 30
-            steps. ASV: the RealVectorStateSpace(2) of makeAsvQuery (geometric only; InputError for control). */
-        ompl::base::SpaceInformationPtr makeSpaceInformation(SetupKind kind, const PlannerInputs &inputs);
-
-        /** \brief The mission's query on \a si: its start state, its goal (a GliderGoal with the goal's radius,
-            depth rule and attitude; an ASV's goal disc) and, for a glider, the objective on the shared cache.
-            With \a anyStartAttitude a start attitude the glider cannot hold steadily is replaced by the steepest
-            full-ballast dive (for planners that choose the first trim themselves). */
-        ompl::base::ProblemDefinitionPtr makeProblemDefinition(const ompl::base::SpaceInformationPtr &si,
-                                                               const PlannerInputs &inputs,
-                                                               bool anyStartAttitude = false);
 
         /** \brief Seed \a planner through its "seed" parameter, when it declares one (ours do). */
         void seedPlanner(ompl::base::Planner &planner, unsigned long seed);

@@ -1,5 +1,5 @@
-#ifndef OMPL_GLIDER_PLANNERS_ASV_QUERY_
-#define OMPL_GLIDER_PLANNERS_ASV_QUERY_
+#ifndef OMPL_GLIDER_BASE_ASV_QUERY_
+#define OMPL_GLIDER_BASE_ASV_QUERY_
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>

@@ -1,4 +1,4 @@
-#include "ompl_glider/planners/AsvQuery.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
