@@ -27,7 +27,7 @@ include(cmake/Dependencies.cmake)
 set(OMPL_GLIDER_LAYERS util model flow env steer tdsp base planners io app)
 set(OMPL_GLIDER_SOURCES)
 foreach(layer ${OMPL_GLIDER_LAYERS})
-    file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+    file(GLOB_RECURSE layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
     list(APPEND OMPL_GLIDER_SOURCES ${layer_sources})
 endforeach()
 

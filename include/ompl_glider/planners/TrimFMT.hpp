@@ -236,8 +236,42 @@ namespace ompl
             struct Impl;
             /** \brief solve() without the translation of InputError into a refusal. */
             ompl::base::PlannerStatus solveBatches(const ompl::base::PlannerTerminationCondition &ptc);
-            /** \brief Fill choices_ from the problem for every parameter left at 0. */
-            void deriveChoices();
+            /** \brief Make impl_ for a solve with \a threads threads: the planning flow, the parts and the lower
+                bound's terms. */
+            void startSolve(unsigned int threads);
+            /** \brief Add the start, bound the energy from it and try the proof that the goal is unreachable; a
+                status if the solve ends there. */
+            std::optional<ompl::base::PlannerStatus> addStart();
+            /** \brief Add the GliderGoal's position, or positions drawn from a sampleable goal region. */
+            void addGoalPositions(const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief The guide lattice where the current is strong, and the duration bound of the fastest arrival. */
+            void boundArrival(const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief The first batch's positions with the end points of the first glide chain, which becomes the
+                first plan when it reaches the goal. */
+            std::vector<Eigen::Vector3d> firstBatch(const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief Add and search batches, from \a batch, until a stop rule or \a ptc; returns the stop reason. */
+            std::string runBatches(std::vector<Eigen::Vector3d> batch,
+                                   const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief Add the valid positions of \a batch, replacing the invalid ones (a few rounds). */
+            void addBatch(std::vector<Eigen::Vector3d> &batch, const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief Search the batch (weighted until the first solution, then exact), the best being \a before;
+                returns the search's terminal cost. */
+            std::optional<double> searchBatch(double before, const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief Keep the chain the last search found (\a found its cost) if it beats the best. */
+            void adopt(const std::optional<double> &found);
+            /** \brief Keep the chain to the last search's node nearest the goal if it is the nearest yet. */
+            void keepNearest();
+            /** \brief Count the batch towards the stop rule (\a before the best cost before it, \a searchedBefore
+                whether a search had found it) and adapt the refinement's spread. */
+            void countStall(double before, bool searchedBefore);
+            /** \brief Why the batches stop after this one, or nothing. */
+            std::optional<std::string> stopRule() const;
+            /** \brief The next batch's positions: uniform, glides on from the nearest node, and around the best. */
+            std::vector<Eigen::Vector3d> nextBatch(const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief Fill stats_ after a solve of \a seconds. */
+            void recordStatistics(double seconds);
+            /** \brief Hand the best (else the nearest) chain to the problem definition. */
+            ompl::base::PlannerStatus publishSolution(const std::string &stopReason, double seconds);
             std::shared_ptr<const TrimShooter> shooter_;
             double departureTime_;
             FlowFieldPtr frozenFlow_;
