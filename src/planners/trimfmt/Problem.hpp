@@ -1,6 +1,7 @@
 #ifndef OMPL_GLIDER_PLANNERS_TRIMFMT_PROBLEM_
 #define OMPL_GLIDER_PLANNERS_TRIMFMT_PROBLEM_
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -147,9 +148,9 @@ namespace ompl
                 FlowFieldPtr flow_;
                 /** \brief The environment (seabed, obstacles), if any. */
                 EnvironmentPtr env_;
-                /** \brief The change limits at a node (rad). */
+                /** \brief The largest glide-angle change at a node (rad). */
                 double maxGlideChange_;
-                /** \brief The change limits at a node (rad). */
+                /** \brief The largest heading change at a node (rad). */
                 double maxHeadingChange_;
                 /** \brief How legs are integrated. */
                 IntegratorSettings integrator_;
