@@ -210,6 +210,307 @@ namespace ompl
             {
                 return m >= 10000.0 ? formatNumber("%.1f km", m / 1000.0) : formatNumber("%.0f m", m);
             }
+
+            void report(const SimulateOptions &options, const std::string &line)
+            {
+                if (options.report)
+                    options.report(line);
+            }
+
+            /** The flight's settings, the options' over the scenario's over the vehicle's usual, and the first
+                summary lines in out.settings. */
+            FlightSettings flightSettings(const Scenario &scenario, const SimulateOptions &options,
+                                          const std::string &truthName, bool assimilate, SimulationResult &out)
+            {
+                const VehicleSpec &spec = vehicleSpec(scenario.vehiclePreset);
+                FlightSettings flight;
+                flight.step = scenario.simulation.step;
+                flight.surfaceInterval = scenario.simulation.surfaceInterval;
+                const auto surfaceEvery =
+                    options.surfaceEvery ? options.surfaceEvery : scenario.simulation.surfaceEvery;
+                flight.surfaceEvery = surfaceEvery.value_or(spec.surfaceEvery);
+                out.settings.push_back("truth      " + truthName);
+                out.settings.push_back(
+                    std::string("mode       ") +
+                    (options.openLoop ? "open loop (the first plan, never replanned)"
+                                      : "closed loop (replan at every surfacing)") +
+                    (assimilate ? ", forecasts corrected by the measured currents" : "") + "; follows " +
+                    (out.follow == FollowMode::Exports ? "the exported mission files by dead reckoning"
+                                                       : "the planned trims"));
+                out.settings.push_back(formatNumber("surfacing  at the end of each mission chunk or every %.2f h",
+                                                    flight.surfaceEvery / 3600.0) +
+                                       (surfaceEvery ? "" : std::string(" (the ") + spec.title + "'s usual)") +
+                                       formatNumber(", %.0f s at the surface", flight.surfaceInterval) +
+                                       formatNumber("; integration step %.3g s", flight.step));
+                return flight;
+            }
+
+            /** The first plan, on \a first, with the vehicle's current estimate \a estimate: reported, and kept in
+                \a out. Throws InputError when it fails. */
+            PlanPackage firstPlan(const Scenario &scenario, const SimulateOptions &options, const IssuedForecast &first,
+                                  const Eigen::Vector2d &estimate, SimulationResult &out)
+            {
+                Scenario firstScenario = scenario;
+                firstScenario.flow = first.flow;
+                const auto planStart = Clock::now();
+                PlanPackage current = planPackage(firstScenario, options.solve, out.follow, estimate);
+                report(options, "first plan (" + current.plan.planner + ", " + first.path +
+                                    "): " + (current.plan.solved ? "reaches the goal" : "does not reach the goal") +
+                                    formatNumber(", %.1f kJ", current.plan.energy.total() / 1000.0) +
+                                    formatNumber(", %.2f h", current.plan.duration() / 3600.0) +
+                                    formatNumber(", planned in %.1f s", secondsSince(planStart)));
+                if (current.plan.waypoints.size() < 2)
+                    throw InputError(scenario.origin + ": the first plan failed, so there is nothing to fly: " +
+                                     current.plan.failureReason);
+                out.firstPlan = current.plan;
+                out.firstResult = current.result;
+                out.firstMissionFiles = current.files;
+                if (!current.exportNote.empty())
+                    out.settings.push_back("exports    forced: " + current.exportNote);
+                return current;
+            }
+
+            /** The mission's time limit, the scenario's or derived from the first plan and the \a distance at
+                \a topSpeed, within the truth, with its summary line. Throws InputError for a truth that ends before
+                the first plan arrives. */
+            double missionTimeout(const Scenario &scenario, const Plan &first, const std::string &truthName,
+                                  const FlowExtent &truthExtent, double distance, double topSpeed,
+                                  SimulationResult &out)
+            {
+                const double arrival = scenario.departureTime + first.duration();
+                if (truthExtent.timeEnd < arrival)
+                    throw InputError("the truth " + truthName +
+                                     " ends at t = " + formatSignificant(truthExtent.timeEnd, 8) +
+                                     " s, before the first plan arrives at t = " + formatSignificant(arrival, 8) +
+                                     " s: it is shorter than the mission");
+                double timeout = scenario.simulation.timeout.value_or(
+                    std::max({2.0 * first.duration(), first.duration() + 86400.0, distance / (0.5 * topSpeed)}));
+                const bool capped = scenario.departureTime + timeout > truthExtent.timeEnd;
+                timeout = std::min(timeout, truthExtent.timeEnd - scenario.departureTime);
+                out.settings.push_back(formatNumber("time limit %.1f h of mission time", timeout / 3600.0) +
+                                       (scenario.simulation.timeout
+                                            ? ""
+                                            : " (derived: twice the first plan, a day more, or the distance at half "
+                                              "the top speed, the longest)") +
+                                       (capped ? ", cut to the truth's end" : ""));
+                return timeout;
+            }
+
+            /** The vehicle at the departure, about to fly \a first with the current estimate \a estimate. */
+            FlightState startState(const Scenario &scenario, const PlanPackage &first, const Eigen::Vector2d &estimate)
+            {
+                FlightState state;
+                state.t = scenario.departureTime;
+                state.p = scenario.start.position;
+                if (scenario.vehicle == VehicleKind::Asv)
+                    state.p.z() = 0.0;
+                state.believed = state.p.head<2>();
+                state.lastFix = state.t;
+                state.trim = scenario.start.attitude;
+                state.diving = first.runs.empty() || first.runs.front().yo.startDiving;
+                state.track.push_back({state.t, state.p});
+                state.currentEstimate = estimate;
+                return state;
+            }
+
+            /** A dive's fixes, times and measured current. */
+            struct Dive
+            {
+                Eigen::Vector2d from, to;
+                double t0, t1;
+                Eigen::Vector2d dac;
+            };
+
+            /** The flight from the departure to its end, surfacing by surfacing: the plan followed, the vehicle's
+                place in it and the forecast it was made on, and the dives measured so far. */
+            class SurfacingLoop
+            {
+            public:
+                SurfacingLoop(const Scenario &scenario, const SimulateOptions &options, const VehicleFlight &vehicle,
+                              const FlightLimits &limits, const Environment &world, double replanLimit, bool assimilate,
+                              PlanPackage first, FlowFieldPtr firstForecast, FlightState &state, SimulationResult &out)
+                    : scenario_(scenario),
+                      options_(options),
+                      vehicle_(vehicle),
+                      limits_(limits),
+                      world_(world),
+                      replanLimit_(replanLimit),
+                      assimilate_(assimilate),
+                      current_(std::move(first)),
+                      flownForecast_(std::move(firstForecast)),
+                      state_(state),
+                      out_(out),
+                      diveStart_(state.p.head<2>()),
+                      diveStartTime_(state.t)
+                {
+                }
+
+                /** Fly until the vehicle arrives, fails or is interrupted: out's end, surfacings and replans. */
+                void fly()
+                {
+                    while (true)
+                    {
+                        const FlightEnd end =
+                            out_.follow == FollowMode::Exports
+                                ? vehicle_.flyRuns(state_, current_.runs, run_, waypoint_, limits_)
+                                : vehicle_.flyTrims(state_, current_.plan.segments, segment_, elapsed_, limits_);
+                        if (end != FlightEnd::Surfaced)
+                        {
+                            out_.end = end;
+                            break;
+                        }
+                        if (interruptRequested())
+                        {
+                            out_.end = FlightEnd::Timeout;
+                            break;
+                        }
+                        if (!surface())
+                            break;
+                    }
+                }
+
+            private:
+                /** The surfacing just made: its fix and measured current, the replan from it, its report. False when
+                    the vehicle's drift at the surface ends the flight. */
+                bool surface()
+                {
+                    SurfacingRecord record;
+                    record.t = state_.t;
+                    record.fix = state_.p;
+                    record.dac = vehicle_.fix(state_);
+                    record.dacForecast = forecastDac(*flownForecast_, state_.track, diveStart_, state_.p.head<2>(),
+                                                     diveStartTime_, state_.t);
+                    dives_.push_back(Dive{diveStart_, state_.p.head<2>(), diveStartTime_, state_.t, record.dac});
+                    if (out_.follow == FollowMode::Exports)
+                    {
+                        const FlightEnd drifted = vehicle_.drift(state_, limits_);
+                        if (drifted != FlightEnd::Surfaced)
+                        {
+                            out_.surfacings.push_back(record);
+                            out_.end = drifted;
+                            return false;
+                        }
+                    }
+                    record.goalDistance = (state_.p - scenario_.goal.position).head<2>().norm();
+                    std::string line = "surfacing " + std::to_string(out_.surfacings.size() + 1) +
+                                       formatNumber(" at +%.2f h: ", (state_.t - scenario_.departureTime) / 3600.0) +
+                                       metres(record.goalDistance) + " from the goal, current measured " +
+                                       formatNumber("(%.2f, ", record.dac.x()) +
+                                       formatNumber("%.2f) m/s", record.dac.y()) +
+                                       formatNumber(", forecast (%.2f, ", record.dacForecast.x()) +
+                                       formatNumber("%.2f)", record.dacForecast.y());
+                    if (!options_.openLoop)
+                        line += replan(record);
+                    report(options_, line);
+                    out_.surfacings.push_back(std::move(record));
+                    diveStart_ = state_.p.head<2>();
+                    diveStartTime_ = state_.t;
+                    return true;
+                }
+
+                /** The replan from the surfacing \a record, on the newest forecast; returns its report. */
+                std::string replan(SurfacingRecord &record)
+                {
+                    const IssuedForecast forecast = forecastAt(scenario_, state_.t);
+                    record.forecast = forecast.path;
+                    record.forecastIssued = forecast.issued;
+                    const std::shared_ptr<FlowField> flow = replanFlow(forecast);
+                    const Eigen::Vector3d from(
+                        state_.p.x(), state_.p.y(),
+                        out_.follow == FollowMode::Exports ? scenario_.start.position.z() : state_.p.z());
+                    const double limit = options_.replanTimeLimit || scenario_.simulation.replanTimeLimit
+                                             ? replanLimit_
+                                             : derivedReplanLimit(scenario_, record.goalDistance);
+                    SolveOptions solve = options_.solve;
+                    solve.timeLimit = limit;
+                    const auto replanStart = Clock::now();
+                    ++out_.replans;
+                    try
+                    {
+                        Scenario s = replanScenario(scenario_, from, state_.t, flow, world_);
+                        // The replan's forecast over the dive just measured: its level is what the measurement
+                        // corrects.
+                        const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
+                                                                      record.fix.head<2>(), diveStartTime_, record.t);
+                        PlanPackage next = planPackage(s, solve, out_.follow, reference);
+                        record.replanSeconds = secondsSince(replanStart);
+                        adopt(std::move(next), forecast, record);
+                    }
+                    catch (const InputError &e)
+                    {
+                        record.replanSeconds = secondsSince(replanStart);
+                        record.replanProblem = e.what();
+                    }
+                    return "; replanned on " + forecast.path +
+                           (record.replanProblem.empty()
+                                ? formatNumber(": %.1f kJ, ", record.plan->energy.total() / 1000.0) +
+                                      formatNumber("%.2f h", record.plan->duration() / 3600.0) +
+                                      (record.plan->solved ? "" : " (approximate)")
+                                : ": kept the last plan (" + record.replanProblem + ")") +
+                           formatNumber(" in %.1f s", record.replanSeconds);
+                }
+
+                /** The flow a replan plans on: \a forecast, corrected by every dive's measured current with
+                    assimilation. */
+                std::shared_ptr<FlowField> replanFlow(const IssuedForecast &forecast) const
+                {
+                    if (!assimilate_)
+                        return forecast.flow;
+                    // The innovations are against the forecast being corrected, not the one flown before.
+                    std::vector<CurrentObservation> observations;
+                    for (const Dive &d : dives_)
+                        observations.push_back(CurrentObservation{
+                            0.5 * (d.from + d.to), 0.5 * (d.t0 + d.t1),
+                            d.dac - forecastDac(*forecast.flow, state_.track, d.from, d.to, d.t0, d.t1)});
+                    return std::make_shared<CorrectedFlow>(forecast.flow, observations);
+                }
+
+                /** Follow the replan \a next, made on \a forecast, from its start; or, when it failed, keep the
+                    last plan and say why in \a record. */
+                void adopt(PlanPackage next, const IssuedForecast &forecast, SurfacingRecord &record)
+                {
+                    record.plan = next.plan;
+                    record.result = next.result;
+                    record.missionFiles = next.files;
+                    if (next.plan.waypoints.size() < 2)
+                    {
+                        record.replanProblem = "no plan: " + next.plan.failureReason;
+                        // With nothing left to follow a pilot sends the goal itself, to try again next time.
+                        if (out_.follow == FollowMode::Exports && run_ >= current_.runs.size() &&
+                            !current_.runs.empty())
+                        {
+                            WaypointRun direct = current_.runs.back();
+                            direct.waypoints = {scenario_.goal.position.head<2>()};
+                            current_.runs = {direct};
+                            run_ = waypoint_ = 0;
+                            record.replanProblem += "; sent the goal as the one waypoint";
+                        }
+                        return;
+                    }
+                    current_ = std::move(next);
+                    flownForecast_ = forecast.flow;
+                    run_ = waypoint_ = segment_ = 0;
+                    elapsed_ = 0.0;
+                }
+
+                const Scenario &scenario_;
+                const SimulateOptions &options_;
+                const VehicleFlight &vehicle_;
+                const FlightLimits &limits_;
+                const Environment &world_;
+                const double replanLimit_;
+                const bool assimilate_;
+                PlanPackage current_;
+                FlowFieldPtr flownForecast_;
+                FlightState &state_;
+                SimulationResult &out_;
+                std::size_t run_{0}, waypoint_{0}, segment_{0};
+                double elapsed_{0.0};
+                // Every dive's fixes, times and measured current: each replan compares them with its own forecast.
+                std::vector<Dive> dives_;
+                Eigen::Vector2d diveStart_;
+                double diveStartTime_;
+            };
         }  // namespace
 
         IssuedForecast forecastAt(const Scenario &scenario, double t)
@@ -231,85 +532,32 @@ namespace ompl
         SimulationResult simulateScenario(const Scenario &scenario, const SimulateOptions &options)
         {
             const auto wallStart = Clock::now();
-            auto say = [&](const std::string &line)
-            {
-                if (options.report)
-                    options.report(line);
-            };
             SimulationResult out;
             out.openLoop = options.openLoop;
             out.follow = options.follow.value_or(scenario.simulation.follow);
             const bool asv = scenario.vehicle == VehicleKind::Asv;
-            const VehicleSpec &spec = vehicleSpec(scenario.vehiclePreset);
             const FlowFieldPtr truth = scenario.truth ? scenario.truth : FlowFieldPtr(scenario.flow);
             const std::string truthName = scenario.truth ? scenario.truthSource : "the forecast (no truth given)";
             const bool assimilate = options.assimilateDac.value_or(scenario.simulation.assimilateDac);
-
-            FlightSettings flight;
-            flight.step = scenario.simulation.step;
-            flight.surfaceInterval = scenario.simulation.surfaceInterval;
-            const auto surfaceEvery = options.surfaceEvery ? options.surfaceEvery : scenario.simulation.surfaceEvery;
-            flight.surfaceEvery = surfaceEvery.value_or(spec.surfaceEvery);
-            out.settings.push_back("truth      " + truthName);
-            out.settings.push_back(std::string("mode       ") +
-                                   (options.openLoop ? "open loop (the first plan, never replanned)"
-                                                     : "closed loop (replan at every surfacing)") +
-                                   (assimilate ? ", forecasts corrected by the measured currents" : "") + "; follows " +
-                                   (out.follow == FollowMode::Exports ? "the exported mission files by dead reckoning"
-                                                                      : "the planned trims"));
-            out.settings.push_back(formatNumber("surfacing  at the end of each mission chunk or every %.2f h",
-                                                flight.surfaceEvery / 3600.0) +
-                                   (surfaceEvery ? "" : std::string(" (the ") + spec.title + "'s usual)") +
-                                   formatNumber(", %.0f s at the surface", flight.surfaceInterval) +
-                                   formatNumber("; integration step %.3g s", flight.step));
+            const FlightSettings flight = flightSettings(scenario, options, truthName, assimilate, out);
 
             // The first plan, on the newest forecast issued by the departure.
             const IssuedForecast first = forecastAt(scenario, scenario.departureTime);
-            Scenario firstScenario = scenario;
-            firstScenario.flow = first.flow;
             const double bandTop = asv ? 0.0 : scenario.environment->lower().z(),
                          bandBottom = asv ? 0.0 : scenario.environment->upper().z();
             // Before its first fix the vehicle takes the forecast's current at the start, as a pilot would set it.
             const Eigen::Vector2d firstEstimate = bandAverage(*first.flow, scenario.start.position.head<2>(),
                                                               scenario.departureTime, bandTop, bandBottom);
-            const auto planStart = Clock::now();
-            PlanPackage current = planPackage(firstScenario, options.solve, out.follow, firstEstimate);
-            say("first plan (" + current.plan.planner + ", " + first.path +
-                "): " + (current.plan.solved ? "reaches the goal" : "does not reach the goal") +
-                formatNumber(", %.1f kJ", current.plan.energy.total() / 1000.0) +
-                formatNumber(", %.2f h", current.plan.duration() / 3600.0) +
-                formatNumber(", planned in %.1f s", secondsSince(planStart)));
-            if (current.plan.waypoints.size() < 2)
-                throw InputError(scenario.origin +
-                                 ": the first plan failed, so there is nothing to fly: " + current.plan.failureReason);
-            out.firstPlan = current.plan;
-            out.firstResult = current.result;
-            out.firstMissionFiles = current.files;
-            if (!current.exportNote.empty())
-                out.settings.push_back("exports    forced: " + current.exportNote);
+            PlanPackage current = firstPlan(scenario, options, first, firstEstimate, out);
 
             const FlowExtent truthExtent = truth->extent();
-            const double arrival = scenario.departureTime + current.plan.duration();
-            if (truthExtent.timeEnd < arrival)
-                throw InputError("the truth " + truthName +
-                                 " ends at t = " + formatSignificant(truthExtent.timeEnd, 8) +
-                                 " s, before the first plan arrives at t = " + formatSignificant(arrival, 8) +
-                                 " s: it is shorter than the mission");
             // A vehicle that makes good less than half its top speed towards the goal has failed; an approximate
             // first plan says nothing of the mission's length, so the distance bounds it too.
             const GliderModel glider = scenario.gliderModel();
             const double distance = (scenario.goal.position - scenario.start.position).head<2>().norm();
             const double topSpeed = asv ? scenario.asvSpeed : glider.maxHorizontalSpeed();
-            double timeout = scenario.simulation.timeout.value_or(std::max(
-                {2.0 * current.plan.duration(), current.plan.duration() + 86400.0, distance / (0.5 * topSpeed)}));
-            const bool capped = scenario.departureTime + timeout > truthExtent.timeEnd;
-            timeout = std::min(timeout, truthExtent.timeEnd - scenario.departureTime);
-            out.settings.push_back(formatNumber("time limit %.1f h of mission time", timeout / 3600.0) +
-                                   (scenario.simulation.timeout
-                                        ? ""
-                                        : " (derived: twice the first plan, a day more, or the distance at half the "
-                                          "top speed, the longest)") +
-                                   (capped ? ", cut to the truth's end" : ""));
+            const double timeout =
+                missionTimeout(scenario, current.plan, truthName, truthExtent, distance, topSpeed, out);
             const double replanLimit = options.replanTimeLimit.value_or(
                 scenario.simulation.replanTimeLimit.value_or(derivedReplanLimit(scenario, distance)));
             if (!options.openLoop)
@@ -327,148 +575,10 @@ namespace ompl
             limits.goalTolerance = scenario.goal.tolerance;
             limits.deadline = scenario.departureTime + timeout;
 
-            FlightState state;
-            state.t = scenario.departureTime;
-            state.p = scenario.start.position;
-            if (asv)
-                state.p.z() = 0.0;
-            state.believed = state.p.head<2>();
-            state.lastFix = state.t;
-            state.trim = scenario.start.attitude;
-            state.diving = current.runs.empty() || current.runs.front().yo.startDiving;
-            state.track.push_back({state.t, state.p});
-            state.currentEstimate = firstEstimate;
-
-            // Every dive's fixes, times and measured current: each replan compares them with its own forecast.
-            struct Dive
-            {
-                Eigen::Vector2d from, to;
-                double t0, t1;
-                Eigen::Vector2d dac;
-            };
-            std::vector<Dive> dives;
-            FlowFieldPtr flownForecast = first.flow;
-            std::size_t run = 0, waypoint = 0, segment = 0;
-            double elapsed = 0.0;
-            Eigen::Vector2d diveStart = state.p.head<2>();
-            double diveStartTime = state.t;
-            while (true)
-            {
-                const FlightEnd end = out.follow == FollowMode::Exports
-                                          ? vehicle.flyRuns(state, current.runs, run, waypoint, limits)
-                                          : vehicle.flyTrims(state, current.plan.segments, segment, elapsed, limits);
-                if (end != FlightEnd::Surfaced)
-                {
-                    out.end = end;
-                    break;
-                }
-                if (interruptRequested())
-                {
-                    out.end = FlightEnd::Timeout;
-                    break;
-                }
-                SurfacingRecord record;
-                record.t = state.t;
-                record.fix = state.p;
-                record.dac = vehicle.fix(state);
-                record.dacForecast =
-                    forecastDac(*flownForecast, state.track, diveStart, state.p.head<2>(), diveStartTime, state.t);
-                dives.push_back(Dive{diveStart, state.p.head<2>(), diveStartTime, state.t, record.dac});
-                if (out.follow == FollowMode::Exports)
-                {
-                    const FlightEnd drifted = vehicle.drift(state, limits);
-                    if (drifted != FlightEnd::Surfaced)
-                    {
-                        out.surfacings.push_back(record);
-                        out.end = drifted;
-                        break;
-                    }
-                }
-                record.goalDistance = (state.p - scenario.goal.position).head<2>().norm();
-                std::string line = "surfacing " + std::to_string(out.surfacings.size() + 1) +
-                                   formatNumber(" at +%.2f h: ", (state.t - scenario.departureTime) / 3600.0) +
-                                   metres(record.goalDistance) + " from the goal, current measured " +
-                                   formatNumber("(%.2f, ", record.dac.x()) + formatNumber("%.2f) m/s", record.dac.y()) +
-                                   formatNumber(", forecast (%.2f, ", record.dacForecast.x()) +
-                                   formatNumber("%.2f)", record.dacForecast.y());
-                if (!options.openLoop)
-                {
-                    const IssuedForecast forecast = forecastAt(scenario, state.t);
-                    record.forecast = forecast.path;
-                    record.forecastIssued = forecast.issued;
-                    std::shared_ptr<FlowField> flow = forecast.flow;
-                    if (assimilate)
-                    {
-                        // The innovations are against the forecast being corrected, not the one flown before.
-                        std::vector<CurrentObservation> observations;
-                        for (const Dive &d : dives)
-                            observations.push_back(CurrentObservation{
-                                0.5 * (d.from + d.to), 0.5 * (d.t0 + d.t1),
-                                d.dac - forecastDac(*forecast.flow, state.track, d.from, d.to, d.t0, d.t1)});
-                        flow = std::make_shared<CorrectedFlow>(flow, observations);
-                    }
-                    const Eigen::Vector3d from(
-                        state.p.x(), state.p.y(),
-                        out.follow == FollowMode::Exports ? scenario.start.position.z() : state.p.z());
-                    const double limit = options.replanTimeLimit || scenario.simulation.replanTimeLimit
-                                             ? replanLimit
-                                             : derivedReplanLimit(scenario, record.goalDistance);
-                    SolveOptions solve = options.solve;
-                    solve.timeLimit = limit;
-                    const auto replanStart = Clock::now();
-                    ++out.replans;
-                    try
-                    {
-                        Scenario s = replanScenario(scenario, from, state.t, flow, *world);
-                        // The replan's forecast over the dive just measured: its level is what the measurement
-                        // corrects.
-                        const Eigen::Vector2d reference =
-                            forecastDac(*flow, state.track, diveStart, record.fix.head<2>(), diveStartTime, record.t);
-                        PlanPackage next = planPackage(s, solve, out.follow, reference);
-                        record.replanSeconds = secondsSince(replanStart);
-                        record.plan = next.plan;
-                        record.result = next.result;
-                        record.missionFiles = next.files;
-                        if (next.plan.waypoints.size() < 2)
-                        {
-                            record.replanProblem = "no plan: " + next.plan.failureReason;
-                            // With nothing left to follow a pilot sends the goal itself, to try again next time.
-                            if (out.follow == FollowMode::Exports && run >= current.runs.size() &&
-                                !current.runs.empty())
-                            {
-                                WaypointRun direct = current.runs.back();
-                                direct.waypoints = {scenario.goal.position.head<2>()};
-                                current.runs = {direct};
-                                run = waypoint = 0;
-                                record.replanProblem += "; sent the goal as the one waypoint";
-                            }
-                        }
-                        else
-                        {
-                            current = std::move(next);
-                            flownForecast = forecast.flow;
-                            run = waypoint = segment = 0;
-                            elapsed = 0.0;
-                        }
-                    }
-                    catch (const InputError &e)
-                    {
-                        record.replanSeconds = secondsSince(replanStart);
-                        record.replanProblem = e.what();
-                    }
-                    line += "; replanned on " + forecast.path +
-                            (record.replanProblem.empty()
-                                 ? formatNumber(": %.1f kJ, ", record.plan->energy.total() / 1000.0) +
-                                       formatNumber("%.2f h", record.plan->duration() / 3600.0) +
-                                       (record.plan->solved ? "" : " (approximate)")
-                                 : ": kept the last plan (" + record.replanProblem + ")") +
-                            formatNumber(" in %.1f s", record.replanSeconds);
-                }
-                say(line);
-                out.surfacings.push_back(std::move(record));
-                diveStart = state.p.head<2>();
-                diveStartTime = state.t;
-            }
+            FlightState state = startState(scenario, current, firstEstimate);
+            SurfacingLoop(scenario, options, vehicle, limits, *world, replanLimit, assimilate, std::move(current),
+                          first.flow, state, out)
+                .fly();
             out.arrived = out.end == FlightEnd::Arrived;
             out.track = std::move(state.track);
             if (out.track.empty() || out.track.back().t < state.t)
