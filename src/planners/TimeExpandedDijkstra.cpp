@@ -138,6 +138,166 @@ namespace ompl
                 return w / 3.0;
             }
 
+            std::string where(const Eigen::Vector2d &p)
+            {
+                return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+            }
+
+            /** The vessel executing a lattice path: where it is, when, and the plan it has flown so far. */
+            class PathExecutor
+            {
+            public:
+                PathExecutor(const FlowGraphProblem &problem, double departure, double cell, double horizon,
+                             TimeExpandedResult &result)
+                    : problem_(problem),
+                      departure_(departure),
+                      speed_(problem.vehicle.asvSpeed),
+                      asv_(speed_),
+                      shooting_(shooterSettings(problem, cell, horizon)),
+                      shooter_(asv_, problem.flow, problem.environment, shooting_),
+                      z_(problem.start.z()),
+                      result_(result),
+                      plan_(result.plan)
+                {
+                    waypoint_.t = departure;
+                    waypoint_.state.position = problem.start;
+                    plan_.waypoints.push_back(waypoint_);
+                }
+
+                /** How close to a cell centre a shot lands. */
+                double tolerance() const { return shooting_.tolerance; }
+
+                double distanceTo(const Eigen::Vector2d &target) const
+                {
+                    return (waypoint_.state.position.head<2>() - target).norm();
+                }
+
+                /** Shoot from where the vessel is onto \a target and fly the shot; false when none reaches it. */
+                bool shootAt(const Eigen::Vector2d &target)
+                {
+                    Shot shot = shooter_.shoot(waypoint_.state.position, Eigen::Vector3d(target.x(), target.y(), z_),
+                                               waypoint_.t);
+                    if (!shot.feasible())
+                        return false;
+                    ++result_.shots;
+                    append(shot.trim.heading, shot.trajectory);
+                    return true;
+                }
+
+                // One open-loop move by the search's model from where the vessel is, or with the search's own heading
+                // and duration when the model sees no way there now. Returns why it cannot be made, or "".
+                std::string reaim(const Move &move)
+                {
+                    const FlowField &flow = *problem_.flow;
+                    const Eigen::Vector2d p = waypoint_.state.position.head<2>();
+                    auto [heading, tau] =
+                        straightMove(p, move.target, averagedCurrent(flow, p, move.target, z_, waypoint_.t), speed_);
+                    if (!std::isfinite(tau))
+                    {
+                        heading = move.heading;
+                        tau = move.tau;
+                    }
+                    if (!(tau > 0.0))
+                        return "no shot reaches " + where(move.target) + " and the current there cannot be stemmed";
+                    ++result_.openLoopMoves;
+                    const Trajectory piece =
+                        integrateConstantVelocity(flow, asv_.waterVelocity(heading), waypoint_.state.position,
+                                                  waypoint_.t, tau, shooting_.integrator);
+                    std::vector<Eigen::Vector3d> polyline;
+                    for (const auto &sample : piece)
+                        polyline.push_back(sample.p);
+                    if (problem_.environment && !problem_.environment->isPathValid(polyline))
+                        return "no shot reaches " + where(move.target) + " and the open-loop move there collides";
+                    append(heading, piece);
+                    return "";
+                }
+
+                /** From every waypoint one shot straight onto \a goal: the earliest arrival replaces the rest. */
+                void shortcut(const Eigen::Vector2d &goal)
+                {
+                    const Eigen::Vector3d aim(goal.x(), goal.y(), z_);
+                    std::optional<std::pair<std::size_t, Shot>> best;
+                    double arrival = waypoint_.t;
+                    for (std::size_t k = 0; k + 1 < plan_.waypoints.size(); ++k)
+                    {
+                        const PlanWaypoint &from = plan_.waypoints[k];
+                        auto offer = [&](Shot shot)
+                        {
+                            if (!shot.feasible() || !(from.t + shot.duration < arrival) ||
+                                (shot.trajectory.back().p - aim).head<2>().norm() > problem_.goalTolerance)
+                                return false;
+                            arrival = from.t + shot.duration;
+                            best = std::make_pair(k, std::move(shot));
+                            return true;
+                        };
+                        const Shot centre = shooter_.shoot(from.state.position, aim, from.t);
+                        if (!centre.feasible())
+                            continue;
+                        offer(centre);
+                        offer(shooter_.shoot(from.state.position,
+                                             nearSideOfGoal(from.state.position, centre.trajectory.back().p,
+                                                            asv_.waterVelocity(centre.trim.heading), centre.duration,
+                                                            aim, problem_.goalTolerance),
+                                             from.t));
+                    }
+                    if (!best)
+                        return;
+                    const std::size_t k = best->first;
+                    waypoint_ = plan_.waypoints[k];
+                    plan_.waypoints.resize(k + 1);
+                    plan_.segments.resize(k);
+                    while (!plan_.trajectory.empty() && plan_.trajectory.back().t > waypoint_.t)
+                        plan_.trajectory.pop_back();
+                    plan_.energy.hotel = asv_.hotelW() * (waypoint_.t - departure_);
+                    ++result_.shots;
+                    ++result_.shortcuts;
+                    append(best->second.trim.heading, best->second.trajectory);
+                }
+
+            private:
+                static ShooterSettings shooterSettings(const FlowGraphProblem &problem, double cell, double horizon)
+                {
+                    ShooterSettings shooting;
+                    // Landing errors at cell centres are taken up by the next shot; the goal's needs the margin.
+                    shooting.tolerance = 0.01 * std::min(problem.goalTolerance, cell);
+                    shooting.maxDuration = horizon;
+                    // Samples dense enough to draw the path and to check it against the environment.
+                    shooting.integrator.maxStep = 0.05 * cell / problem.vehicle.asvSpeed;
+                    shooting.integrator.initialStep =
+                        std::min(shooting.integrator.initialStep, shooting.integrator.maxStep);
+                    return shooting;
+                }
+
+                void append(double heading, const Trajectory &piece)
+                {
+                    PlanSegment segment;
+                    segment.startTime = waypoint_.t;
+                    segment.duration = piece.back().t - piece.front().t;
+                    segment.from = waypoint_.state.position;
+                    segment.to = piece.back().p;
+                    segment.trim.heading = heading;
+                    plan_.trajectory.insert(plan_.trajectory.end(), piece.begin() + (plan_.trajectory.empty() ? 0 : 1),
+                                            piece.end());
+                    plan_.segments.push_back(segment);
+                    plan_.energy.hotel += asv_.hotelW() * segment.duration;
+                    waypoint_.t += segment.duration;
+                    waypoint_.state.position = segment.to;
+                    waypoint_.state.attitude.heading = heading;
+                    plan_.waypoints.push_back(waypoint_);
+                }
+
+                const FlowGraphProblem &problem_;
+                const double departure_;
+                const double speed_;
+                const AsvModel asv_;
+                const ShooterSettings shooting_;
+                const HeadingShooter shooter_;
+                const double z_;
+                TimeExpandedResult &result_;
+                Plan &plan_;
+                PlanWaypoint waypoint_;
+            };
+
             /** Execute the lattice path in the flow as a vessel would, closed loop: the search's straight moves in
                 an averaged current are only estimates, and held open loop their errors add up along the path (1.8 to
                 3.3 m of miss in the 6.3.1 vortices). So each move is shot from where the vessel actually is, at the
@@ -150,83 +310,9 @@ namespace ompl
             void execute(const FlowGraphProblem &problem, double departure, const std::vector<Move> &moves, double cell,
                          double horizon, bool shortcut, const StopRequest &stop, TimeExpandedResult &result)
             {
-                const double speed = problem.vehicle.asvSpeed;
-                const FlowField &flow = *problem.flow;
-                const AsvModel asv(speed);
-                ShooterSettings shooting;
-                // Landing errors at cell centres are taken up by the next shot; the goal's needs the margin.
-                shooting.tolerance = 0.01 * std::min(problem.goalTolerance, cell);
-                shooting.maxDuration = horizon;
-                // Samples dense enough to draw the path and to check it against the environment.
-                shooting.integrator.maxStep = 0.05 * cell / speed;
-                shooting.integrator.initialStep =
-                    std::min(shooting.integrator.initialStep, shooting.integrator.maxStep);
-                const HeadingShooter shooter(asv, problem.flow, problem.environment, shooting);
+                PathExecutor vessel(problem, departure, cell, horizon, result);
                 const Eigen::Vector2d goal = problem.goal.head<2>();
-                const double z = problem.start.z();
-
                 Plan &plan = result.plan;
-                PlanWaypoint waypoint;
-                waypoint.t = departure;
-                waypoint.state.position = problem.start;
-                plan.waypoints.push_back(waypoint);
-                auto append = [&](double heading, const Trajectory &piece)
-                {
-                    PlanSegment segment;
-                    segment.startTime = waypoint.t;
-                    segment.duration = piece.back().t - piece.front().t;
-                    segment.from = waypoint.state.position;
-                    segment.to = piece.back().p;
-                    segment.trim.heading = heading;
-                    plan.trajectory.insert(plan.trajectory.end(), piece.begin() + (plan.trajectory.empty() ? 0 : 1),
-                                           piece.end());
-                    plan.segments.push_back(segment);
-                    plan.energy.hotel += asv.hotelW() * segment.duration;
-                    waypoint.t += segment.duration;
-                    waypoint.state.position = segment.to;
-                    waypoint.state.attitude.heading = heading;
-                    plan.waypoints.push_back(waypoint);
-                };
-                auto distanceTo = [&](const Eigen::Vector2d &target)
-                { return (waypoint.state.position.head<2>() - target).norm(); };
-                auto shootAt = [&](const Eigen::Vector2d &target)
-                {
-                    Shot shot =
-                        shooter.shoot(waypoint.state.position, Eigen::Vector3d(target.x(), target.y(), z), waypoint.t);
-                    if (!shot.feasible())
-                        return false;
-                    ++result.shots;
-                    append(shot.trim.heading, shot.trajectory);
-                    return true;
-                };
-                auto where = [](const Eigen::Vector2d &p)
-                { return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")"; };
-                // One open-loop move by the search's model from where the vessel is, or with the search's own heading
-                // and duration when the model sees no way there now. Returns why it cannot be made, or "".
-                auto reaim = [&](const Move &move) -> std::string
-                {
-                    const Eigen::Vector2d p = waypoint.state.position.head<2>();
-                    auto [heading, tau] =
-                        straightMove(p, move.target, averagedCurrent(flow, p, move.target, z, waypoint.t), speed);
-                    if (!std::isfinite(tau))
-                    {
-                        heading = move.heading;
-                        tau = move.tau;
-                    }
-                    if (!(tau > 0.0))
-                        return "no shot reaches " + where(move.target) + " and the current there cannot be stemmed";
-                    ++result.openLoopMoves;
-                    const Trajectory piece =
-                        integrateConstantVelocity(flow, asv.waterVelocity(heading), waypoint.state.position, waypoint.t,
-                                                  tau, shooting.integrator);
-                    std::vector<Eigen::Vector3d> polyline;
-                    for (const auto &sample : piece)
-                        polyline.push_back(sample.p);
-                    if (problem.environment && !problem.environment->isPathValid(polyline))
-                        return "no shot reaches " + where(move.target) + " and the open-loop move there collides";
-                    append(heading, piece);
-                    return "";
-                };
                 try
                 {
                     for (std::size_t i = 0; i < moves.size() && plan.failureReason.empty(); ++i)
@@ -237,66 +323,27 @@ namespace ompl
                             break;
                         }
                         // The start may sit on its cell's centre: nothing to shoot.
-                        if (distanceTo(moves[i].target) > shooting.tolerance && !shootAt(moves[i].target))
-                            plan.failureReason = reaim(moves[i]);
+                        if (vessel.distanceTo(moves[i].target) > vessel.tolerance() && !vessel.shootAt(moves[i].target))
+                            plan.failureReason = vessel.reaim(moves[i]);
                     }
                     // A few re-aimed approaches: each lands closer, as the model's error shrinks with the distance.
                     for (int attempt = 0;
-                         attempt < 3 && plan.failureReason.empty() && distanceTo(goal) > problem.goalTolerance;
+                         attempt < 3 && plan.failureReason.empty() && vessel.distanceTo(goal) > problem.goalTolerance;
                          ++attempt)
-                        if (!shootAt(goal))
-                            plan.failureReason = reaim(Move{goal, 0.0, 0.0});
+                        if (!vessel.shootAt(goal))
+                            plan.failureReason = vessel.reaim(Move{goal, 0.0, 0.0});
                     // Lattice moves turn between a few dozen headings at cell centres; in a current uniform in space
                     // the fastest path holds one heading (Zermelo). So from every waypoint one shot straight onto the
                     // goal (the shooter checks the environment) and the earliest arrival replaces the rest.
-                    if (shortcut && plan.failureReason.empty() && distanceTo(goal) <= problem.goalTolerance &&
+                    if (shortcut && plan.failureReason.empty() && vessel.distanceTo(goal) <= problem.goalTolerance &&
                         !(stop && stop()))
-                    {
-                        const Eigen::Vector3d aim(goal.x(), goal.y(), z);
-                        std::optional<std::pair<std::size_t, Shot>> best;
-                        double arrival = waypoint.t;
-                        for (std::size_t k = 0; k + 1 < plan.waypoints.size(); ++k)
-                        {
-                            const PlanWaypoint &from = plan.waypoints[k];
-                            auto offer = [&](Shot shot)
-                            {
-                                if (!shot.feasible() || !(from.t + shot.duration < arrival) ||
-                                    (shot.trajectory.back().p - aim).head<2>().norm() > problem.goalTolerance)
-                                    return false;
-                                arrival = from.t + shot.duration;
-                                best = std::make_pair(k, std::move(shot));
-                                return true;
-                            };
-                            const Shot centre = shooter.shoot(from.state.position, aim, from.t);
-                            if (!centre.feasible())
-                                continue;
-                            offer(centre);
-                            offer(shooter.shoot(from.state.position,
-                                                nearSideOfGoal(from.state.position, centre.trajectory.back().p,
-                                                               asv.waterVelocity(centre.trim.heading), centre.duration,
-                                                               aim, problem.goalTolerance),
-                                                from.t));
-                        }
-                        if (best)
-                        {
-                            const std::size_t k = best->first;
-                            waypoint = plan.waypoints[k];
-                            plan.waypoints.resize(k + 1);
-                            plan.segments.resize(k);
-                            while (!plan.trajectory.empty() && plan.trajectory.back().t > waypoint.t)
-                                plan.trajectory.pop_back();
-                            plan.energy.hotel = asv.hotelW() * (waypoint.t - departure);
-                            ++result.shots;
-                            ++result.shortcuts;
-                            append(best->second.trim.heading, best->second.trajectory);
-                        }
-                    }
+                        vessel.shortcut(goal);
                 }
                 catch (const OutOfDomainError &e)
                 {
                     plan.failureReason = std::string("the execution left the flow's domain: ") + e.what();
                 }
-                const double miss = distanceTo(goal);
+                const double miss = vessel.distanceTo(goal);
                 result.executedTime = plan.duration();
                 plan.stats.set(PlanStat::ReplayMiss, miss);
                 plan.stats.set(PlanStat::TeExecutedTime, result.executedTime);
@@ -308,6 +355,218 @@ namespace ompl
                 if (!plan.solved && plan.failureReason.empty())
                     plan.failureReason = "the executed path ends " + std::to_string(miss) + " m from the goal";
             }
+
+            /** The search over the lattice: Dijkstra on (cell, time bucket) labels from the start, each move a
+                straight line to a cell centre within the move radius, timed in the current averaged along it. */
+            class LatticeSearch
+            {
+            public:
+                LatticeSearch(const FlowGraphProblem &problem, double departure, const TimeExpandedSettings &settings)
+                    : problem_(problem),
+                      departure_(departure),
+                      settings_(settings),
+                      nx_(settings.cellsX),
+                      ny_(settings.cellsY),
+                      dx_((problem.upper.x() - problem.lower.x()) / nx_),
+                      dy_((problem.upper.y() - problem.lower.y()) / ny_),
+                      source_(static_cast<long>(nx_) * ny_),
+                      buckets_(static_cast<long>(std::ceil(settings.horizon / settings.timeStep))),
+                      timeInvariant_(!problem.flow->isTimeVarying()),
+                      goal_(problem.goal.head<2>()),
+                      goalMove_{goal_, 0.0, 0.0}
+                {
+                    for (int di = -settings.moveRadius; di <= settings.moveRadius; ++di)
+                        for (int dj = -settings.moveRadius; dj <= settings.moveRadius; ++dj)
+                            if (std::gcd(std::abs(di), std::abs(dj)) == 1)
+                                offsets_.push_back({di, dj});
+                    reach_ = settings.moveRadius * std::hypot(dx_, dy_);
+                    // The environment is static: a lattice move is checked once, whatever its departure.
+                    moveFree_.assign(static_cast<std::size_t>(source_ * static_cast<long>(offsets_.size())), -1);
+                    // A cell keeps one label, its earliest arrival, per time bucket of width dt (per cell in a static
+                    // flow, where arriving later never helps). Labels carry their exact times: rounding arrivals up
+                    // to the bucket would delay the search's schedule by up to dt a move against the executed one,
+                    // and in a time-varying flow a plan executed on another schedule meets another current.
+                    stride_ = timeInvariant_ ? 0 : buckets_ + 1;
+                }
+
+                /** The cells' smaller side. */
+                double cell() const { return std::min(dx_, dy_); }
+
+                /** The earliest arrival found at the goal, or +infinity. */
+                double goalArrival() const { return goalArrival_; }
+
+                /** Settle labels in order of time until none is earlier than the goal's arrival, or until \a stop. */
+                void run(const StopRequest &stop, TimeExpandedResult &result)
+                {
+                    labels_[key(source_, departure_)] = Label{departure_};
+                    queue_.push({departure_, key(source_, departure_)});
+                    for (std::size_t popped = 0; !queue_.empty() && queue_.top().first < goalArrival_; ++popped)
+                    {
+                        // A label's moves (every heading, each averaging the current) take tens of microseconds:
+                        // polling every 64 labels sees a stop within milliseconds even on a loaded machine.
+                        if (popped % 64 == 0 && stop && stop())
+                        {
+                            result.failure = "stopped by the termination condition";
+                            break;
+                        }
+                        const auto [t, k] = queue_.top();
+                        queue_.pop();
+                        Label &here = labels_[k];
+                        if (here.time != t || here.settled)
+                            continue;
+                        here.settled = true;
+                        ++result.settled;
+                        try
+                        {
+                            expand(k, t);
+                        }
+                        catch (const OutOfDomainError &)
+                        {
+                            continue;
+                        }
+                    }
+                }
+
+                /** The moves from the start: back from the goal through the labels. */
+                std::vector<Move> moves()
+                {
+                    std::vector<Move> moves;
+                    if (goalMove_.tau > 0.0)
+                        moves.push_back(goalMove_);
+                    for (long k = goalParent_; labels_[k].parent >= 0; k = labels_[k].parent)
+                        moves.push_back({position(nodeOf(k)), labels_[k].heading, labels_[k].tau});
+                    std::reverse(moves.begin(), moves.end());
+                    return moves;
+                }
+
+            private:
+                Eigen::Vector2d position(long node) const
+                {
+                    if (node == source_)
+                        return problem_.start.head<2>();
+                    return {problem_.lower.x() + (static_cast<double>(node % nx_) + 0.5) * dx_,
+                            problem_.lower.y() + (static_cast<double>(node / nx_) + 0.5) * dy_};
+                }
+
+                bool free(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
+                {
+                    const auto &env = problem_.environment;
+                    return !env ||
+                           env->isPathValid({Eigen::Vector3d(a.x(), a.y(), 0.0), Eigen::Vector3d(b.x(), b.y(), 0.0)});
+                }
+
+                Eigen::Vector2d current(const Eigen::Vector2d &a, const Eigen::Vector2d &b, double t) const
+                {
+                    return averagedCurrent(*problem_.flow, a, b, problem_.start.z(), t);
+                }
+
+                long key(long node, double t) const
+                {
+                    return timeInvariant_
+                               ? node
+                               : node * stride_ +
+                                     std::min(buckets_, static_cast<long>((t - departure_) / settings_.timeStep));
+                }
+
+                long nodeOf(long k) const { return timeInvariant_ ? k : k / stride_; }
+
+                void offer(long node, const Label &label)
+                {
+                    if (label.time - departure_ > settings_.horizon)
+                        return;
+                    const long k = key(node, label.time);
+                    const auto it = labels_.find(k);
+                    if (it != labels_.end() && it->second.time <= label.time)
+                        return;
+                    labels_[k] = label;
+                    queue_.push({label.time, k});
+                }
+
+                /** The moves of the label \a k settled at \a t: onto the goal when it is in reach, else to the cell
+                    centres around. */
+                void expand(long k, double t)
+                {
+                    const double speed = problem_.vehicle.asvSpeed;
+                    const long node = nodeOf(k);
+                    const Eigen::Vector2d p = position(node);
+                    if ((p - goal_).norm() <= problem_.goalTolerance)
+                    {
+                        goalArrival_ = t;
+                        goalParent_ = k;
+                        goalMove_ = Move{goal_, 0.0, 0.0};
+                        return;
+                    }
+                    if ((goal_ - p).norm() <= reach_ && free(p, goal_))
+                    {
+                        const auto [heading, tau] = straightMove(p, goal_, current(p, goal_, t), speed);
+                        if (t + tau < goalArrival_)
+                        {
+                            goalArrival_ = t + tau;
+                            goalParent_ = k;
+                            goalMove_ = Move{goal_, heading, tau};
+                        }
+                    }
+                    const long ci = node == source_ ? std::clamp(static_cast<long>((p.x() - problem_.lower.x()) / dx_),
+                                                                 0L, static_cast<long>(nx_) - 1)
+                                                    : node % nx_;
+                    const long cj = node == source_ ? std::clamp(static_cast<long>((p.y() - problem_.lower.y()) / dy_),
+                                                                 0L, static_cast<long>(ny_) - 1)
+                                                    : node / nx_;
+                    for (std::size_t o = 0; o <= offsets_.size(); ++o)
+                    {
+                        // The source also moves to the centre of its own cell.
+                        if (o == offsets_.size() && node != source_)
+                            break;
+                        const long i = ci + (o < offsets_.size() ? offsets_[o].first : 0);
+                        const long j = cj + (o < offsets_.size() ? offsets_[o].second : 0);
+                        if (i < 0 || j < 0 || i >= nx_ || j >= ny_)
+                            continue;
+                        const long next = j * nx_ + i;
+                        const Eigen::Vector2d q = position(next);
+                        if (node == source_)
+                        {
+                            if (!free(p, q))
+                                continue;
+                        }
+                        else
+                        {
+                            auto &cached = moveFree_[static_cast<std::size_t>(
+                                node * static_cast<long>(offsets_.size()) + static_cast<long>(o))];
+                            if (cached < 0)
+                                cached = free(p, q) ? 1 : 0;
+                            if (cached == 0)
+                                continue;
+                        }
+                        const auto [heading, tau] = straightMove(p, q, current(p, q, t), speed);
+                        if (std::isfinite(tau))
+                            offer(next, Label{t + tau, k, heading, tau, false});
+                    }
+                }
+
+                using Entry = std::pair<double, long>;
+
+                const FlowGraphProblem &problem_;
+                const double departure_;
+                const TimeExpandedSettings &settings_;
+                const int nx_, ny_;
+                const double dx_, dy_;
+                // The start's node, after the cells'.
+                const long source_;
+                const long buckets_;
+                const bool timeInvariant_;
+                const Eigen::Vector2d goal_;
+                std::vector<std::pair<int, int>> offsets_;
+                double reach_{0.0};
+                std::vector<signed char> moveFree_;
+                long stride_{0};
+                std::unordered_map<long, Label> labels_;
+                std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue_;
+                double goalArrival_{kInfinity};
+                // The label the goal is reached from, and the last move onto the goal (tau 0: the cell lies in the
+                // disc).
+                long goalParent_{-1};
+                Move goalMove_;
+            };
         }  // namespace
 
         TimeExpandedResult planTimeExpanded(const FlowGraphProblem &problem, double departure,
@@ -319,150 +578,9 @@ namespace ompl
                 throw InputError(
                     "TimeExpandedDijkstra: cells, time step, horizon and move radius must be positive "
                     "and a flow given");
-            const double speed = problem.vehicle.asvSpeed;
-            const FlowField &flow = *problem.flow;
-            const auto &env = problem.environment;
-            const int nx = settings.cellsX, ny = settings.cellsY;
-            const double dx = (problem.upper.x() - problem.lower.x()) / nx;
-            const double dy = (problem.upper.y() - problem.lower.y()) / ny;
-            const long cells = static_cast<long>(nx) * ny;
-            const long source = cells;
-            const long buckets = static_cast<long>(std::ceil(settings.horizon / settings.timeStep));
-            const bool timeInvariant = !flow.isTimeVarying();
-            const double dt = settings.timeStep;
-            const Eigen::Vector2d goal = problem.goal.head<2>();
-
-            std::vector<std::pair<int, int>> offsets;
-            for (int di = -settings.moveRadius; di <= settings.moveRadius; ++di)
-                for (int dj = -settings.moveRadius; dj <= settings.moveRadius; ++dj)
-                    if (std::gcd(std::abs(di), std::abs(dj)) == 1)
-                        offsets.push_back({di, dj});
-            const double reach = settings.moveRadius * std::hypot(dx, dy);
-            auto position = [&](long node) -> Eigen::Vector2d
-            {
-                if (node == source)
-                    return problem.start.head<2>();
-                return {problem.lower.x() + (static_cast<double>(node % nx) + 0.5) * dx,
-                        problem.lower.y() + (static_cast<double>(node / nx) + 0.5) * dy};
-            };
-            auto free = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-                return !env ||
-                       env->isPathValid({Eigen::Vector3d(a.x(), a.y(), 0.0), Eigen::Vector3d(b.x(), b.y(), 0.0)});
-            };
-            // The environment is static: a lattice move is checked once, whatever its departure.
-            std::vector<signed char> moveFree(static_cast<std::size_t>(cells * static_cast<long>(offsets.size())), -1);
-            auto current = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b, double t)
-            { return averagedCurrent(flow, a, b, problem.start.z(), t); };
-
-            // A cell keeps one label, its earliest arrival, per time bucket of width dt (per cell in a static flow,
-            // where arriving later never helps). Labels carry their exact times: rounding arrivals up to the bucket
-            // would delay the search's schedule by up to dt a move against the executed one, and in a time-varying
-            // flow a plan executed on another schedule meets another current.
-            const long stride = timeInvariant ? 0 : buckets + 1;
-            auto key = [&](long node, double t) {
-                return timeInvariant ? node
-                                     : node * stride + std::min(buckets, static_cast<long>((t - departure) / dt));
-            };
-            auto nodeOf = [&](long k) { return timeInvariant ? k : k / stride; };
-            std::unordered_map<long, Label> labels;
-            using Entry = std::pair<double, long>;
-            std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-            auto offer = [&](long node, const Label &label)
-            {
-                if (label.time - departure > settings.horizon)
-                    return;
-                const long k = key(node, label.time);
-                const auto it = labels.find(k);
-                if (it != labels.end() && it->second.time <= label.time)
-                    return;
-                labels[k] = label;
-                queue.push({label.time, k});
-            };
             TimeExpandedResult result;
-            labels[key(source, departure)] = Label{departure};
-            queue.push({departure, key(source, departure)});
-            double goalArrival = kInfinity;
-            // The label the goal is reached from, and the last move onto the goal (tau 0: the cell lies in the disc).
-            long goalParent = -1;
-            Move goalMove{goal, 0.0, 0.0};
-            for (std::size_t popped = 0; !queue.empty() && queue.top().first < goalArrival; ++popped)
-            {
-                // A label's moves (every heading, each averaging the current) take tens of microseconds: polling every
-                // 64 labels sees a stop within milliseconds even on a loaded machine.
-                if (popped % 64 == 0 && stop && stop())
-                {
-                    result.failure = "stopped by the termination condition";
-                    break;
-                }
-                const auto [t, k] = queue.top();
-                queue.pop();
-                Label &here = labels[k];
-                if (here.time != t || here.settled)
-                    continue;
-                here.settled = true;
-                ++result.settled;
-                const long node = nodeOf(k);
-                const Eigen::Vector2d p = position(node);
-                try
-                {
-                    if ((p - goal).norm() <= problem.goalTolerance)
-                    {
-                        goalArrival = t;
-                        goalParent = k;
-                        goalMove = Move{goal, 0.0, 0.0};
-                        continue;
-                    }
-                    if ((goal - p).norm() <= reach && free(p, goal))
-                    {
-                        const auto [heading, tau] = straightMove(p, goal, current(p, goal, t), speed);
-                        if (t + tau < goalArrival)
-                        {
-                            goalArrival = t + tau;
-                            goalParent = k;
-                            goalMove = Move{goal, heading, tau};
-                        }
-                    }
-                    const long ci = node == source ? std::clamp(static_cast<long>((p.x() - problem.lower.x()) / dx), 0L,
-                                                                static_cast<long>(nx) - 1)
-                                                   : node % nx;
-                    const long cj = node == source ? std::clamp(static_cast<long>((p.y() - problem.lower.y()) / dy), 0L,
-                                                                static_cast<long>(ny) - 1)
-                                                   : node / nx;
-                    for (std::size_t o = 0; o <= offsets.size(); ++o)
-                    {
-                        // The source also moves to the centre of its own cell.
-                        if (o == offsets.size() && node != source)
-                            break;
-                        const long i = ci + (o < offsets.size() ? offsets[o].first : 0);
-                        const long j = cj + (o < offsets.size() ? offsets[o].second : 0);
-                        if (i < 0 || j < 0 || i >= nx || j >= ny)
-                            continue;
-                        const long next = j * nx + i;
-                        const Eigen::Vector2d q = position(next);
-                        if (node == source)
-                        {
-                            if (!free(p, q))
-                                continue;
-                        }
-                        else
-                        {
-                            auto &cached = moveFree[static_cast<std::size_t>(node * static_cast<long>(offsets.size()) +
-                                                                             static_cast<long>(o))];
-                            if (cached < 0)
-                                cached = free(p, q) ? 1 : 0;
-                            if (cached == 0)
-                                continue;
-                        }
-                        const auto [heading, tau] = straightMove(p, q, current(p, q, t), speed);
-                        if (std::isfinite(tau))
-                            offer(next, Label{t + tau, k, heading, tau, false});
-                    }
-                }
-                catch (const OutOfDomainError &)
-                {
-                    continue;
-                }
-            }
+            LatticeSearch search(problem, departure, settings);
+            search.run(stop, result);
             result.searchSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             Plan &plan = result.plan;
             plan.planner = "TimeExpandedDijkstra";
@@ -470,12 +588,12 @@ namespace ompl
             plan.vehicle = VehicleKind::Asv;
             plan.departureTime = departure;
             plan.stats.set(PlanStat::TeSettled, static_cast<double>(result.settled));
-            plan.stats.set(PlanStat::TeCellsX, nx);
-            plan.stats.set(PlanStat::TeCellsY, ny);
-            plan.stats.set(PlanStat::TeTimeStep, dt);
+            plan.stats.set(PlanStat::TeCellsX, settings.cellsX);
+            plan.stats.set(PlanStat::TeCellsY, settings.cellsY);
+            plan.stats.set(PlanStat::TeTimeStep, settings.timeStep);
             plan.stats.set(PlanStat::TeMoveRadius, settings.moveRadius);
             plan.stats.set(PlanStat::TeSearchTime, result.searchSeconds);
-            if (!std::isfinite(goalArrival))
+            if (!std::isfinite(search.goalArrival()))
             {
                 if (result.failure.empty())
                     result.failure = "the goal cannot be reached within the horizon on this grid";
@@ -485,17 +603,10 @@ namespace ompl
                 return result;
             }
             result.reached = true;
-            result.travelTime = goalArrival - departure;
+            result.travelTime = search.goalArrival() - departure;
             plan.stats.set(PlanStat::TeTravelTime, result.travelTime);
-
-            // The moves from the start: back from the goal through the labels.
-            std::vector<Move> moves;
-            if (goalMove.tau > 0.0)
-                moves.push_back(goalMove);
-            for (long k = goalParent; labels[k].parent >= 0; k = labels[k].parent)
-                moves.push_back({position(nodeOf(k)), labels[k].heading, labels[k].tau});
-            std::reverse(moves.begin(), moves.end());
-            execute(problem, departure, moves, std::min(dx, dy), settings.horizon, settings.shortcut, stop, result);
+            execute(problem, departure, search.moves(), search.cell(), settings.horizon, settings.shortcut, stop,
+                    result);
             result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             plan.stats.set(PlanStat::SolveTime, result.seconds);
             return result;
