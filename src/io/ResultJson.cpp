@@ -259,6 +259,108 @@ namespace ompl
                     waypoints[i + 1]["energy_J"] = cumulative;
                 }
             }
+
+            json waypointsToJson(const Plan &plan, const GeoFrame *geo)
+            {
+                json waypoints = json::array();
+                for (std::size_t i = 0; i < plan.waypoints.size(); ++i)
+                {
+                    const PlanWaypoint &w = plan.waypoints[i];
+                    const std::string field = "waypoints[" + std::to_string(i) + "]";
+                    json item = {{"t", finite(w.t, field + ".t")},
+                                 {"x", finite(w.state.position.x(), field + ".x")},
+                                 {"y", finite(w.state.position.y(), field + ".y")},
+                                 {"z", finite(w.state.position.z(), field + ".z")},
+                                 {"glide_angle_rad", finite(w.state.attitude.glideAngle, field + ".glide_angle_rad")},
+                                 {"heading_rad", finite(w.state.attitude.heading, field + ".heading_rad")},
+                                 {"ballast_kg", finite(w.state.attitude.ballast, field + ".ballast_kg")}};
+                    if (geo)
+                    {
+                        const json ll = lonLat(*geo, w.state.position.x(), w.state.position.y());
+                        item["lon"] = ll[0];
+                        item["lat"] = ll[1];
+                    }
+                    waypoints.push_back(item);
+                }
+                return waypoints;
+            }
+
+            json segmentsToJson(const Plan &plan, bool asv)
+            {
+                json segments = json::array();
+                for (std::size_t i = 0; i < plan.segments.size(); ++i)
+                {
+                    const PlanSegment &s = plan.segments[i];
+                    const std::string field = "segments[" + std::to_string(i) + "]";
+                    json item = {{"start_time_s", finite(s.startTime, field + ".start_time_s")},
+                                 {"duration_s", finite(s.duration, field + ".duration_s")},
+                                 {"from", vec3(s.from, field + ".from")},
+                                 {"to", vec3(s.to, field + ".to")},
+                                 {"heading_rad", finite(s.trim.heading, field + ".heading_rad")}};
+                    if (!asv)
+                    {
+                        item["glide_angle_rad"] = finite(s.trim.glideAngle, field + ".glide_angle_rad");
+                        item["ballast_kg"] = finite(s.trim.ballast, field + ".ballast_kg");
+                    }
+                    segments.push_back(item);
+                }
+                return segments;
+            }
+
+            /** A trajectory as [t, x, y, z] rows (\a name says where a non-finite value is), and with \a geo its
+                [lon, lat] rows in \a lonLatRows. */
+            json trajectoryToJson(const Trajectory &points, const std::string &name, const GeoFrame *geo,
+                                  json &lonLatRows)
+            {
+                json rows = json::array();
+                lonLatRows = json::array();
+                for (std::size_t i = 0; i < points.size(); ++i)
+                {
+                    const TrajectoryPoint &tp = points[i];
+                    const std::string field = name + "[" + std::to_string(i) + "]";
+                    rows.push_back({finite(tp.t, field), finite(tp.p.x(), field), finite(tp.p.y(), field),
+                                    finite(tp.p.z(), field)});
+                    if (geo)
+                        lonLatRows.push_back(lonLat(*geo, tp.p.x(), tp.p.y()));
+                }
+                return rows;
+            }
+
+            /** The energy-time front (with the deadline) and the departure trials, when there are. */
+            void addSearchFields(json &j, const ResultExtras &extras)
+            {
+                if (extras.arriveBy || !extras.front.empty())
+                {
+                    json points = json::array();
+                    for (std::size_t i = 0; i < extras.front.size(); ++i)
+                    {
+                        const TradeoffPoint &p = extras.front[i];
+                        const std::string field = "energy_time_front.points[" + std::to_string(i) + "]";
+                        points.push_back({{"price_w", finite(p.priceW, field + ".price_w")},
+                                          {"energy_J", finite(p.energyJ, field + ".energy_J")},
+                                          {"duration_s", finite(p.durationS, field + ".duration_s")},
+                                          {"arrival_s", finite(p.arrivalS, field + ".arrival_s")}});
+                    }
+                    j["energy_time_front"] = {{"points", points}};
+                    if (extras.arriveBy)
+                        j["energy_time_front"]["arrive_by_s"] =
+                            finite(*extras.arriveBy, "energy_time_front.arrive_by_s");
+                }
+                if (!extras.departures.empty())
+                {
+                    json trials = json::array();
+                    for (std::size_t i = 0; i < extras.departures.size(); ++i)
+                    {
+                        const DepartureTrial &d = extras.departures[i];
+                        const std::string field = "departures[" + std::to_string(i) + "]";
+                        trials.push_back({{"departure_time_s", finite(d.departureS, field + ".departure_time_s")},
+                                          {"solved", d.solved},
+                                          {"energy_J", finite(d.energyJ, field + ".energy_J")},
+                                          {"duration_s", finite(d.durationS, field + ".duration_s")}});
+                    }
+                    j["departures"] = trials;
+                }
+            }
         }  // namespace
 
         nlohmann::json planToJson(const Plan &plan, const Scenario *scenario, const ResultExtras &extras)
@@ -289,108 +391,23 @@ namespace ompl
                 stats[planStatName(stat)] = finite(value, "stats." + planStatName(stat));
             j["stats"] = stats;
 
-            json waypoints = json::array();
-            for (std::size_t i = 0; i < plan.waypoints.size(); ++i)
-            {
-                const PlanWaypoint &w = plan.waypoints[i];
-                const std::string field = "waypoints[" + std::to_string(i) + "]";
-                json item = {{"t", finite(w.t, field + ".t")},
-                             {"x", finite(w.state.position.x(), field + ".x")},
-                             {"y", finite(w.state.position.y(), field + ".y")},
-                             {"z", finite(w.state.position.z(), field + ".z")},
-                             {"glide_angle_rad", finite(w.state.attitude.glideAngle, field + ".glide_angle_rad")},
-                             {"heading_rad", finite(w.state.attitude.heading, field + ".heading_rad")},
-                             {"ballast_kg", finite(w.state.attitude.ballast, field + ".ballast_kg")}};
-                if (geo)
-                {
-                    const json ll = lonLat(*geo, w.state.position.x(), w.state.position.y());
-                    item["lon"] = ll[0];
-                    item["lat"] = ll[1];
-                }
-                waypoints.push_back(item);
-            }
-
-            json segments = json::array();
-            for (std::size_t i = 0; i < plan.segments.size(); ++i)
-            {
-                const PlanSegment &s = plan.segments[i];
-                const std::string field = "segments[" + std::to_string(i) + "]";
-                json item = {{"start_time_s", finite(s.startTime, field + ".start_time_s")},
-                             {"duration_s", finite(s.duration, field + ".duration_s")},
-                             {"from", vec3(s.from, field + ".from")},
-                             {"to", vec3(s.to, field + ".to")},
-                             {"heading_rad", finite(s.trim.heading, field + ".heading_rad")}};
-                if (!asv)
-                {
-                    item["glide_angle_rad"] = finite(s.trim.glideAngle, field + ".glide_angle_rad");
-                    item["ballast_kg"] = finite(s.trim.ballast, field + ".ballast_kg");
-                }
-                segments.push_back(item);
-            }
+            json waypoints = waypointsToJson(plan, geo);
+            json segments = segmentsToJson(plan, asv);
             if (scenario && !asv)
                 addModelFields(plan, *scenario, waypoints, segments);
             j["waypoints"] = waypoints;
             j["segments"] = segments;
 
-            json trajectory = json::array();
-            json trajectoryLonLat = json::array();
-            for (std::size_t i = 0; i < plan.trajectory.size(); ++i)
-            {
-                const TrajectoryPoint &tp = plan.trajectory[i];
-                const std::string field = "trajectory[" + std::to_string(i) + "]";
-                trajectory.push_back(
-                    {finite(tp.t, field), finite(tp.p.x(), field), finite(tp.p.y(), field), finite(tp.p.z(), field)});
-                if (geo)
-                    trajectoryLonLat.push_back(lonLat(*geo, tp.p.x(), tp.p.y()));
-            }
-            j["trajectory"] = trajectory;
+            json trajectoryLonLat;
+            j["trajectory"] = trajectoryToJson(plan.trajectory, "trajectory", geo, trajectoryLonLat);
             if (!extras.replay.empty())
             {
-                json replay = json::array();
-                json replayLonLat = json::array();
-                for (std::size_t i = 0; i < extras.replay.size(); ++i)
-                {
-                    const TrajectoryPoint &tp = extras.replay[i];
-                    const std::string field = "replay_trajectory[" + std::to_string(i) + "]";
-                    replay.push_back({finite(tp.t, field), finite(tp.p.x(), field), finite(tp.p.y(), field),
-                                      finite(tp.p.z(), field)});
-                    if (geo)
-                        replayLonLat.push_back(lonLat(*geo, tp.p.x(), tp.p.y()));
-                }
-                j["replay_trajectory"] = replay;
+                json replayLonLat;
+                j["replay_trajectory"] = trajectoryToJson(extras.replay, "replay_trajectory", geo, replayLonLat);
                 if (geo)
                     j["replay_trajectory_lonlat"] = replayLonLat;
             }
-            if (extras.arriveBy || !extras.front.empty())
-            {
-                json points = json::array();
-                for (std::size_t i = 0; i < extras.front.size(); ++i)
-                {
-                    const TradeoffPoint &p = extras.front[i];
-                    const std::string field = "energy_time_front.points[" + std::to_string(i) + "]";
-                    points.push_back({{"price_w", finite(p.priceW, field + ".price_w")},
-                                      {"energy_J", finite(p.energyJ, field + ".energy_J")},
-                                      {"duration_s", finite(p.durationS, field + ".duration_s")},
-                                      {"arrival_s", finite(p.arrivalS, field + ".arrival_s")}});
-                }
-                j["energy_time_front"] = {{"points", points}};
-                if (extras.arriveBy)
-                    j["energy_time_front"]["arrive_by_s"] = finite(*extras.arriveBy, "energy_time_front.arrive_by_s");
-            }
-            if (!extras.departures.empty())
-            {
-                json trials = json::array();
-                for (std::size_t i = 0; i < extras.departures.size(); ++i)
-                {
-                    const DepartureTrial &d = extras.departures[i];
-                    const std::string field = "departures[" + std::to_string(i) + "]";
-                    trials.push_back({{"departure_time_s", finite(d.departureS, field + ".departure_time_s")},
-                                      {"solved", d.solved},
-                                      {"energy_J", finite(d.energyJ, field + ".energy_J")},
-                                      {"duration_s", finite(d.durationS, field + ".duration_s")}});
-                }
-                j["departures"] = trials;
-            }
+            addSearchFields(j, extras);
 
             if (plan.discrete)
             {
