@@ -30,6 +30,116 @@ namespace ompl
                 duration = 1.0 / s;
                 return true;
             }
+
+            /** Newton's method on (heading, duration) for one shot of \a model from \a from at \a departureTime onto
+                \a goal, the duration kept within (0, timeLimit]. */
+            class ShotNewton
+            {
+            public:
+                ShotNewton(const AsvModel &model, const FlowField &flow, const ShooterSettings &settings,
+                           const Eigen::Vector3d &from, const Eigen::Vector3d &goal, double departureTime,
+                           double timeLimit, bool still)
+                    : model_(model),
+                      flow_(flow),
+                      settings_(settings),
+                      from_(from),
+                      goal_(goal),
+                      departureTime_(departureTime),
+                      timeLimit_(timeLimit),
+                      still_(still),
+                      aim_(settings.newtonTarget * settings.tolerance),
+                      rough_(roughSettings(settings, aim_)),
+                      staged_(!still && rough_.absTol > settings.integrator.absTol),
+                      solver_(evaluateWith(settings.integrator), project(), differenceSteps()),
+                      roughSolver_(evaluateWith(rough_), project(), differenceSteps())
+                {
+                }
+                ShotNewton(const ShotNewton &) = delete;
+                ShotNewton &operator=(const ShotNewton &) = delete;
+
+                /** \a x with its duration clamped into the search's range. */
+                Solver::Vector projected(const Solver::Vector &x) const
+                {
+                    return Solver::Vector(x[0], std::clamp(x[1], 1e-9 * timeLimit_, timeLimit_));
+                }
+
+                /** Newton from \a x0; the best iterate in \a best. */
+                Solver::Outcome solve(const Solver::Vector &x0, Solver::Iterate &best) const
+                {
+                    if (!staged_)
+                        return solver_.solve(x0, initialJacobian(x0), aim_, settings_.maxIterations, best);
+                    Solver::Iterate roughBest;
+                    const auto outcome =
+                        roughSolver_.solve(x0, initialJacobian(x0), aim_, settings_.maxIterations, roughBest);
+                    if (roughBest.trajectory.empty() || !(roughBest.norm <= settings_.tolerance))
+                    {
+                        best = std::move(roughBest);
+                        return outcome;
+                    }
+                    auto polished =
+                        solver_.solve(roughBest.x, initialJacobian(roughBest.x), aim_, settings_.maxIterations, best);
+                    polished.leftDomain = polished.leftDomain || outcome.leftDomain;
+                    return polished;
+                }
+
+            private:
+                // Newton's iterates need the end point only to well within its target, not to the integrator
+                // tolerance asked for the shot (1e-9 on thesis 5.5.2, against a 2e-4 m target): they run at a
+                // fraction of the target, keeping one sample per step, and the root they find is then polished
+                // (usually by the one integration that confirms it) at the asked tolerance, which alone yields the
+                // returned trajectory.
+                static IntegratorSettings roughSettings(const ShooterSettings &settings, double aim)
+                {
+                    IntegratorSettings rough = settings.integrator;
+                    rough.absTol = std::max(rough.absTol, settings.roughFraction * aim);
+                    rough.sampleStep = 0.0;
+                    return rough;
+                }
+
+                static Solver::Vector differenceSteps() { return Solver::Vector(1e-4, 0.0); }
+
+                Solver::Project project() const
+                {
+                    return [this](const Solver::Vector &x) { return projected(x); };
+                }
+
+                Solver::Evaluate evaluateWith(const IntegratorSettings &integrator) const
+                {
+                    return [this, integrator](const Solver::Vector &x, Solver::Iterate &iterate)
+                    {
+                        const Eigen::Vector3d water = model_.waterVelocity(x[0]);
+                        if (still_)
+                            iterate.trajectory = {{departureTime_, from_},
+                                                  {departureTime_ + x[1], from_ + x[1] * water}};
+                        else
+                            iterate.trajectory =
+                                integrateConstantVelocity(flow_, water, from_, departureTime_, x[1], integrator);
+                        const Eigen::Vector3d end = iterate.trajectory.back().p;
+                        const Eigen::Vector3d current =
+                            still_ ? Eigen::Vector3d::Zero() : flow_.velocity(end, departureTime_ + x[1]);
+                        iterate.residual = (end - goal_).head<2>();
+                        iterate.endVelocity = (water + current).head<2>();
+                    };
+                }
+
+                Solver::Matrix initialJacobian(const Solver::Vector &x) const
+                {
+                    Solver::Matrix jacobian = Solver::Matrix::Zero();
+                    jacobian.col(0) = x[1] * model_.speed() * Eigen::Vector2d(-std::sin(x[0]), std::cos(x[0]));
+                    return jacobian;
+                }
+
+                const AsvModel &model_;
+                const FlowField &flow_;
+                const ShooterSettings &settings_;
+                const Eigen::Vector3d from_, goal_;
+                const double departureTime_, timeLimit_;
+                const bool still_;
+                const double aim_;
+                const IntegratorSettings rough_;
+                const bool staged_;
+                const Solver solver_, roughSolver_;
+            };
         }  // namespace
 
         HeadingShooter::HeadingShooter(const AsvModel &model, FlowFieldPtr flow, EnvironmentPtr env,
@@ -63,61 +173,7 @@ namespace ompl
                 return shot;
             }
             const bool still = flow_->maxSpeed() == 0.0;
-            const auto evaluateWith = [&](const IntegratorSettings &integrator)
-            {
-                return [&, integrator](const Solver::Vector &x, Solver::Iterate &iterate)
-                {
-                    const Eigen::Vector3d water = model_.waterVelocity(x[0]);
-                    if (still)
-                        iterate.trajectory = {{departureTime, from}, {departureTime + x[1], from + x[1] * water}};
-                    else
-                        iterate.trajectory =
-                            integrateConstantVelocity(*flow_, water, from, departureTime, x[1], integrator);
-                    const Eigen::Vector3d end = iterate.trajectory.back().p;
-                    const Eigen::Vector3d current =
-                        still ? Eigen::Vector3d::Zero() : flow_->velocity(end, departureTime + x[1]);
-                    iterate.residual = (end - goal).head<2>();
-                    iterate.endVelocity = (water + current).head<2>();
-                };
-            };
-            const double tMin = 1e-9 * timeLimit;
-            const auto project = [&](const Solver::Vector &x)
-            { return Solver::Vector(x[0], std::clamp(x[1], tMin, timeLimit)); };
-            const Solver::Vector differenceSteps(1e-4, 0.0);
-            const Solver solver(evaluateWith(settings_.integrator), project, differenceSteps);
-            // Newton's iterates need the end point only to well within its target, not to the integrator tolerance
-            // asked for the shot (1e-9 on thesis 5.5.2, against a 2e-4 m target): they run at a fraction of the
-            // target, keeping one sample per step, and the root they find is then polished (usually by the one
-            // integration that confirms it) at the asked tolerance, which alone yields the returned trajectory.
-            const double aim = settings_.newtonTarget * settings_.tolerance;
-            IntegratorSettings rough = settings_.integrator;
-            rough.absTol = std::max(rough.absTol, settings_.roughFraction * aim);
-            rough.sampleStep = 0.0;
-            const bool staged = !still && rough.absTol > settings_.integrator.absTol;
-            const Solver roughSolver(evaluateWith(rough), project, differenceSteps);
-            const auto initialJacobian = [&](const Solver::Vector &x)
-            {
-                Solver::Matrix jacobian = Solver::Matrix::Zero();
-                jacobian.col(0) = x[1] * model_.speed() * Eigen::Vector2d(-std::sin(x[0]), std::cos(x[0]));
-                return jacobian;
-            };
-            const auto newton = [&](const Solver::Vector &x0, Solver::Iterate &best)
-            {
-                if (!staged)
-                    return solver.solve(x0, initialJacobian(x0), aim, settings_.maxIterations, best);
-                Solver::Iterate roughBest;
-                const auto outcome =
-                    roughSolver.solve(x0, initialJacobian(x0), aim, settings_.maxIterations, roughBest);
-                if (roughBest.trajectory.empty() || !(roughBest.norm <= settings_.tolerance))
-                {
-                    best = std::move(roughBest);
-                    return outcome;
-                }
-                auto polished =
-                    solver.solve(roughBest.x, initialJacobian(roughBest.x), aim, settings_.maxIterations, best);
-                polished.leftDomain = polished.leftDomain || outcome.leftDomain;
-                return polished;
-            };
+            const ShotNewton newton(model_, *flow_, settings_, from, goal, departureTime, timeLimit, still);
 
             // As for the glider: Newton from the closed form of the start's current, then restarts from the closed
             // form of the mean current that the best trajectory so far saw (exact for the right one).
@@ -161,7 +217,7 @@ namespace ompl
                     return shot;
                 }
                 Solver::Iterate best;
-                const auto outcome = newton(project({heading, duration}), best);
+                const auto outcome = newton.solve(newton.projected({heading, duration}), best);
                 if (best.trajectory.empty())
                 {
                     if (outcome.leftDomain)
