@@ -71,7 +71,66 @@ namespace ompl
             };
             using LabelQueue = std::priority_queue<Label, std::vector<Label>, std::greater<Label>>;
             constexpr double kBoundInfinity = std::numeric_limits<double>::infinity();
+
+            /** The current at \a xy averaged over \a depths at \a t (land left out); none beyond the forecast or on
+                land at every depth. */
+            std::optional<Eigen::Vector2d> meanCurrent(const FlowField &flow, const std::vector<double> &depths,
+                                                       const Eigen::Vector2d &xy, double t)
+            {
+                Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+                int n = 0;
+                try
+                {
+                    for (double z : depths)
+                    {
+                        const Eigen::Vector3d p(xy.x(), xy.y(), z);
+                        if (flow.isLand(p))
+                            continue;
+                        sum += flow.velocity(p, t).head<2>();
+                        ++n;
+                    }
+                }
+                catch (const OutOfDomainError &)
+                {
+                    return std::nullopt;  // beyond the forecast: no way on
+                }
+                if (n == 0)
+                    return std::nullopt;
+                return Eigen::Vector2d(sum / n);
+            }
+
+            // The edge's time departing at t: the current at its midpoint, first at t, then at the midpoint's
+            // passing time.
+            double edgeTime(const FlowField &flow, const ArrivalQuery &query, const Eigen::Vector2d &a,
+                            const Eigen::Vector2d &b, double t)
+            {
+                const Eigen::Vector2d d = b - a;
+                const double length = d.norm();
+                const Eigen::Vector2d along = d / length, mid = 0.5 * (a + b);
+                double passing = t;
+                std::optional<double> ground;
+                for (int pass = 0; pass < 2; ++pass)
+                {
+                    const auto c = meanCurrent(flow, query.depths, mid, passing);
+                    if (!c || !(ground = groundSpeed(*c, along, query.speed)))
+                        return std::numeric_limits<double>::infinity();
+                    passing = t + 0.5 * length / *ground;
+                }
+                return length / *ground;
+            }
         }  // namespace
+
+        /** The forward search's labels: each cell's earliest arrival and the cell it came from, each settled cell's
+            edges timed at its arrival (per neighbour offset; +infinity where none), and which cells settled. */
+        struct ArrivalMap::ForwardSearch
+        {
+            std::vector<double> arrival;
+            std::vector<int> parent;
+            std::vector<float> edge;
+            std::vector<char> settled;
+            // The labels left when a stop ended the search: the backward search runs on from this queue.
+            LabelQueue queue;
+        };
 
         ArrivalMap::ArrivalMap(const FlowField &flow, const Environment &environment, const ArrivalQuery &query,
                                const std::function<bool()> &stop)
@@ -85,6 +144,25 @@ namespace ompl
             ny_ = shape.ny;
             const int cells = nx_ * ny_;
 
+            const int startCell = cellOf(query.start);
+            std::vector<char> goalCell(cells, 0);
+            const int centreCell = cellOf(query.goal);
+            if (centreCell >= 0)
+                goalCell[centreCell] = 1;
+            for (int c = 0; c < cells; ++c)
+                if ((centre(c) - query.goal).norm() <= query.goalTolerance)
+                    goalCell[c] = 1;
+
+            ForwardSearch forward = searchForward(flow, environment, query, startCell, stop);
+            searchBackward(forward, goalCell);
+            extractRoute(forward, goalCell, query, startCell);
+        }
+
+        ArrivalMap::ForwardSearch ArrivalMap::searchForward(const FlowField &flow, const Environment &environment,
+                                                            const ArrivalQuery &query, int startCell,
+                                                            const std::function<bool()> &stop)
+        {
+            const int cells = nx_ * ny_;
             std::vector<char> open(cells, 0);
             for (int c = 0; c < cells; ++c)
             {
@@ -111,64 +189,18 @@ namespace ompl
                     return isOpen(i, j + dy / 2) && isOpen(i + dx, j + dy / 2);
                 return true;
             };
-            auto current = [&](const Eigen::Vector2d &xy, double t) -> std::optional<Eigen::Vector2d>
-            {
-                Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-                int n = 0;
-                try
-                {
-                    for (double z : query.depths)
-                    {
-                        const Eigen::Vector3d p(xy.x(), xy.y(), z);
-                        if (flow.isLand(p))
-                            continue;
-                        sum += flow.velocity(p, t).head<2>();
-                        ++n;
-                    }
-                }
-                catch (const OutOfDomainError &)
-                {
-                    return std::nullopt;  // beyond the forecast: no way on
-                }
-                if (n == 0)
-                    return std::nullopt;
-                return Eigen::Vector2d(sum / n);
-            };
-            // The edge's time departing at t: the current at its midpoint, first at t, then at the midpoint's
-            // passing time.
-            auto edgeTime = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b, double t) -> double
-            {
-                const Eigen::Vector2d d = b - a;
-                const double length = d.norm();
-                const Eigen::Vector2d along = d / length, mid = 0.5 * (a + b);
-                double passing = t;
-                std::optional<double> ground;
-                for (int pass = 0; pass < 2; ++pass)
-                {
-                    const auto c = current(mid, passing);
-                    if (!c || !(ground = groundSpeed(*c, along, query.speed)))
-                        return kInfinity;
-                    passing = t + 0.5 * length / *ground;
-                }
-                return length / *ground;
-            };
-
-            const int startCell = cellOf(query.start);
-            std::vector<char> goalCell(cells, 0);
-            const int centreCell = cellOf(query.goal);
-            if (centreCell >= 0)
-                goalCell[centreCell] = 1;
-            for (int c = 0; c < cells; ++c)
-                if ((centre(c) - query.goal).norm() <= query.goalTolerance)
-                    goalCell[c] = 1;
 
             // Forward: each cell's earliest arrival, and each settled cell's edges timed at it.
-            std::vector<double> arrival(cells, kInfinity);
-            std::vector<int> parent(cells, -1);
-            std::vector<float> edge(static_cast<std::size_t>(cells) * kOffsets.size(),
-                                    std::numeric_limits<float>::infinity());
-            std::vector<char> settled(cells, 0);
-            LabelQueue queue;
+            ForwardSearch forward;
+            std::vector<double> &arrival = forward.arrival;
+            std::vector<int> &parent = forward.parent;
+            std::vector<float> &edge = forward.edge;
+            std::vector<char> &settled = forward.settled;
+            arrival.assign(cells, kInfinity);
+            parent.assign(cells, -1);
+            edge.assign(static_cast<std::size_t>(cells) * kOffsets.size(), std::numeric_limits<float>::infinity());
+            settled.assign(cells, 0);
+            LabelQueue &queue = forward.queue;
             if (startCell >= 0)
             {
                 arrival[startCell] = query.departure;
@@ -195,7 +227,7 @@ namespace ompl
                     const int to = (j + dy) * nx_ + i + dx;
                     if (settled[to])
                         continue;
-                    const double dt = edgeTime(a, centre(to), label.t);
+                    const double dt = edgeTime(flow, query, a, centre(to), label.t);
                     if (!std::isfinite(dt))
                         continue;
                     edge[static_cast<std::size_t>(label.cell) * kOffsets.size() + k] = static_cast<float>(dt);
@@ -207,13 +239,19 @@ namespace ompl
                     }
                 }
             }
+            return forward;
+        }
 
+        void ArrivalMap::searchBackward(ForwardSearch &forward, const std::vector<char> &goalCell)
+        {
             // Backward: the time to go over the same edges, from the goal's cells.
+            const int cells = nx_ * ny_;
             toGo_.assign(cells, kInfinity);
             next_.assign(cells, -1);
             std::vector<char> done(cells, 0);
+            LabelQueue &queue = forward.queue;
             for (int c = 0; c < cells; ++c)
-                if (goalCell[c] && settled[c])
+                if (goalCell[c] && forward.settled[c])
                 {
                     toGo_[c] = 0.0;
                     queue.push({0.0, c});
@@ -232,7 +270,7 @@ namespace ompl
                     if (fi < 0 || fj < 0 || fi >= nx_ || fj >= ny_)
                         continue;
                     const int from = fj * nx_ + fi;
-                    const float dt = edge[static_cast<std::size_t>(from) * kOffsets.size() + k];
+                    const float dt = forward.edge[static_cast<std::size_t>(from) * kOffsets.size() + k];
                     if (done[from] || !std::isfinite(dt))
                         continue;
                     if (label.t + dt < toGo_[from])
@@ -243,14 +281,19 @@ namespace ompl
                     }
                 }
             }
+        }
 
+        void ArrivalMap::extractRoute(const ForwardSearch &forward, const std::vector<char> &goalCell,
+                                      const ArrivalQuery &query, int startCell)
+        {
+            const std::vector<double> &arrival = forward.arrival;
             int best = -1;
-            for (int c = 0; c < cells; ++c)
+            for (int c = 0; c < nx_ * ny_; ++c)
                 if (goalCell[c] && std::isfinite(arrival[c]) && (best < 0 || arrival[c] < arrival[best]))
                     best = c;
             if (best < 0)
                 return;
-            for (int c = best; c >= 0; c = parent[c])
+            for (int c = best; c >= 0; c = forward.parent[c])
                 route_.push_back({c == startCell ? query.start : centre(c), arrival[c]});
             std::reverse(route_.begin(), route_.end());
             if ((route_.back().xy - query.goal).norm() > 1e-9)

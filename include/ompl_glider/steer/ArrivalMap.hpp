@@ -97,6 +97,17 @@ namespace ompl
             /** Index of the cell holding \a p, or -1 outside the box. */
             int cellOf(const Eigen::Vector2d &p) const;
             Eigen::Vector2d centre(int cell) const;
+            /** Each cell's earliest arrival and the edges timed at it, defined in ArrivalMap.cpp. */
+            struct ForwardSearch;
+            /** The forward search from \a startCell at query.departure over the cells open at one of query.depths,
+                until every reachable cell settles or \a stop; counts reached_. */
+            ForwardSearch searchForward(const FlowField &flow, const Environment &environment,
+                                        const ArrivalQuery &query, int startCell, const std::function<bool()> &stop);
+            /** toGo_ and next_: the time to go over the forward search's timed edges from the goal cells it settled. */
+            void searchBackward(ForwardSearch &forward, const std::vector<char> &goalCell);
+            /** route_: the forward search's earliest way into a goal cell, then on to the goal itself. */
+            void extractRoute(const ForwardSearch &forward, const std::vector<char> &goalCell,
+                              const ArrivalQuery &query, int startCell);
 
             Eigen::Vector2d lower_;
             Eigen::Vector2d goal_;
