@@ -15,9 +15,9 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/RandomNumbers.h>
 #include "ompl_glider/base/GliderControlSpace.hpp"
-#include "ompl_glider/planners/FlowGraphPlanner.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
+#include "ompl_glider/planners/PlanSource.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
 #include "ompl_glider/planners/StockPlannerFixes.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
@@ -64,59 +64,6 @@ namespace ompl
                 plan.departureTime = inputs.mission->departureTime;
                 plan.failureReason = reason;
                 plan.stats.set(PlanStat::Shots, static_cast<double>(shots));
-                return plan;
-            }
-
-            Plan trimFmtPlan(const ompl::base::Planner &planner, const PlannerInputs &inputs)
-            {
-                const auto &fmt = dynamic_cast<const TrimFMT &>(planner);
-                const auto shots = static_cast<std::size_t>(fmt.statistics().get(PlanStat::Shots, 0.0));
-                Plan plan;
-                if (!fmt.refusal().empty())
-                    plan = noPlan(inputs, planner.getName(), shots, fmt.refusal());
-                else if (!fmt.unreachable().empty())
-                {
-                    plan = noPlan(inputs, planner.getName(), shots, "goal unreachable: " + fmt.unreachable());
-                    plan.provenUnreachable = true;
-                }
-                else if (!fmt.solution() || fmt.solution()->nodes.size() < 2)
-                    plan = noPlan(inputs, planner.getName(), shots, "no chain");
-                else
-                {
-                    // The plan is built in the flow the chain was planned in, so that each leg integrated from its
-                    // own start time lands on the next node.
-                    const TrimFMTSolution &chain = *fmt.solution();
-                    plan = chainPlan(inputs, fmt.planningFlow(), chain.nodes, chain.legs, chain.exact,
-                                     planner.getName(), shots);
-                }
-                plan.stats.addMissing(fmt.statistics());
-                if (plan.approximate)
-                {
-                    if (fmt.statistics().get(PlanStat::Interrupted, 0.0) > 0.0)
-                        plan.failureReason =
-                            "the termination condition ended the search before it reached the goal; the plan "
-                            "ends at the connected node nearest the goal";
-                    else
-                        plan.failureReason =
-                            "no chain of feasible shots between these samples reaches the goal (more "
-                            "samples may); the plan ends at the connected node nearest the goal";
-                }
-                return plan;
-            }
-
-            Plan flowGraphPlan(const ompl::base::Planner &planner, const PlannerInputs & /*inputs*/)
-            {
-                Plan plan = dynamic_cast<const FlowGraphPlanner &>(planner).plan();
-                plan.stats.set(PlanStat::Shots, plan.stats.get(PlanStat::GraphIntegrations, 0.0) +
-                                                    plan.stats.get(PlanStat::SynthesisIntegrations, 0.0));
-                plan.planner = planner.getName();
-                return plan;
-            }
-
-            Plan timeExpandedPlan(const ompl::base::Planner &planner, const PlannerInputs & /*inputs*/)
-            {
-                Plan plan = dynamic_cast<const TimeExpandedDijkstra &>(planner).result().plan;
-                plan.planner = planner.getName();
                 return plan;
             }
 
@@ -192,12 +139,11 @@ namespace ompl
                 Lattice
             };
 
-            PlannerRegistry::Entry timeOptimal(const std::string &name, PlannerFactory factory, PlanExtractor plan,
+            PlannerRegistry::Entry timeOptimal(const std::string &name, PlannerFactory factory,
                                                std::vector<VehicleKind> vehicles, ScaleDefaults defaults,
                                                const std::string &description)
             {
                 PlannerRegistry::Entry entry = stock(name, SetupKind::Geometric, std::move(factory), description);
-                entry.plan = std::move(plan);
                 entry.vehicles = std::move(vehicles);
                 entry.objectives = {ObjectiveKind::Time};
                 entry.anyStartAttitude = true;
@@ -308,20 +254,17 @@ namespace ompl
             PlannerRegistry registry;
             PlannerRegistry::Entry trimFmt = stock("TrimFMT", SetupKind::Geometric, makeTrimFmt,
                                                    "trim-based FMT* (thesis ch. 4), energy-optimal in a static flow");
-            trimFmt.plan = trimFmtPlan;
             trimFmt.objectives = {ObjectiveKind::Energy};
-            trimFmt.refusal = [](const ompl::base::Planner &planner)
-            { return dynamic_cast<const TrimFMT &>(planner).refusal(); };
             registry.add(std::move(trimFmt));
             const std::vector<VehicleKind> both{VehicleKind::Glider, VehicleKind::Asv};
-            registry.add(timeOptimal("PFTDSP", makeHierarchical<PFTDSP>, flowGraphPlan, both, ScaleDefaults::Graph,
+            registry.add(timeOptimal("PFTDSP", makeHierarchical<PFTDSP>, both, ScaleDefaults::Graph,
                                      "PF-TDSP policy and branching synthesis (thesis ch. 5-6), time-optimal in a "
                                      "time-varying flow"));
-            registry.add(timeOptimal("HierarchicalRRT", makeHierarchical<HierarchicalRRT>, flowGraphPlan, both,
+            registry.add(timeOptimal("HierarchicalRRT", makeHierarchical<HierarchicalRRT>, both,
                                      ScaleDefaults::GraphAndTree,
                                      "the PF-TDSP policy with RRT synthesis (thesis 7.3): routes round obstacles on "
                                      "the discrete path"));
-            registry.add(timeOptimal("TimeExpandedDijkstra", makeTimeExpanded, timeExpandedPlan, {VehicleKind::Asv},
+            registry.add(timeOptimal("TimeExpandedDijkstra", makeTimeExpanded, {VehicleKind::Asv},
                                      ScaleDefaults::Lattice,
                                      "the baseline: Dijkstra over a time-expanded lattice, one departure"));
             registry.add(stock(
@@ -369,9 +312,26 @@ namespace ompl
                 throw InputError("planner registry: planner '" + entry.name + "' has no factory");
             if (entries_.count(entry.name) != 0)
                 throw InputError("planner registry: planner '" + entry.name + "' is already registered");
+            // Ours are a PlanSource; any other planner's Plan is read from its OMPL path.
             if (!entry.plan)
-                entry.plan = entry.kind == SetupKind::Geometric ? PlanExtractor(planFromGeometricPath)
-                                                                : PlanExtractor(planFromControlPath);
+                entry.plan = [kind = entry.kind](const ompl::base::Planner &planner, const PlannerInputs &inputs)
+                {
+                    if (const auto *source = dynamic_cast<const PlanSource *>(&planner))
+                    {
+                        Plan plan = source->lastPlan();
+                        plan.objective = inputs.mission->objective;
+                        plan.vehicle = inputs.mission->vehicle;
+                        return plan;
+                    }
+                    return kind == SetupKind::Geometric ? planFromGeometricPath(planner, inputs)
+                                                        : planFromControlPath(planner, inputs);
+                };
+            if (!entry.refusal)
+                entry.refusal = [](const ompl::base::Planner &planner)
+                {
+                    const auto *source = dynamic_cast<const PlanSource *>(&planner);
+                    return source ? source->refusal() : std::string();
+                };
             std::string name = entry.name;
             entries_.emplace(std::move(name), std::move(entry));
         }

@@ -324,6 +324,15 @@ namespace ompl
                 [&mode] { return std::string(synthesisModeName(mode)); });
         }
 
+        Plan FlowGraphPlanner::lastPlan() const
+        {
+            Plan plan = plan_;
+            plan.stats.set(PlanStat::Shots, plan.stats.get(PlanStat::GraphIntegrations, 0.0) +
+                                                plan.stats.get(PlanStat::SynthesisIntegrations, 0.0));
+            plan.planner = getName();
+            return plan;
+        }
+
         void FlowGraphPlanner::clear()
         {
             ompl::base::Planner::clear();

@@ -662,6 +662,13 @@ namespace ompl
             settings_.shortcut = true;
         }
 
+        Plan TimeExpandedDijkstra::lastPlan() const
+        {
+            Plan plan = result_.plan;
+            plan.planner = getName();
+            return plan;
+        }
+
         void TimeExpandedDijkstra::clear()
         {
             ompl::base::Planner::clear();

@@ -162,6 +162,40 @@ namespace ompl
             return shotMethod_ == ShotMethod::Newton ? "newton" : "lookup";
         }
 
+        Plan TrimFMT::lastPlan() const
+        {
+            Plan plan;
+            plan.departureTime = departureTime_;
+            if (!refusal_.empty())
+                plan.failureReason = refusal_;
+            else if (!unreachable_.empty())
+            {
+                plan.failureReason = "goal unreachable: " + unreachable_;
+                plan.provenUnreachable = true;
+            }
+            else if (!solution_ || solution_->nodes.size() < 2)
+                plan.failureReason = "no chain";
+            else
+            {
+                const PlanBuilder builder(shooter_->model(), shooter_->energyModel(), planningFlow_,
+                                          shooter_->settings().integrator);
+                plan = builder.build(solution_->nodes, solution_->legs, departureTime_);
+                plan.solved = solution_->exact;
+                plan.approximate = !solution_->exact;
+            }
+            plan.planner = getName();
+            plan.stats.set(PlanStat::Shots, stats_.get(PlanStat::Shots, 0.0));
+            plan.stats.addMissing(stats_);
+            if (plan.approximate)
+                plan.failureReason =
+                    stats_.get(PlanStat::Interrupted, 0.0) > 0.0
+                        ? "the termination condition ended the search before it reached the goal; the plan ends at "
+                          "the connected node nearest the goal"
+                        : "no chain of feasible shots between these samples reaches the goal (more samples may); the "
+                          "plan ends at the connected node nearest the goal";
+            return plan;
+        }
+
         void TrimFMT::clear()
         {
             Planner::clear();

@@ -84,7 +84,8 @@ namespace ompl
                 SetupKind kind{SetupKind::Geometric};
                 /** \brief Makes the planner with the registry's default settings. */
                 PlannerFactory factory;
-                /** \brief Its Plan after a run (default: planFromGeometricPath / planFromControlPath by kind). */
+                /** \brief Its Plan after a run (default: a PlanSource's lastPlan(), else planFromGeometricPath /
+                    planFromControlPath by kind). */
                 PlanExtractor plan;
                 /** \brief One line for listings. */
                 std::string description;
@@ -96,7 +97,7 @@ namespace ompl
                     makeProblemDefinition). */
                 bool anyStartAttitude{false};
                 /** \brief After a solve, the planner's refusal of the problem (a bad input, e.g. a graph over the
-                    memory limit) or ""; unset for planners that never refuse. */
+                    memory limit) or "" (default: a PlanSource's refusal(), else none). */
                 std::function<std::string(const ompl::base::Planner &)> refusal;
                 /** \brief For planners whose size-dependent settings default to values chosen from the scenario's
                     scales (chooseTimeOptimalDefaults): those settings as (parameter, value) pairs, for the summary;

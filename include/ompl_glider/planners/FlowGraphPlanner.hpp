@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include "ompl_glider/planners/PlanSource.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 #include "ompl_glider/tdsp/BranchingSynthesis.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
@@ -29,7 +30,7 @@ namespace ompl
            fitted to it from the measured cost of the build's tasks; the plan's stats record what was used. A failure
            anywhere in the pipeline (a worker thread's included) is returned as the plan's failure reason, never thrown.
          */
-        class FlowGraphPlanner : public ompl::base::Planner
+        class FlowGraphPlanner : public ompl::base::Planner, public PlanSource
         {
         public:
             ~FlowGraphPlanner() override;
@@ -43,6 +44,9 @@ namespace ompl
 
             /** \brief The last plan (empty before solve()). */
             const Plan &plan() const { return plan_; }
+            /** \brief The last plan under the planner's name, its shots the graph's and the synthesis's
+                integrations. */
+            Plan lastPlan() const override;
             /** \brief The last graph (null before solve()). */
             const std::shared_ptr<const FlowGraph> &graph() const { return graph_; }
             /** \brief The last discrete solution. */

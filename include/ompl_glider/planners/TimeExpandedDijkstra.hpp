@@ -3,6 +3,7 @@
 
 #include <ompl/base/Planner.h>
 #include <string>
+#include "ompl_glider/planners/PlanSource.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
 
@@ -80,7 +81,7 @@ namespace ompl
         /** \brief planTimeExpanded as an OMPL planner on a RealVectorStateSpace of dimension 2 or 3 (ASV). Its
             settings start at 0 and are chosen at solve() from the scenario's scales (chooseTimeOptimalDefaults)
             unless set; te_* stats record what was used. A failure is the plan's failure reason, never thrown. */
-        class TimeExpandedDijkstra : public ompl::base::Planner
+        class TimeExpandedDijkstra : public ompl::base::Planner, public PlanSource
         {
         public:
             /** \brief Build for an ASV space, a flow, an environment (may be null) and the vessel's speed (m/s). */
@@ -93,6 +94,8 @@ namespace ompl
             void clear() override;
             /** \brief The last result. */
             const TimeExpandedResult &result() const { return result_; }
+            /** \brief The last result's plan under the planner's name. */
+            Plan lastPlan() const override;
             /** \brief The settings (the declared parameters write into them). */
             TimeExpandedSettings &settings() { return settings_; }
             /** \brief Departure time t0 (s). */

@@ -12,6 +12,7 @@
 #include "ompl_glider/steer/PlanStats.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
 #include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/planners/PlanSource.hpp"
 
 namespace ompl
 {
@@ -105,7 +106,7 @@ namespace ompl
             (docs/thesis-reproduction.md, "Time-aware TrimFMT"). The lower bounds use the flow's speed bounds over
             its whole window, so they stay admissible. With \c frozen (the thesis's assumption) every shot departs
             at the departure time in the flow frozen there. In a static flow the two are the same search. */
-        class TrimFMT : public ompl::base::Planner
+        class TrimFMT : public ompl::base::Planner, public PlanSource
         {
         public:
             /** \brief Build on a SpaceInformation over a GliderTrimStateSpace with the mission's shooter (model,
@@ -221,7 +222,11 @@ namespace ompl
                 the top ground speed, pumping the depth band and the flattest glide force), from the last solve(). */
             double energyLowerBound() const { return lowerBound_; }
             /** \brief Why the last solve() refused the problem (an estimate over the memory budget, say), or empty. */
-            const std::string &refusal() const { return refusal_; }
+            std::string refusal() const override { return refusal_; }
+            /** \brief The chain of the last solve() built into a Plan in the flow it was planned in (each leg
+                integrated from its start time lands on the next node); the refusal, the proof of unreachability
+                or "no chain" as its failure otherwise. */
+            Plan lastPlan() const override;
             /** \brief The proof, from the model and the flow alone, that the last solve()'s goal cannot be reached, or
                 empty. */
             const std::string &unreachable() const { return unreachable_; }
