@@ -13,7 +13,7 @@
 #include <string>
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/app/Solve.hpp"
-#include "ompl_glider/planners/Sawtooth.hpp"
+#include "ompl_glider/steer/Sawtooth.hpp"
 
 using namespace ompl::glider;
 

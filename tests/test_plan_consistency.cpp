@@ -11,7 +11,7 @@
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/app/Solve.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
 
 using namespace ompl::glider;
 

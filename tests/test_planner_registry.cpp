@@ -14,7 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/io/Scenario.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
 #include "ompl_glider/app/PlannerRegistry.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/util/Error.hpp"

@@ -8,8 +8,8 @@
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/app/Solve.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
-#include "ompl_glider/planners/Sawtooth.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
+#include "ompl_glider/steer/Sawtooth.hpp"
 
 using namespace ompl::glider;
 

@@ -10,8 +10,8 @@
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/GliderSetup.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
-#include "ompl_glider/planners/Sawtooth.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
+#include "ompl_glider/steer/Sawtooth.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 
 using namespace ompl::glider;

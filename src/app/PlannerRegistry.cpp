@@ -21,7 +21,7 @@
 #include "ompl_glider/planners/FlowGraphPlanner.hpp"
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
-#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/steer/PlanBuilder.hpp"
 #include "ompl_glider/planners/StockPlannerFixes.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"

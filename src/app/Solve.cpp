@@ -7,7 +7,7 @@
 #include "ompl_glider/app/PlannerRegistry.hpp"
 #include "ompl_glider/app/Reachability.hpp"
 #include "ompl_glider/app/Replay.hpp"
-#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/steer/PlanBuilder.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Format.hpp"

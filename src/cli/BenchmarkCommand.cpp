@@ -17,7 +17,7 @@
 #include "ompl_glider/app/RunColumns.hpp"
 #include "ompl_glider/cli/Commands.hpp"
 #include "ompl_glider/io/Scenario.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Memory.hpp"

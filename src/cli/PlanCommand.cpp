@@ -15,7 +15,7 @@
 #include "ompl_glider/io/Plots.hpp"
 #include "ompl_glider/io/ResultJson.hpp"
 #include "ompl_glider/io/Scenario.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Format.hpp"

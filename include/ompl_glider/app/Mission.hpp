@@ -13,7 +13,7 @@
 #include "ompl_glider/model/EnergyModel.hpp"
 #include "ompl_glider/model/GliderModel.hpp"
 #include "ompl_glider/model/ProblemKind.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
 

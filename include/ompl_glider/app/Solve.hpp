@@ -7,8 +7,8 @@
 #include "ompl_glider/app/Mission.hpp"
 #include "ompl_glider/app/Replay.hpp"
 #include "ompl_glider/io/Scenario.hpp"
-#include "ompl_glider/planners/PlanCheck.hpp"
-#include "ompl_glider/planners/Sawtooth.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
+#include "ompl_glider/steer/Sawtooth.hpp"
 #include "ompl_glider/steer/Plan.hpp"
 
 namespace ompl

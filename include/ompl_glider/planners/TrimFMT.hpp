@@ -11,7 +11,7 @@
 #include <vector>
 #include "ompl_glider/steer/PlanStats.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
-#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/steer/PlanBuilder.hpp"
 
 namespace ompl
 {

@@ -1,10 +1,10 @@
-#ifndef OMPL_GLIDER_PLANNERS_SAWTOOTH_
-#define OMPL_GLIDER_PLANNERS_SAWTOOTH_
+#ifndef OMPL_GLIDER_STEER_SAWTOOTH_
+#define OMPL_GLIDER_STEER_SAWTOOTH_
 
 #include <optional>
 #include <string>
 #include <vector>
-#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/steer/PlanBuilder.hpp"
 #include "ompl_glider/steer/TrimShooter.hpp"
 
 namespace ompl

@@ -1,5 +1,5 @@
-#ifndef OMPL_GLIDER_PLANNERS_PLAN_BUILDER_
-#define OMPL_GLIDER_PLANNERS_PLAN_BUILDER_
+#ifndef OMPL_GLIDER_STEER_PLAN_BUILDER_
+#define OMPL_GLIDER_STEER_PLAN_BUILDER_
 
 #include <vector>
 #include "ompl_glider/flow/FlowField.hpp"

@@ -1,4 +1,4 @@
-#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/steer/PlanBuilder.hpp"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
-#ifndef OMPL_GLIDER_PLANNERS_PLAN_CHECK_
-#define OMPL_GLIDER_PLANNERS_PLAN_CHECK_
+#ifndef OMPL_GLIDER_STEER_PLAN_CHECK_
+#define OMPL_GLIDER_STEER_PLAN_CHECK_
 
 #include <string>
 #include <vector>

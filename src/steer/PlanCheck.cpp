@@ -1,4 +1,4 @@
-#include "ompl_glider/planners/PlanCheck.hpp"
+#include "ompl_glider/steer/PlanCheck.hpp"
 
 #include <algorithm>
 #include <cmath>

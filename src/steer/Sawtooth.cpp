@@ -1,4 +1,4 @@
-#include "ompl_glider/planners/Sawtooth.hpp"
+#include "ompl_glider/steer/Sawtooth.hpp"
 
 #include <cmath>
 #include <cstdio>
