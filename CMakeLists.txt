@@ -24,7 +24,7 @@ include(cmake/Dependencies.cmake)
 
 # ---------------------------------------------------------------- library
 # Sources are globbed per layer so that adding a file to a layer needs no edit here.
-set(OMPL_GLIDER_LAYERS util model flow env steer tdsp base planners io app)
+set(OMPL_GLIDER_LAYERS util model netcdf flow env steer tdsp base planners io app)
 set(OMPL_GLIDER_SOURCES)
 foreach(layer ${OMPL_GLIDER_LAYERS})
     file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)

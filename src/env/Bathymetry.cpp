@@ -3,7 +3,7 @@
 #include <boost/math/constants/constants.hpp>
 #include <algorithm>
 #include <cmath>
-#include "../flow/NetcdfFile.hpp"
+#include "ompl_glider/netcdf/NetcdfFile.hpp"
 #include "ompl_glider/flow/GriddedFlow.hpp"
 #include "ompl_glider/util/Error.hpp"
 

@@ -13,7 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <vector>
-#include "NetcdfFile.hpp"
+#include "ompl_glider/netcdf/NetcdfFile.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/ThreadPool.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-#include "NetcdfFile.hpp"
+#include "ompl_glider/netcdf/NetcdfFile.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/flow/GriddedFlow.hpp"
 #include "ompl_glider/util/Error.hpp"

@@ -24,14 +24,15 @@ endif()
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(src ${OMPL_GLIDER_ROOT}/src)
 
-# Sources shared by the loaders: util, model, flow, env and the YAML reader.
-file(GLOB fuzz_loader_sources ${src}/util/*.cpp ${src}/model/*.cpp ${src}/flow/*.cpp ${src}/env/*.cpp)
+# Sources shared by the loaders: util, model, netcdf, flow, env and the YAML reader.
+file(GLOB fuzz_loader_sources ${src}/util/*.cpp ${src}/model/*.cpp ${src}/netcdf/*.cpp ${src}/flow/*.cpp
+    ${src}/env/*.cpp)
 add_library(ompl_glider_fuzz_loaders STATIC ${fuzz_loader_sources} ${src}/io/YamlReader.cpp ${src}/io/Scenario.cpp)
 add_library(ompl_glider_fuzz_tdsp STATIC ${src}/util/AtomicFile.cpp ${src}/util/Error.cpp
     ${src}/tdsp/PiecewiseConstant.cpp ${src}/tdsp/TimeDependentGraph.cpp ${src}/tdsp/PfTdspSolver.cpp
     ${src}/io/TdspJson.cpp)
 foreach(lib ompl_glider_fuzz_loaders ompl_glider_fuzz_tdsp)
-    target_include_directories(${lib} PUBLIC ${OMPL_GLIDER_ROOT}/include ${src}/flow)
+    target_include_directories(${lib} PUBLIC ${OMPL_GLIDER_ROOT}/include)
     target_compile_options(${lib} PRIVATE ${fuzz_flags})
     target_compile_definitions(${lib} PRIVATE OMPL_GLIDER_SOURCE_DIR="${OMPL_GLIDER_ROOT}")
     target_link_libraries(${lib} PUBLIC Eigen3::Eigen Boost::boost Threads::Threads nlohmann_json::nlohmann_json)

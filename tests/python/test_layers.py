@@ -6,15 +6,16 @@ import re
 
 ROOT = pathlib.Path(os.environ.get("OMPL_GLIDER_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 
-PURE = ["util", "model", "flow", "env", "steer", "tdsp"]
+PURE = ["util", "model", "netcdf", "flow", "env", "steer", "tdsp"]
 # Each layer and what it may include besides itself, lowest first.
 ALLOWED = {
     "util": [],
     "model": ["util"],
-    "flow": ["util", "model"],
-    "env": ["util", "model", "flow"],
-    "steer": ["util", "model", "flow", "env"],
-    "tdsp": ["util", "model", "flow", "env", "steer"],
+    "netcdf": ["util", "model"],
+    "flow": ["util", "model", "netcdf"],
+    "env": ["util", "model", "netcdf", "flow"],
+    "steer": ["util", "model", "netcdf", "flow", "env"],
+    "tdsp": ["util", "model", "netcdf", "flow", "env", "steer"],
     "base": PURE,
     "planners": PURE + ["base"],
     "io": PURE,

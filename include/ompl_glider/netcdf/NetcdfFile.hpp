@@ -1,6 +1,6 @@
-// Private helpers over the netCDF C API shared by the forecast and bathymetry loaders (not installed).
-#ifndef OMPL_GLIDER_FLOW_NETCDF_FILE_
-#define OMPL_GLIDER_FLOW_NETCDF_FILE_
+// Helpers over the netCDF C API shared by the forecast (flow) and bathymetry (env) loaders; no netCDF header needed.
+#ifndef OMPL_GLIDER_NETCDF_NETCDF_FILE_
+#define OMPL_GLIDER_NETCDF_NETCDF_FILE_
 
 #include <cstddef>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "NetcdfFile.hpp"
+#include "ompl_glider/netcdf/NetcdfFile.hpp"
 #include <netcdf.h>
 #include <algorithm>
 #include <cctype>
