@@ -1,5 +1,6 @@
-"""The include rule of docs/architecture.md: a layer includes only itself and the layers below it, and the pure
-layers (and io) include no OMPL. Checked on every header and source of the library, the CLI and the bindings."""
+"""The include rule of docs/architecture.md: a layer includes only itself and the layers below it, always by its
+"ompl_glider/..." name (never a relative "../" path), and the pure layers (and io) include no OMPL. Checked on every
+header and source of the library, the CLI and the bindings."""
 import os
 import pathlib
 import re
@@ -26,11 +27,12 @@ ALLOWED = {
 NO_OMPL = PURE + ["io"]
 OWN = re.compile(r'^\s*#\s*include\s+"ompl_glider/([a-z_]+)/')
 OMPL = re.compile(r"^\s*#\s*include\s+<ompl/")
+RELATIVE = re.compile(r'^\s*#\s*include\s+"\.\.?/')
 
 
 def files_of(layer):
     dirs = [ROOT / "include" / "ompl_glider" / layer, ROOT / "src" / layer]
-    return [p for d in dirs if d.is_dir() for p in sorted(d.iterdir()) if p.suffix in (".hpp", ".cpp")]
+    return [p for d in dirs if d.is_dir() for p in sorted(d.rglob("*")) if p.suffix in (".hpp", ".cpp")]
 
 
 def violations():
@@ -44,6 +46,8 @@ def violations():
                     found.append("%s: %s includes %s" % (where, layer, own.group(1)))
                 if layer in NO_OMPL and OMPL.match(line):
                     found.append("%s: %s must not include OMPL" % (where, layer))
+                if RELATIVE.match(line):
+                    found.append("%s: %s includes a relative path" % (where, layer))
     return found
 
 
@@ -69,3 +73,16 @@ def test_the_rule_catches_an_upward_include(tmp_path, monkeypatch):
     found = violations()
     assert any("planners includes io" in v for v in found)
     assert any("tdsp must not include OMPL" in v for v in found)
+
+
+def test_the_rule_catches_a_relative_include(tmp_path, monkeypatch):
+    # A relative path reaches another layer's private files without naming the layer, so it is refused everywhere.
+    for layer in ALLOWED:
+        (tmp_path / "src" / layer).mkdir(parents=True)
+        (tmp_path / "src" / layer / "X.cpp").write_text("// empty\n")
+    (tmp_path / "src" / "env" / "X.cpp").write_text('#include "../flow/Private.hpp"\n')
+    (tmp_path / "src" / "io" / "X.cpp").write_text('#include "./Private.hpp"\n#include "Private.hpp"\n')
+    monkeypatch.setattr(__import__(__name__), "ROOT", tmp_path)
+    found = violations()
+    assert found == ["src/env/X.cpp:1: env includes a relative path", "src/io/X.cpp:1: io includes a relative path"]
+
