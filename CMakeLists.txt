@@ -23,17 +23,70 @@ endif()
 include(cmake/Dependencies.cmake)
 
 # ---------------------------------------------------------------- library
-# Sources are globbed per layer so that adding a file to a layer needs no edit here.
-set(OMPL_GLIDER_LAYERS util model netcdf flow env steer tdsp base planners io app)
-set(OMPL_GLIDER_SOURCES)
-foreach(layer ${OMPL_GLIDER_LAYERS})
-    file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
-    list(APPEND OMPL_GLIDER_SOURCES ${layer_sources})
-endforeach()
+# One OBJECT library per layer, combined into the one shared library ompl_glider (docs/architecture.md, "The build").
+# A layer's target publishes only its own headers and links only the layers below it, so a source that includes a
+# header of a layer above its own fails to compile: the include rule is the build's, not only
+# tests/python/test_layers.py's, which checks this table against its own.
+set(OMPL_GLIDER_LAYERS)
+set(OMPL_GLIDER_LAYER_VIEWS ${CMAKE_CURRENT_BINARY_DIR}/layers)
 
-add_library(ompl_glider SHARED ${OMPL_GLIDER_SOURCES})
+# OMPL's headers sit outside the default search path (/usr/include/ompl-1.5), so only the layers that name OMPL see
+# them and a pure layer's `#include <ompl/...>` fails like an upward include.
+add_library(ompl_glider_ompl INTERFACE)
+target_include_directories(ompl_glider_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+
+# ompl_glider_add_layer(NAME [OMPL] [BELOW LAYER...] [USES TARGET...]): the target ompl_glider_NAME of the sources
+# under src/NAME (subdirectories too), which may include the headers of NAME, of the BELOW layers and, with OMPL, of
+# OMPL; USES are the layer's private third-party dependencies.
+function(ompl_glider_add_layer layer)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "OMPL" "" "BELOW;USES")
+    set(target ompl_glider_${layer})
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+    add_library(${target} OBJECT ${sources})
+    # include/ holds every layer's headers, so the layer's include directory is a view of its own: a symbolic link
+    # ompl_glider/NAME to include/ompl_glider/NAME (a link, not a copy, so an added header is seen at once).
+    set(view ${OMPL_GLIDER_LAYER_VIEWS}/${layer})
+    file(MAKE_DIRECTORY ${view}/ompl_glider)
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/include/ompl_glider/${layer} ${view}/ompl_glider/${layer} SYMBOLIC)
+    target_include_directories(${target} PUBLIC ${view})
+    # PUBLIC: a layer's headers may include any layer below it, so whoever sees the layer sees those too (and no more).
+    list(TRANSFORM arg_BELOW PREPEND ompl_glider_)
+    target_link_libraries(${target} PUBLIC ${arg_BELOW} Eigen3::Eigen Boost::boost Threads::Threads
+        nlohmann_json::nlohmann_json PRIVATE ${arg_USES})
+    if(arg_OMPL)
+        target_link_libraries(${target} PUBLIC ompl_glider_ompl)
+    endif()
+    target_compile_definitions(${target} PRIVATE OMPL_GLIDER_VERSION="${PROJECT_VERSION}"
+        OMPL_GLIDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+    set(OMPL_GLIDER_LAYERS ${OMPL_GLIDER_LAYERS} ${layer} PARENT_SCOPE)
+endfunction()
+
+# The layers, lowest first, each with every layer below it that it may include (docs/architecture.md's table).
+ompl_glider_add_layer(util)
+ompl_glider_add_layer(model BELOW util)
+ompl_glider_add_layer(netcdf BELOW util model USES ${OMPL_GLIDER_NETCDF_TARGET})
+ompl_glider_add_layer(flow BELOW util model netcdf
+    USES ${OMPL_GLIDER_NETCDF_TARGET} ${OMPL_GLIDER_GEOGRAPHICLIB_TARGET})
+ompl_glider_add_layer(env BELOW util model netcdf flow USES ${OMPL_GLIDER_FCL_TARGET})
+ompl_glider_add_layer(steer BELOW util model netcdf flow env)
+ompl_glider_add_layer(tdsp BELOW util model netcdf flow env steer)
+ompl_glider_add_layer(base OMPL BELOW util model netcdf flow env steer tdsp)
+ompl_glider_add_layer(planners OMPL BELOW util model netcdf flow env steer tdsp base)
+ompl_glider_add_layer(io BELOW util model netcdf flow env steer tdsp USES yaml-cpp)
+ompl_glider_add_layer(app OMPL BELOW util model netcdf flow env steer tdsp base planners io
+    USES ${OMPL_GLIDER_GEOGRAPHICLIB_TARGET})
+
+# The installed library: the layers' objects, with the whole include/ tree for its users (the CLI, the Python
+# module, the tests, downstream programs), who may include any layer.
+add_library(ompl_glider SHARED)
+foreach(layer ${OMPL_GLIDER_LAYERS})
+    target_sources(ompl_glider PRIVATE $<TARGET_OBJECTS:ompl_glider_${layer}>)
+endforeach()
 add_library(ompl::glider ALIAS ompl_glider)
-set_target_properties(ompl_glider PROPERTIES EXPORT_NAME glider VERSION ${PROJECT_VERSION} SOVERSION 0)
+# LINKER_LANGUAGE: objects alone do not tell CMake how to link.
+set_target_properties(ompl_glider PROPERTIES EXPORT_NAME glider VERSION ${PROJECT_VERSION} SOVERSION 0
+    LINKER_LANGUAGE CXX)
 target_include_directories(ompl_glider PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
@@ -43,9 +96,7 @@ target_link_libraries(ompl_glider
     PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen Boost::boost Threads::Threads nlohmann_json::nlohmann_json
     PRIVATE ${OMPL_GLIDER_FCL_TARGET} yaml-cpp ${OMPL_GLIDER_NETCDF_TARGET}
             ${OMPL_GLIDER_GEOGRAPHICLIB_TARGET})
-target_compile_definitions(ompl_glider PUBLIC OMPL_GLIDER_VERSION="${PROJECT_VERSION}"
-    PRIVATE OMPL_GLIDER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_options(ompl_glider PRIVATE -Wall -Wextra)
+target_compile_definitions(ompl_glider PUBLIC OMPL_GLIDER_VERSION="${PROJECT_VERSION}")
 
 # ---------------------------------------------------------------- command
 file(GLOB OMPL_GLIDER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -1,6 +1,7 @@
 """The include rule of docs/architecture.md: a layer includes only itself and the layers below it, always by its
 "ompl_glider/..." name (never a relative "../" path), and the pure layers (and io) include no OMPL. Checked on every
-header and source of the library, the CLI and the bindings."""
+header and source of the library, the CLI and the bindings, and against the layer targets of CMakeLists.txt, which
+make the build itself refuse an upward include."""
 import os
 import pathlib
 import re
@@ -28,6 +29,8 @@ NO_OMPL = PURE + ["io"]
 OWN = re.compile(r'^\s*#\s*include\s+"ompl_glider/([a-z_]+)/')
 OMPL = re.compile(r"^\s*#\s*include\s+<ompl/")
 RELATIVE = re.compile(r'^\s*#\s*include\s+"\.\.?/')
+# A layer target in CMakeLists.txt: ompl_glider_add_layer(NAME [OMPL] [BELOW LAYER...] [USES TARGET...]).
+CMAKE_LAYER = re.compile(r"^ompl_glider_add_layer\((\w+)([^)]*)\)", re.MULTILINE)
 
 
 def files_of(layer):
@@ -49,6 +52,17 @@ def violations():
                 if RELATIVE.match(line):
                     found.append("%s: %s includes a relative path" % (where, layer))
     return found
+
+
+def cmake_layers():
+    """The layers below each layer target of CMakeLists.txt, as {layer: [layers below]}."""
+    text = (ROOT / "CMakeLists.txt").read_text()
+    layers = {}
+    for name, arguments in CMAKE_LAYER.findall(text):
+        words = arguments.split()
+        below = words[words.index("BELOW") + 1:] if "BELOW" in words else []
+        layers[name] = below[:below.index("USES")] if "USES" in below else below
+    return layers
 
 
 def test_every_layer_exists():
@@ -86,3 +100,9 @@ def test_the_rule_catches_a_relative_include(tmp_path, monkeypatch):
     found = violations()
     assert found == ["src/env/X.cpp:1: env includes a relative path", "src/io/X.cpp:1: io includes a relative path"]
 
+
+def test_the_layer_targets_follow_the_rule():
+    # The build's layer targets (CMakeLists.txt) are the library's layers, each seeing exactly the layers this file
+    # allows it, so the compiler refuses what violations() reports.
+    library = {layer: allowed for layer, allowed in ALLOWED.items() if layer not in ("cli", "python")}
+    assert cmake_layers() == library
