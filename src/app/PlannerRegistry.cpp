@@ -18,7 +18,7 @@
 #include "ompl_glider/planners/HierarchicalRRT.hpp"
 #include "ompl_glider/planners/PFTDSP.hpp"
 #include "ompl_glider/planners/PlanSource.hpp"
-#include "ompl_glider/planners/PlanBuilder.hpp"
+#include "ompl_glider/steer/PlanBuilder.hpp"
 #include "ompl_glider/planners/StockPlannerFixes.hpp"
 #include "ompl_glider/planners/TimeExpandedDijkstra.hpp"
 #include "ompl_glider/planners/TrimFMT.hpp"

@@ -14,7 +14,7 @@
 #include <functional>
 #include <vector>
 #include "DemoOcean.hpp"
-#include "NetcdfFile.hpp"
+#include "ompl_glider/netcdf/NetcdfFile.hpp"
 #include "ompl_glider/util/AtomicFile.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/ThreadPool.hpp"
