@@ -33,6 +33,12 @@ if(TEST test_real_weak_currents)
     set_tests_properties(test_real_weak_currents PROPERTIES TIMEOUT 1200)
 endif()
 
+# The plan identity test (issue 28) plans every scenario in scenarios/ against tests/data/plan_identity.json:
+# `ctest -L plan_identity` runs it alone, `-LE plan_identity` leaves it out of a quick run.
+if(TEST test_plan_identity)
+    set_tests_properties(test_plan_identity PROPERTIES LABELS plan_identity)
+endif()
+
 # Known failures, open defects tracked in the issues (see the closing note of the session that listed them). They
 # still build and run under plain `ctest`; the README's test command (scripts/test.sh) runs `ctest -LE
 # known_failure` and then prints this list, so CI measures everything else without hiding that these fail.
