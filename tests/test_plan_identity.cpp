@@ -230,9 +230,11 @@ BOOST_AUTO_TEST_CASE(every_plan_matches_the_baseline)
             const nlohmann::json got = plan(run, dir, i);
             total += got.at("plan_seconds").get<double>();
             BOOST_TEST(got.at("planner") == want.at("planner"));
-            BOOST_TEST(got.at("solved").get<bool>() == want.at("solved").get<bool>(), "solved flag moved");
-            BOOST_TEST(got.at("waypoints").get<std::size_t>() == want.at("waypoints").get<std::size_t>(),
-                       "waypoint count moved");
+            BOOST_TEST(got.at("solved").get<bool>() == want.at("solved").get<bool>(),
+                       "solved flag moved: " << got.at("solved") << " against the baseline's " << want.at("solved"));
+            BOOST_TEST(
+                got.at("waypoints").get<std::size_t>() == want.at("waypoints").get<std::size_t>(),
+                "waypoint count moved: " << got.at("waypoints") << " against the baseline's " << want.at("waypoints"));
             for (const char *figure : {"energy_J", "duration_s"})
             {
                 const double a = got.at(figure).get<double>(), b = want.at(figure).get<double>();

@@ -422,7 +422,9 @@ namespace ompl
             const bool cellsFree = !cells && settings.kind == "grid";
             TimeOptimalDefaults defaults = chooseTimeOptimalDefaults(problem, settings.t0, window_, cells);
             if (!(settings.horizon > 0.0))
-                settings.horizon = defaults.horizon;
+                settings.horizon = settings.partitions > 0
+                                       ? horizonForPartitions(defaults, settings.partitions, settings.t0, window_)
+                                       : defaults.horizon;
             if (settings.partitions <= 0)
                 settings.partitions = defaults.partitions;
             if (settings.cellsX <= 0)
@@ -458,7 +460,7 @@ namespace ompl
                                         : std::numeric_limits<double>::infinity();
             };
             graph_ = std::make_shared<const FlowGraph>(buildFlowGraph(problem, settings, stop, settled));
-            const double buildSeconds = graph_->stats().buildSeconds;
+            double buildSeconds = graph_->stats().buildSeconds;
             if (!fit.empty())
                 OMPL_INFORM("%s: %s; build %.1f s, %zu of %zu partitions evaluated%s", getName().c_str(), fit.c_str(),
                             buildSeconds, graph_->stats().partitionsEvaluated, graph_->partitionTimes().size(),
@@ -480,6 +482,33 @@ namespace ompl
                 return discrete_.stopped ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::ABORT;
             }
             SynthesisResult synthesis = synthesise(*graph_, discrete_, stop);
+            if (!synthesis.reached && graph_->stats().partitionsEvaluated < graph_->partitionTimes().size() &&
+                !ptc.eval())
+            {
+                // The partitions after the settled answer cannot change it, but the synthesis runs off its schedule:
+                // on a sparse roadmap the edge times of shots at the partitions' starts can be wrong by more than
+                // the quarter kept to spare, and the branches, their remaining times and the edges they shoot along
+                // then lie in the partitions not evaluated. Evaluate them all and synthesise again.
+                OMPL_INFORM(
+                    "%s: no synthesis on the %zu of %zu partitions that settle the answer (%s); evaluating "
+                    "them all",
+                    getName().c_str(), graph_->stats().partitionsEvaluated, graph_->partitionTimes().size(),
+                    synthesis.failure.c_str());
+                FlowGraphSettings whole = settings;
+                whole.untilSettled = false;
+                auto graph = std::make_shared<const FlowGraph>(buildFlowGraph(problem, whole, stop));
+                if (graph->stats().complete)
+                {
+                    DiscreteSolution discrete = solveDiscrete(*graph, departure_, window_, stop);
+                    if (discrete.reachable)
+                    {
+                        buildSeconds += graph->stats().buildSeconds;
+                        graph_ = std::move(graph);
+                        discrete_ = std::move(discrete);
+                        synthesis = synthesise(*graph_, discrete_, stop);
+                    }
+                }
+            }
             const double shortcut =
                 shortcut_ && synthesis.reached ? shortcutToGoal(*graph_, synthesis.best, environment_, stop) : 0.0;
             plan_ = assembleFlowPlan(*graph_, discrete_, synthesis.best, synthesis.reached, getName());

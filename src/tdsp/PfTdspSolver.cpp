@@ -216,15 +216,32 @@ namespace ompl
             const std::size_t cap = static_cast<std::size_t>(std::ceil(total / cmin)) * 2 + graph_.numNodes() + 8;
             std::size_t s = node;
             double t = t0;
+            // What real arithmetic adds to t (Knuth's two-sum errors of the steps): the corner of preimage()
+            // (docs/tdsp.md) classifies a time by real arithmetic where p - c is exact, so a walk whose steps round
+            // up onto such a breakpoint, one ulp after another, may meet a piece the backward computation never
+            // assumed (unreachable, on a sparse roadmap's edges that end there). It then takes the piece of its
+            // real time, the largest double not above t + deficit.
+            double deficit = 0.0;
             p.nodes.push_back(s);
             p.times.push_back(t);
             while (!graph_.isGoal(s))
             {
-                const long e = policy_[s].edgeAt(t);
+                double at = t;
+                long e = policy_[s].edgeAt(t);
+                if (e < 0 && deficit < 0.0)
+                {
+                    const double real = t + deficit, back = real - t;
+                    const double error = (t - (real - back)) + (deficit - back);
+                    at = error < 0.0 ? std::nextafter(real, -PiecewiseConstant::infinity) : real;
+                    e = policy_[s].edgeAt(at);
+                }
                 if (e < 0 || p.edges.size() > cap)
                     throw std::logic_error("path: the policy of '" + graph_.name(s) + "' does not reach a goal");
                 const auto &edge = graph_.edge(static_cast<std::size_t>(e));
-                t = t + edge.travelTime(t);
+                const double c = edge.travelTime(at);
+                const double next = t + c, back = next - t;
+                deficit += (t - (next - back)) + (c - back);
+                t = next;
                 s = edge.to;
                 p.edges.push_back(static_cast<std::size_t>(e));
                 p.nodes.push_back(s);

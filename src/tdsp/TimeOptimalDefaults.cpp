@@ -1,5 +1,6 @@
 #include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
 
+#include <boost/math/constants/constants.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,9 +19,11 @@ namespace ompl
                 return vehicle.isGlider() ? vehicle.glider.maxHorizontalSpeed() : vehicle.asvSpeed;
             }
 
-            /** The largest current over a 17 x 17 grid of the domain (three depths of a glider's band) at nine
-                times in [t0, t0 + span]; samples the flow refuses (outside its domain or forecast) are skipped. */
-            double sampledCurrent(const FlowGraphProblem &problem, double t0, double span)
+            /** The largest of \a measure(p, t) over a 17 x 17 grid of the domain (three depths of a glider's band)
+                at nine times in [t0, t0 + span] (one for a steady flow), off land; samples the flow refuses (outside
+                its domain or forecast) and values that are not finite are skipped. */
+            template <typename Measure>
+            double largestSample(const FlowGraphProblem &problem, double t0, double span, const Measure &measure)
             {
                 const auto &flow = *problem.flow;
                 const int n = 17, times = flow.isTimeVarying() ? 9 : 1;
@@ -41,8 +44,7 @@ namespace ompl
                                 {
                                     if (flow.isLand(p))
                                         continue;
-                                    const double s =
-                                        flow.velocity(p, t0 + (times > 1 ? span * k / (times - 1) : 0.0)).norm();
+                                    const double s = measure(p, t0 + (times > 1 ? span * k / (times - 1) : 0.0));
                                     if (std::isfinite(s))
                                         largest = std::max(largest, s);
                                 }
@@ -51,6 +53,28 @@ namespace ompl
                                 }
                             }
                 return largest;
+            }
+
+            /** The largest current over the samples of largestSample. */
+            double sampledCurrent(const FlowGraphProblem &problem, double t0, double span)
+            {
+                return largestSample(problem, t0, span,
+                                     [&](const Eigen::Vector3d &p, double t)
+                                     { return problem.flow->velocity(p, t).norm(); });
+            }
+
+            /** The largest rate of change of the current (m/s^2) over the samples of largestSample, by central
+                differences a thousandth of \a span wide. */
+            double sampledCurrentRate(const FlowGraphProblem &problem, double t0, double span)
+            {
+                const double h = 5e-4 * span;
+                return largestSample(problem, t0, span,
+                                     [&](const Eigen::Vector3d &p, double t)
+                                     {
+                                         const Eigen::Vector3d later = problem.flow->velocity(p, t + h);
+                                         const Eigen::Vector3d earlier = problem.flow->velocity(p, t - h);
+                                         return (later - earlier).norm() / (2.0 * h);
+                                     });
             }
 
             std::string format(const char *pattern, double value)
@@ -97,6 +121,12 @@ namespace ompl
             scales.currentSpeed = std::isfinite(bound) ? std::min(bound, sampled) : sampled;
             scales.slowestGroundSpeed = std::max(scales.vehicleSpeed - scales.currentSpeed, 0.25 * scales.vehicleSpeed);
             scales.travelBound = 2.0 * std::max(scales.distance, 1e-9 * scales.domain) / scales.slowestGroundSpeed;
+            if (scales.timeVarying && span > 0.0)
+            {
+                const double rate = sampledCurrentRate(problem, t0, span);
+                if (rate > 0.0 && scales.currentSpeed > 0.0)
+                    scales.flowTimeScale = scales.currentSpeed / rate;
+            }
             return scales;
         }
 
@@ -182,6 +212,15 @@ namespace ompl
             const double departures = window ? std::max(0.0, window->second - t0) : 0.0;
             const double trip = s.distance / std::sqrt(s.vehicleSpeed * s.slowestGroundSpeed);
             return std::min(d.horizon, departures + 1.25 * trip);
+        }
+
+        double horizonForPartitions(const TimeOptimalDefaults &d, int partitions, double t0,
+                                    const std::optional<std::pair<double, double>> &window)
+        {
+            const double piece = 0.5 * boost::math::double_constants::pi * d.scales.flowTimeScale;
+            if (partitions < 1 || !std::isfinite(piece))
+                return d.horizon;
+            return std::min(d.horizon, std::max(expectedSettleSpan(d, t0, window), partitions * piece));
         }
 
         int partitionsToSettle(int partitions, double horizon, double settleSpan)

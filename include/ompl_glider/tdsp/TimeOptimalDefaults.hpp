@@ -1,6 +1,7 @@
 #ifndef OMPL_GLIDER_TDSP_TIME_OPTIMAL_DEFAULTS_
 #define OMPL_GLIDER_TDSP_TIME_OPTIMAL_DEFAULTS_
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +31,10 @@ namespace ompl
             double slowestGroundSpeed{0.0};
             /** \brief A generous travel time: twice the distance over the slowest ground speed (s). */
             double travelBound{0.0};
+            /** \brief The time the current takes to change by its own size (s): currentSpeed over the largest rate
+                of change sampled over the same grid and times (1/omega for a current oscillating at omega);
+                +infinity for a steady flow. */
+            double flowTimeScale{std::numeric_limits<double>::infinity()};
             /** \brief The forecast's time step (s), for a gridded forecast with more than one time. */
             std::optional<double> forecastStep;
             /** \brief The forecast's last time (s), for a gridded forecast with more than one time. */
@@ -103,6 +108,15 @@ namespace ompl
             horizon. */
         double expectedSettleSpan(const TimeOptimalDefaults &defaults, double t0,
                                   const std::optional<std::pair<double, double>> &window);
+
+        /** \brief The horizon (s) for \a partitions a scenario fixes while it leaves the horizon to the defaults:
+            the defaults' own, but no longer than \a partitions pieces of a quarter of the flow's period
+            (pi / 2 ProblemScales::flowTimeScale: four samples of a period), and never shorter than the departures
+            plus the expected trip (expectedSettleSpan). Stretched over the generous travel bound, a few partitions
+            would each stand for a flow that has changed within them (five over 163 s in a Taylor-Green sweep whose
+            cells pass in 31 s). */
+        double horizonForPartitions(const TimeOptimalDefaults &defaults, int partitions, double t0,
+                                    const std::optional<std::pair<double, double>> &window);
 
         /** \brief Departure partitions a build of \a partitions over \a horizon evaluates, in chunks of a sixteenth,
             before the answers over \a settleSpan are settled. */
