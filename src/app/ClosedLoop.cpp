@@ -9,7 +9,7 @@
 #include "ompl_glider/flow/CorrectedFlow.hpp"
 #include "ompl_glider/io/Exporters.hpp"
 #include "ompl_glider/io/SlocumMission.hpp"
-#include "ompl_glider/tdsp/Synthesis.hpp"
+#include "ompl_glider/util/Clock.hpp"
 #include "ompl_glider/util/Error.hpp"
 #include "ompl_glider/util/Format.hpp"
 #include "ompl_glider/util/Interrupt.hpp"

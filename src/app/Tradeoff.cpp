@@ -7,7 +7,7 @@
 #include "ompl_glider/app/Replay.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/flow/GriddedFlow.hpp"
-#include "ompl_glider/tdsp/Synthesis.hpp"
+#include "ompl_glider/util/Clock.hpp"
 #include "ompl_glider/util/Format.hpp"
 #include "ompl_glider/util/Interrupt.hpp"
 

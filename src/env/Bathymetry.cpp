@@ -91,6 +91,76 @@ namespace ompl
                     v[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
                 return v;
             }
+
+            /** The latitude and longitude coordinates of the 2-D variable \a var (which dimension is which, and
+                their values in degrees, the longitudes within 180 of the frame's origin), checked monotonic. */
+            std::pair<Coordinate, Coordinate> readCoordinates(const File &file, int var, const GeoFrame &frame)
+            {
+                const std::string name = file.variableName(var);
+                const auto dims = file.dimensions(var);
+                if (dims.size() != 2)
+                    file.fail("variable '" + name + "' has " + std::to_string(dims.size()) +
+                              " dimensions, expected 2 (lat, lon)");
+                Coordinate lat, lon;
+                for (std::size_t i = 0; i < 2; ++i)
+                {
+                    const auto coordinate = file.coordinateVariable(dims[i]);
+                    if (!coordinate)
+                        file.fail("dimension '" + file.dimensionName(dims[i]) + "' of '" + name +
+                                  "' has no coordinate variable");
+                    const Role role = netcdf::roleOf(file, *coordinate);
+                    Coordinate *c = role == Role::Latitude ? &lat : role == Role::Longitude ? &lon : nullptr;
+                    if (!c || c->position >= 0)
+                        file.fail("dimension '" + file.dimensionName(dims[i]) + "' of '" + name +
+                                  "' is not a latitude or longitude");
+                    c->position = static_cast<int>(i);
+                    netcdf::requireDegrees(file, *coordinate, role);
+                    const auto packing = netcdf::Packing::of(file, *coordinate);
+                    c->values = file.read(*coordinate);
+                    for (double &v : c->values)
+                        v = v * packing.scale + packing.offset;
+                }
+                if (lat.position < 0 || lon.position < 0)
+                    file.fail("variable '" + name + "' needs latitude and longitude dimensions");
+                for (double &v : lon.values)
+                    v = frame.lon0() + std::remainder(v - frame.lon0(), 360.0);
+                for (const auto *c : {&lat.values, &lon.values})
+                    for (std::size_t i = 1; i < c->size(); ++i)
+                        if (((*c)[i] - (*c)[i - 1]) * ((*c)[1] - (*c)[0]) <= 0.0)
+                            file.fail("the coordinates of '" + name + "' are not monotonic");
+                if (lat.values.size() < 2 || lon.values.size() < 2)
+                    file.fail("variable '" + name + "' needs at least two latitudes and two longitudes");
+                return {lat, lon};
+            }
+
+            /** A lon/lat box (deg). */
+            struct GeoBox
+            {
+                double lonMin, lonMax, latMin, latMax;
+            };
+
+            /** The lon/lat box round the outline of the local box [lower, upper]: which part of a file to read. */
+            GeoBox outline(const GeoFrame &frame, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper)
+            {
+                double lonMin = 1e300, lonMax = -1e300, latMin = 1e300, latMax = -1e300;
+                const double xs[2] = {lower.x(), upper.x()}, ys[2] = {lower.y(), upper.y()};
+                for (int i = 0; i <= 64; ++i)
+                {
+                    const double s = i / 64.0;
+                    for (const Eigen::Vector2d &q : {Eigen::Vector2d(xs[0] + s * (xs[1] - xs[0]), ys[0]),
+                                                     Eigen::Vector2d(xs[0] + s * (xs[1] - xs[0]), ys[1]),
+                                                     Eigen::Vector2d(xs[0], ys[0] + s * (ys[1] - ys[0])),
+                                                     Eigen::Vector2d(xs[1], ys[0] + s * (ys[1] - ys[0]))})
+                    {
+                        const Eigen::Vector2d g = frame.toGeographic(q.x(), q.y());
+                        lonMin = std::min(lonMin, g.x());
+                        lonMax = std::max(lonMax, g.x());
+                        latMin = std::min(latMin, g.y());
+                        latMax = std::max(latMax, g.y());
+                    }
+                }
+                return {lonMin, lonMax, latMin, latMax};
+            }
         }  // namespace
 
         SeabedSpec loadNetcdfBathymetry(const std::string &path, const GeoFrame &frame, const Eigen::Vector3d &lower,
@@ -112,58 +182,9 @@ namespace ompl
                 file.fail("variable '" + name + "' has units '" + units.value_or("") + "', expected m");
             else
                 factor *= *netcdf::lengthUnitFactor(*units);
-            const auto dims = file.dimensions(var);
-            if (dims.size() != 2)
-                file.fail("variable '" + name + "' has " + std::to_string(dims.size()) +
-                          " dimensions, expected 2 (lat, lon)");
-            Coordinate lat, lon;
-            for (std::size_t i = 0; i < 2; ++i)
-            {
-                const auto coordinate = file.coordinateVariable(dims[i]);
-                if (!coordinate)
-                    file.fail("dimension '" + file.dimensionName(dims[i]) + "' of '" + name +
-                              "' has no coordinate variable");
-                const Role role = netcdf::roleOf(file, *coordinate);
-                Coordinate *c = role == Role::Latitude ? &lat : role == Role::Longitude ? &lon : nullptr;
-                if (!c || c->position >= 0)
-                    file.fail("dimension '" + file.dimensionName(dims[i]) + "' of '" + name +
-                              "' is not a latitude or longitude");
-                c->position = static_cast<int>(i);
-                netcdf::requireDegrees(file, *coordinate, role);
-                const auto packing = netcdf::Packing::of(file, *coordinate);
-                c->values = file.read(*coordinate);
-                for (double &v : c->values)
-                    v = v * packing.scale + packing.offset;
-            }
-            if (lat.position < 0 || lon.position < 0)
-                file.fail("variable '" + name + "' needs latitude and longitude dimensions");
-            for (double &v : lon.values)
-                v = frame.lon0() + std::remainder(v - frame.lon0(), 360.0);
-            for (const auto *c : {&lat.values, &lon.values})
-                for (std::size_t i = 1; i < c->size(); ++i)
-                    if (((*c)[i] - (*c)[i - 1]) * ((*c)[1] - (*c)[0]) <= 0.0)
-                        file.fail("the coordinates of '" + name + "' are not monotonic");
-            if (lat.values.size() < 2 || lon.values.size() < 2)
-                file.fail("variable '" + name + "' needs at least two latitudes and two longitudes");
-
-            // The domain's outline in lon/lat decides which part of the file to read.
-            double lonMin = 1e300, lonMax = -1e300, latMin = 1e300, latMax = -1e300;
-            const double xs[2] = {lower.x(), upper.x()}, ys[2] = {lower.y(), upper.y()};
-            for (int i = 0; i <= 64; ++i)
-            {
-                const double s = i / 64.0;
-                for (const Eigen::Vector2d &q : {Eigen::Vector2d(xs[0] + s * (xs[1] - xs[0]), ys[0]),
-                                                 Eigen::Vector2d(xs[0] + s * (xs[1] - xs[0]), ys[1]),
-                                                 Eigen::Vector2d(xs[0], ys[0] + s * (ys[1] - ys[0])),
-                                                 Eigen::Vector2d(xs[1], ys[0] + s * (ys[1] - ys[0]))})
-                {
-                    const Eigen::Vector2d g = frame.toGeographic(q.x(), q.y());
-                    lonMin = std::min(lonMin, g.x());
-                    lonMax = std::max(lonMax, g.x());
-                    latMin = std::min(latMin, g.y());
-                    latMax = std::max(latMax, g.y());
-                }
-            }
+            const auto [lat, lon] = readCoordinates(file, var, frame);
+            const GeoBox box = outline(frame, lower, upper);
+            const double lonMin = box.lonMin, lonMax = box.lonMax, latMin = box.latMin, latMax = box.latMax;
             const auto [i0, i1] = window(file, lat.values, latMin, latMax, "latitude");
             const auto [j0, j1] = window(file, lon.values, lonMin, lonMax, "longitude");
             const std::size_t nLat = i1 - i0 + 1, nLon = j1 - j0 + 1;

@@ -18,6 +18,7 @@
 #include "ompl_glider/base/GliderGoal.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/tdsp/TimeOptimalDefaults.hpp"
+#include "ompl_glider/util/Clock.hpp"
 #include "ompl_glider/util/Error.hpp"
 
 namespace ompl

@@ -128,8 +128,6 @@ namespace ompl
             std::vector<int> parent;
             std::vector<float> edge;
             std::vector<char> settled;
-            // The labels left when a stop ended the search: the backward search runs on from this queue.
-            LabelQueue queue;
         };
 
         ArrivalMap::ArrivalMap(const FlowField &flow, const Environment &environment, const ArrivalQuery &query,
@@ -200,7 +198,7 @@ namespace ompl
             parent.assign(cells, -1);
             edge.assign(static_cast<std::size_t>(cells) * kOffsets.size(), std::numeric_limits<float>::infinity());
             settled.assign(cells, 0);
-            LabelQueue &queue = forward.queue;
+            LabelQueue queue;
             if (startCell >= 0)
             {
                 arrival[startCell] = query.departure;
@@ -242,14 +240,15 @@ namespace ompl
             return forward;
         }
 
-        void ArrivalMap::searchBackward(ForwardSearch &forward, const std::vector<char> &goalCell)
+        void ArrivalMap::searchBackward(const ForwardSearch &forward, const std::vector<char> &goalCell)
         {
             // Backward: the time to go over the same edges, from the goal's cells.
             const int cells = nx_ * ny_;
             toGo_.assign(cells, kInfinity);
             next_.assign(cells, -1);
             std::vector<char> done(cells, 0);
-            LabelQueue &queue = forward.queue;
+            // Its own queue: labels a stop left in the forward one are arrival times, not times to go.
+            LabelQueue queue;
             for (int c = 0; c < cells; ++c)
                 if (goalCell[c] && forward.settled[c])
                 {

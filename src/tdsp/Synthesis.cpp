@@ -31,11 +31,6 @@ namespace ompl
             }
         }  // namespace
 
-        double secondsSince(std::chrono::steady_clock::time_point begin)
-        {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        }
-
         FlowVehicleState stateAfter(const FlowLeg &leg, bool diving)
         {
             return {leg.trajectory.back().p, leg.startTime + leg.duration, diving};

@@ -104,7 +104,7 @@ namespace ompl
             ForwardSearch searchForward(const FlowField &flow, const Environment &environment,
                                         const ArrivalQuery &query, int startCell, const std::function<bool()> &stop);
             /** toGo_ and next_: the time to go over the forward search's timed edges from the goal cells it settled. */
-            void searchBackward(ForwardSearch &forward, const std::vector<char> &goalCell);
+            void searchBackward(const ForwardSearch &forward, const std::vector<char> &goalCell);
             /** route_: the forward search's earliest way into a goal cell, then on to the goal itself. */
             void extractRoute(const ForwardSearch &forward, const std::vector<char> &goalCell,
                               const ArrivalQuery &query, int startCell);

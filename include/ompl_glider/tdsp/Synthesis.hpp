@@ -8,6 +8,7 @@
 #include <vector>
 #include "ompl_glider/steer/Plan.hpp"
 #include "ompl_glider/tdsp/FlowGraph.hpp"
+#include "ompl_glider/util/Clock.hpp"
 
 namespace ompl
 {
@@ -117,9 +118,6 @@ namespace ompl
             chain, and the discrete block (node names, schedule, T_Lambda). */
         Plan assembleFlowPlan(const FlowGraph &graph, const DiscreteSolution &discrete, const SynthesisBranch &branch,
                               bool reached, const std::string &plannerName);
-
-        /** \brief Wall time (s) since \a begin. */
-        double secondsSince(std::chrono::steady_clock::time_point begin);
 
         /** \brief The state at the end of \a leg, in the sawtooth phase \a diving (an ASV always "dives"). */
         FlowVehicleState stateAfter(const FlowLeg &leg, bool diving);
