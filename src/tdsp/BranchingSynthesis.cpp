@@ -121,14 +121,61 @@ namespace ompl
                 same time partition did so earlier (arriving earlier there is never worse within a partition, and a
                 static flow has one partition). Completed branches compete in the same queue by their true arrival,
                 so the first one popped is the fastest found. The search tree keeps only each branch's parent and
-                control; the winner's legs are integrated again (deterministically) at the end. Returns the
-                expansions done. */
-            std::size_t searchPolicy(const FlowGraph &graph, const DiscreteSolution &discrete,
-                                     const std::vector<FlowControl> &controls, const SynthesisSettings &settings,
-                                     const StopRequest &stop, std::atomic<std::size_t> &integrations,
-                                     const std::vector<Candidate> &starts, std::optional<SynthesisBranch> &fastest,
-                                     double slack, std::string &failure)
+                control; the winner's legs are integrated again (deterministically) at the end. */
+            class PolicySearch
             {
+            public:
+                PolicySearch(const FlowGraph &graph, const DiscreteSolution &discrete,
+                             const std::vector<FlowControl> &controls, const SynthesisSettings &settings,
+                             const StopRequest &stop, std::atomic<std::size_t> &integrations,
+                             const std::vector<Candidate> &starts, std::optional<SynthesisBranch> &fastest,
+                             double slack, std::string &failure)
+                    : graph_(graph),
+                      discrete_(discrete),
+                      controls_(controls),
+                      settings_(settings),
+                      stop_(stop),
+                      integrations_(integrations),
+                      fastest_(fastest),
+                      slack_(slack),
+                      failure_(failure),
+                      roadmap_(graph.kind() == GraphKind::Roadmap),
+                      glider_(graph.problem().vehicle.isGlider()),
+                      bins_(std::max(1, settings.branches))
+                {
+                    for (const auto &start : starts)
+                        push({-1, -1, start.node, start.branch.state, false, 0.0}, 0.0);
+                    firstArrival_ = bound();
+                }
+
+                /** Expand batch after batch until a completed branch is popped first, nothing open promises to
+                    beat the bound, the queue runs dry, the expansion limit is reached or the stop comes. Returns the
+                    expansions done. */
+                std::size_t run()
+                {
+                    while (!open_.empty() && expansions_ < settings_.maxExpansions)
+                    {
+                        if (stop_ && stop_())
+                        {
+                            failure_ = "stopped by the termination condition during synthesis";
+                            return expansions_;
+                        }
+                        const std::optional<std::vector<std::size_t>> batch = popBatch();
+                        if (!batch)
+                            return expansions_;
+                        expansions_ += batch->size();
+                        finishAtGoal(*batch);
+                        expandBatch(*batch);
+                    }
+                    if (!fastest_)
+                        failure_ = expansions_ >= settings_.maxExpansions
+                                       ? "synthesis expanded its limit of " + std::to_string(settings_.maxExpansions) +
+                                             " branches without reaching the goal"
+                                       : "no branch reaches the goal within its tolerance";
+                    return expansions_;
+                }
+
+            private:
                 struct Entry
                 {
                     long parent;  // -1 for a start
@@ -138,196 +185,212 @@ namespace ompl
                     bool complete;
                     double limit;  // the longest hold of the propagation that reached it, to rebuild it exactly
                 };
-                const bool roadmap = graph.kind() == GraphKind::Roadmap;
-                const bool glider = graph.problem().vehicle.isGlider();
-                // Deques: the tree grows to millions of entries, and a vector's doubling copies them all at once,
-                // where the stop cannot be polled (0.09 s on test_termination's 60 x 10 grid).
-                std::deque<Entry> tree;
                 using Key = std::pair<double, std::size_t>;
-                std::priority_queue<Key, std::deque<Key>, std::greater<Key>> open;
-                auto push = [&](const Entry &entry, double score)
+
+                void push(const Entry &entry, double score)
                 {
-                    open.push({score, tree.size()});
-                    tree.push_back(entry);
-                };
-                for (const auto &start : starts)
-                    push({-1, -1, start.node, start.branch.state, false, 0.0}, 0.0);
-                const long bins = std::max(1, settings.branches);
-                const auto &times = graph.partitionTimes();
-                std::map<std::tuple<int, long, long>, double> earliest;
-                auto cell = [&](const Entry &e)
+                    open_.push({score, tree_.size()});
+                    tree_.push_back(entry);
+                }
+
+                std::tuple<int, long, long> cell(const Entry &e) const
                 {
-                    const long bin = lineStretch(graph.nodes()[static_cast<std::size_t>(e.node)], e.state.p, bins);
+                    const auto &times = graph_.partitionTimes();
+                    const long bin = lineStretch(graph_.nodes()[static_cast<std::size_t>(e.node)], e.state.p, bins_);
                     const long partition =
                         static_cast<long>(std::upper_bound(times.begin(), times.end(), e.state.t) - times.begin());
                     return std::make_tuple(e.node, bin, partition);
-                };
-                // Rebuild the legs of a tree entry by integrating its controls again from the root. Every step
-                // starts from its parent's stored state, so the steps run in parallel and the stop is polled between
-                // them (nothing is rebuilt if it comes first).
-                auto rebuild = [&](std::size_t index) -> std::optional<SynthesisBranch>
+                }
+
+                /** A known path bounds the search at its arrival, or \a slack (a fraction of its travel time) later. */
+                double bound() const
                 {
-                    std::vector<std::size_t> chain;
-                    for (long i = static_cast<long>(index); i >= 0; i = tree[static_cast<std::size_t>(i)].parent)
-                        chain.push_back(static_cast<std::size_t>(i));
-                    std::reverse(chain.begin(), chain.end());
-                    std::vector<std::vector<FlowLeg>> steps(chain.size() - 1);
-                    const bool finished = parallelFor(
-                        steps.size(), settings.threads,
-                        [&](std::size_t k)
-                        {
-                            const Entry &step = tree[chain[k + 1]];
-                            const FlowVehicleState &from = tree[static_cast<std::size_t>(step.parent)].state;
-                            if (step.control >= 0 && roadmap)
-                            {
-                                const int to = graph.edges()[static_cast<std::size_t>(step.control)].to;
-                                if (const auto leg = graph.shoot(from, to))
-                                    steps[k].push_back(*leg);
-                            }
-                            else if (step.control >= 0)
-                                steps[k] = graph
-                                               .propagate(tree[static_cast<std::size_t>(step.parent)].node, from,
-                                                          controls[static_cast<std::size_t>(step.control)], step.limit)
-                                               .legs;
-                            else if (const auto done = finish(graph, SynthesisBranch{from, {}}, integrations))
-                                steps[k] = done->legs;
-                        },
-                        stop);
-                    if (!finished)
-                        return std::nullopt;
-                    SynthesisBranch branch{tree[index].state, {}};
-                    for (auto &legs : steps)
-                        branch.legs.insert(branch.legs.end(), std::make_move_iterator(legs.begin()),
-                                           std::make_move_iterator(legs.end()));
-                    return branch;
-                };
-                constexpr std::size_t kBatch = 8;
-                std::size_t expansions = 0;
-                // The earliest completed arrival so far: a branch can only rank below it by crossing a line before
-                // it (its score is at least its time), so no propagation needs to run past it. Updated between
-                // batches only, so the search does not depend on the thread count.
-                // A known path bounds the search at its arrival, or \a slack (a fraction of its travel time) later.
-                auto bound = [&]
+                    return fastest_ ? fastest_->state.t + slack_ * (fastest_->state.t - discrete_.departure)
+                                    : std::numeric_limits<double>::infinity();
+                }
+
+                /** Pop the next batch of branches to expand, dropping those whose cell was crossed earlier; nothing
+                    when the search ends here (the bound is reached, or a completed branch comes first). */
+                std::optional<std::vector<std::size_t>> popBatch()
                 {
-                    return fastest ? fastest->state.t + slack * (fastest->state.t - discrete.departure)
-                                   : std::numeric_limits<double>::infinity();
-                };
-                double firstArrival = bound();
-                while (!open.empty() && expansions < settings.maxExpansions)
-                {
-                    if (stop && stop())
-                    {
-                        failure = "stopped by the termination condition during synthesis";
-                        return expansions;
-                    }
+                    constexpr std::size_t kBatch = 8;
                     std::vector<std::size_t> batch;
-                    while (!open.empty() && batch.size() < kBatch)
+                    while (!open_.empty() && batch.size() < kBatch)
                     {
-                        const auto [score, index] = open.top();
+                        const auto [score, index] = open_.top();
                         // A path already known (the schedule's) arrives no later than anything still open promises.
                         if (batch.empty() && !(score < bound()))
-                            return expansions;
-                        if (tree[index].complete)
+                            return std::nullopt;
+                        if (tree_[index].complete)
                         {
                             if (batch.empty())
                             {
                                 std::optional<SynthesisBranch> found = rebuild(index);
                                 if (!found)
-                                    failure = "stopped by the termination condition during synthesis";
-                                else if (!fastest || found->state.t < fastest->state.t)
-                                    fastest = std::move(found);
-                                return expansions;
+                                    failure_ = "stopped by the termination condition during synthesis";
+                                else if (!fastest_ || found->state.t < fastest_->state.t)
+                                    fastest_ = std::move(found);
+                                return std::nullopt;
                             }
                             // Expand the batch first: one of its branches may still finish earlier.
                             break;
                         }
-                        open.pop();
-                        const auto key = cell(tree[index]);
-                        const auto seen = earliest.find(key);
-                        if (seen != earliest.end() && seen->second <= tree[index].state.t)
+                        open_.pop();
+                        const auto key = cell(tree_[index]);
+                        const auto seen = earliest_.find(key);
+                        if (seen != earliest_.end() && seen->second <= tree_[index].state.t)
                             continue;
-                        earliest[key] = tree[index].state.t;
+                        earliest_[key] = tree_[index].state.t;
                         batch.push_back(index);
                     }
-                    expansions += batch.size();
+                    return batch;
+                }
+
+                /** Offer every branch of \a batch on a line feeding the goal (or at it) the final shot; the
+                    completed ones join the queue by their true arrival. */
+                void finishAtGoal(const std::vector<std::size_t> &batch)
+                {
                     for (std::size_t index : batch)
                     {
-                        const Entry &entry = tree[index];
-                        if (entry.node != graph.goalNode() && !hasEdge(graph, entry.node, graph.goalNode()))
+                        const Entry &entry = tree_[index];
+                        if (entry.node != graph_.goalNode() && !hasEdge(graph_, entry.node, graph_.goalNode()))
                             continue;
-                        if (const auto done = finish(graph, SynthesisBranch{entry.state, {}}, integrations))
+                        if (const auto done = finish(graph_, SynthesisBranch{entry.state, {}}, integrations_))
                         {
-                            push({static_cast<long>(index), -1, graph.goalNode(), done->state, true, 0.0},
+                            push({static_cast<long>(index), -1, graph_.goalNode(), done->state, true, 0.0},
                                  done->state.t);
-                            firstArrival = std::min(firstArrival, done->state.t);
+                            firstArrival_ = std::min(firstArrival_, done->state.t);
                         }
                     }
-                    std::vector<std::size_t> onward;
-                    for (std::size_t index : batch)
-                        if (tree[index].node != graph.goalNode())
-                            onward.push_back(index);
+                }
+
+                /** Expand the branches of \a batch not at the goal in parallel; the children join the queue in task
+                    order. */
+                void expandBatch(const std::vector<std::size_t> &batch)
+                {
                     // Grid: every control from every branch. Roadmap: a shot along every edge out of its node, at
                     // the branch's actual time (the option is then the edge index).
                     std::vector<std::pair<std::size_t, int>> tasks;
-                    for (std::size_t parent : onward)
+                    for (std::size_t parent : batch)
                     {
-                        if (!roadmap)
-                            for (std::size_t c = 0; c < controls.size(); ++c)
+                        if (tree_[parent].node == graph_.goalNode())
+                            continue;
+                        if (!roadmap_)
+                            for (std::size_t c = 0; c < controls_.size(); ++c)
                                 tasks.emplace_back(parent, static_cast<int>(c));
                         else
-                            for (std::size_t e = 0; e < graph.edges().size(); ++e)
-                                if (graph.edges()[e].from == tree[parent].node)
+                            for (std::size_t e = 0; e < graph_.edges().size(); ++e)
+                                if (graph_.edges()[e].from == tree_[parent].node)
                                     tasks.emplace_back(parent, static_cast<int>(e));
                     }
                     std::vector<std::optional<std::pair<Entry, double>>> slots(tasks.size());
                     parallelFor(
-                        slots.size(), settings.threads,
-                        [&](std::size_t task)
-                        {
-                            const auto [parent, option] = tasks[task];
-                            const Entry &from = tree[parent];
-                            ++integrations;
-                            Entry next{static_cast<long>(parent), option, -1, from.state, false, 0.0};
-                            if (roadmap)
-                            {
-                                const int to = graph.edges()[static_cast<std::size_t>(option)].to;
-                                const auto leg = graph.shoot(from.state, to);
-                                if (!leg)
-                                    return;
-                                next.node = to;
-                                next.state = stateAfter(*leg, glider ? leg->trim.glideAngle < 0.0 : true);
-                            }
-                            else
-                            {
-                                const double limit = std::min(settings.maxStageDuration, firstArrival - from.state.t);
-                                if (!(limit > 0.0))
-                                    return;
-                                const auto crossing = graph.propagate(
-                                    from.node, from.state, controls[static_cast<std::size_t>(option)], limit);
-                                next.limit = limit;
-                                if (!crossing.crossed)
-                                    return;
-                                next.node = crossing.node;
-                                next.state = crossing.arrival;
-                            }
-                            const auto remaining =
-                                profileAt(discrete.travelTimes[static_cast<std::size_t>(next.node)], next.state.t);
-                            if (!remaining)
-                                return;
-                            slots[task] = std::make_pair(next, next.state.t + settings.heuristicWeight * *remaining);
-                        },
-                        stop);
+                        slots.size(), settings_.threads,
+                        [&](std::size_t task) { slots[task] = child(tasks[task].first, tasks[task].second); }, stop_);
                     for (const auto &slot : slots)
                         if (slot)
                             push(slot->first, slot->second);
                 }
-                if (!fastest)
-                    failure = expansions >= settings.maxExpansions
-                                  ? "synthesis expanded its limit of " + std::to_string(settings.maxExpansions) +
-                                        " branches without reaching the goal"
-                                  : "no branch reaches the goal within its tolerance";
-                return expansions;
-            }
+
+                /** The child of tree entry \a parent by control (grid) or edge (roadmap) \a option, with its
+                    predicted arrival; nothing if it crosses no line or the policy does not reach the goal from it. */
+                std::optional<std::pair<Entry, double>> child(std::size_t parent, int option) const
+                {
+                    const Entry &from = tree_[parent];
+                    ++integrations_;
+                    Entry next{static_cast<long>(parent), option, -1, from.state, false, 0.0};
+                    if (roadmap_)
+                    {
+                        const int to = graph_.edges()[static_cast<std::size_t>(option)].to;
+                        const auto leg = graph_.shoot(from.state, to);
+                        if (!leg)
+                            return std::nullopt;
+                        next.node = to;
+                        next.state = stateAfter(*leg, glider_ ? leg->trim.glideAngle < 0.0 : true);
+                    }
+                    else
+                    {
+                        const double limit = std::min(settings_.maxStageDuration, firstArrival_ - from.state.t);
+                        if (!(limit > 0.0))
+                            return std::nullopt;
+                        const auto crossing =
+                            graph_.propagate(from.node, from.state, controls_[static_cast<std::size_t>(option)], limit);
+                        next.limit = limit;
+                        if (!crossing.crossed)
+                            return std::nullopt;
+                        next.node = crossing.node;
+                        next.state = crossing.arrival;
+                    }
+                    const auto remaining =
+                        profileAt(discrete_.travelTimes[static_cast<std::size_t>(next.node)], next.state.t);
+                    if (!remaining)
+                        return std::nullopt;
+                    return std::make_pair(next, next.state.t + settings_.heuristicWeight * *remaining);
+                }
+
+                /** Rebuild the legs of tree entry \a index by integrating its controls again from the root. Every
+                    step starts from its parent's stored state, so the steps run in parallel and the stop is polled
+                    between them (nothing is rebuilt if it comes first). */
+                std::optional<SynthesisBranch> rebuild(std::size_t index) const
+                {
+                    std::vector<std::size_t> chain;
+                    for (long i = static_cast<long>(index); i >= 0; i = tree_[static_cast<std::size_t>(i)].parent)
+                        chain.push_back(static_cast<std::size_t>(i));
+                    std::reverse(chain.begin(), chain.end());
+                    std::vector<std::vector<FlowLeg>> steps(chain.size() - 1);
+                    const bool finished = parallelFor(
+                        steps.size(), settings_.threads,
+                        [&](std::size_t k)
+                        {
+                            const Entry &step = tree_[chain[k + 1]];
+                            const FlowVehicleState &from = tree_[static_cast<std::size_t>(step.parent)].state;
+                            if (step.control >= 0 && roadmap_)
+                            {
+                                const int to = graph_.edges()[static_cast<std::size_t>(step.control)].to;
+                                if (const auto leg = graph_.shoot(from, to))
+                                    steps[k].push_back(*leg);
+                            }
+                            else if (step.control >= 0)
+                                steps[k] = graph_
+                                               .propagate(tree_[static_cast<std::size_t>(step.parent)].node, from,
+                                                          controls_[static_cast<std::size_t>(step.control)], step.limit)
+                                               .legs;
+                            else if (const auto done = finish(graph_, SynthesisBranch{from, {}}, integrations_))
+                                steps[k] = done->legs;
+                        },
+                        stop_);
+                    if (!finished)
+                        return std::nullopt;
+                    SynthesisBranch branch{tree_[index].state, {}};
+                    for (auto &legs : steps)
+                        branch.legs.insert(branch.legs.end(), std::make_move_iterator(legs.begin()),
+                                           std::make_move_iterator(legs.end()));
+                    return branch;
+                }
+
+                const FlowGraph &graph_;
+                const DiscreteSolution &discrete_;
+                const std::vector<FlowControl> &controls_;
+                const SynthesisSettings &settings_;
+                const StopRequest &stop_;
+                std::atomic<std::size_t> &integrations_;
+                std::optional<SynthesisBranch> &fastest_;
+                const double slack_;
+                std::string &failure_;
+                const bool roadmap_;
+                const bool glider_;
+                const long bins_;
+                // Deques: the tree grows to millions of entries, and a vector's doubling copies them all at once,
+                // where the stop cannot be polled (0.09 s on test_termination's 60 x 10 grid).
+                std::deque<Entry> tree_;
+                std::priority_queue<Key, std::deque<Key>, std::greater<Key>> open_;
+                std::map<std::tuple<int, long, long>, double> earliest_;
+                // The earliest completed arrival so far: a branch can only rank below it by crossing a line before
+                // it (its score is at least its time), so no propagation needs to run past it. Updated between
+                // batches only, so the search does not depend on the thread count.
+                double firstArrival_{0.0};
+                std::size_t expansions_{0};
+            };
         }  // namespace
 
         std::size_t policyExpansionLimit(const FlowGraph &graph, const SynthesisSettings &settings)
@@ -440,8 +503,9 @@ namespace ompl
                     if (scheduled.reached)
                         fastest = std::move(scheduled.best);
                 }
-                result.stages = searchPolicy(graph, discrete, controls, settings, stop, integrations, beam, fastest,
-                                             known ? kReplaySlack : 0.0, result.failure);
+                result.stages = PolicySearch(graph, discrete, controls, settings, stop, integrations, beam, fastest,
+                                             known ? kReplaySlack : 0.0, result.failure)
+                                    .run();
                 if (!fastest && !scheduled.failure.empty())
                     result.failure += "; in schedule mode: " + scheduled.failure;
             }
