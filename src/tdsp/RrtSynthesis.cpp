@@ -265,167 +265,234 @@ namespace ompl
                 return !graph.problem().vehicle.isGlider() || leg.trim.glideAngle < 0.0;
             }
 
-            /** Grow one stage's forest from \a roots towards \a target with \a settings.samplesPerStage samples;
-                returns the branches that arrived. Sets \a stopped if \a stop cut it short. */
-            std::vector<SynthesisBranch> growStage(const FlowGraph &graph, const std::vector<SynthesisBranch> &roots,
-                                                   int fromNode, int target, const RrtSynthesisSettings &settings,
-                                                   const EnvironmentPtr &environment, unsigned long seed,
-                                                   const StopRequest &stop, std::size_t &integrations, bool &stopped)
+            /** One stage's forest, grown from the kept branches (its roots) towards the stage's target. */
+            class StageForest
             {
-                const auto &vehicle = graph.problem().vehicle;
-                const FlowField &flow = *graph.problem().flow;
-                const Stage stage(graph, fromNode, target, environment, roots.front().state.p);
-                const auto toTarget = [&stage](const Eigen::Vector3d &p) { return stage.toTarget(p); };
-                // The |gamma| values of the glider's control set (0 for an ASV) with their horizontal speeds.
-                std::vector<std::pair<double, double>> glides;
-                for (const auto &control : graph.controls())
-                    if (std::none_of(glides.begin(), glides.end(),
-                                     [&](const auto &g) { return g.first == control.glideAngle; }))
-                    {
-                        Attitude trim;
-                        trim.glideAngle = -control.glideAngle;
-                        trim.ballast = vehicle.glider.ballastFor(trim.glideAngle);
-                        glides.emplace_back(control.glideAngle,
-                                            vehicle.isGlider() ? vehicle.glider.waterVelocity(trim).head<2>().norm()
-                                                               : vehicle.asvSpeed);
-                    }
-                std::vector<Vertex> forest;
-                for (std::size_t r = 0; r < roots.size(); ++r)
-                    forest.push_back({roots[r].state, -1, static_cast<int>(r), {}, false});
-                std::vector<int> arrivals;
-                std::mt19937_64 rng(seed);
-                const int extra = std::max(0, settings.extendHeadings);
-                IntegratorSettings integrator = graph.settings().integrator;
-                integrator.absTol = integrator.relTol = settings.integratorTolerance;
-                // Tree edges are short and cut at their first sample outside the stage's regions: one sample per
-                // step, at most the graph's sample spacing apart.
-                if (integrator.sampleStep > 0.0)
-                    integrator.maxStep = std::min(integrator.maxStep, integrator.sampleStep);
-                const double onTarget = graph.settings().integrator.absTol;
-                // Extend vertex \a from towards \a q: the steered heading for every |gamma| and, unless \a straight,
-                // evenly spaced headings from it cycling through the |gamma| values; the candidate ending closest to
-                // q joins the forest. A straight connection is held until it crosses (or for the longest edge).
-                auto extend = [&](std::size_t index, const Eigen::Vector2d &q, bool straight)
+            public:
+                StageForest(const FlowGraph &graph, const std::vector<SynthesisBranch> &roots, int fromNode, int target,
+                            const RrtSynthesisSettings &settings, const EnvironmentPtr &environment, unsigned long seed,
+                            const StopRequest &stop, std::size_t &integrations)
+                    : graph_(graph),
+                      roots_(roots),
+                      settings_(settings),
+                      stop_(stop),
+                      integrations_(integrations),
+                      stage_(graph, fromNode, target, environment, roots.front().state.p),
+                      glides_(glideSpeeds(graph)),
+                      integrator_(edgeIntegrator(graph, settings)),
+                      rng_(seed)
                 {
-                    const FlowVehicleState from = forest[index].state;
+                    for (std::size_t r = 0; r < roots.size(); ++r)
+                        forest_.push_back({roots[r].state, -1, static_cast<int>(r), {}, false});
+                }
+
+                /** Grow the forest with \a settings.samplesPerStage samples; returns the branches that arrived. Sets
+                    \a stopped if the stop cut it short. */
+                std::vector<SynthesisBranch> run(bool &stopped)
+                {
+                    // First every root tries straight connections to points spread along the target (in a steady
+                    // current the fastest way across a stage is straight, which random extensions rarely find).
+                    const std::size_t spread = static_cast<std::size_t>(std::max(1, settings_.branches));
+                    // Each extension integrates a whole edge per candidate: the stop is polled before every one.
+                    for (std::size_t r = 0; r < roots_.size(); ++r)
+                        for (std::size_t i = 0; i < spread && !(stop_ && stop_()); ++i)
+                            extend(r, stage_.along((static_cast<double>(i) + 0.5) / static_cast<double>(spread)), true);
+                    for (int s = 0; s < settings_.samplesPerStage; ++s)
+                    {
+                        if (stop_ && stop_())
+                        {
+                            stopped = true;
+                            break;
+                        }
+                        const Eigen::Vector2d q = stage_.sample(rng_, settings_.goalBias);
+                        const std::optional<std::size_t> vertex = nearest(q);
+                        if (!vertex)
+                            break;
+                        extend(*vertex, q, false);
+                    }
+                    if (stopped)
+                        return {};
+                    return arrivedBranches(stopped);
+                }
+
+            private:
+                /** The |gamma| values of the glider's control set (0 for an ASV) with their horizontal speeds. */
+                static std::vector<std::pair<double, double>> glideSpeeds(const FlowGraph &graph)
+                {
+                    const auto &vehicle = graph.problem().vehicle;
+                    std::vector<std::pair<double, double>> glides;
+                    for (const auto &control : graph.controls())
+                        if (std::none_of(glides.begin(), glides.end(),
+                                         [&](const auto &g) { return g.first == control.glideAngle; }))
+                        {
+                            Attitude trim;
+                            trim.glideAngle = -control.glideAngle;
+                            trim.ballast = vehicle.glider.ballastFor(trim.glideAngle);
+                            glides.emplace_back(control.glideAngle,
+                                                vehicle.isGlider() ? vehicle.glider.waterVelocity(trim).head<2>().norm()
+                                                                   : vehicle.asvSpeed);
+                        }
+                    return glides;
+                }
+
+                /** The graph's integrator at the RRT's tolerance. Tree edges are short and cut at their first sample
+                    outside the stage's regions: one sample per step, at most the graph's sample spacing apart. */
+                static IntegratorSettings edgeIntegrator(const FlowGraph &graph, const RrtSynthesisSettings &settings)
+                {
+                    IntegratorSettings integrator = graph.settings().integrator;
+                    integrator.absTol = integrator.relTol = settings.integratorTolerance;
+                    if (integrator.sampleStep > 0.0)
+                        integrator.maxStep = std::min(integrator.maxStep, integrator.sampleStep);
+                    return integrator;
+                }
+
+                /** The vertex nearest to \a q in the plane that has not arrived, or nothing. */
+                std::optional<std::size_t> nearest(const Eigen::Vector2d &q) const
+                {
+                    std::size_t closest = 0;
+                    double best = std::numeric_limits<double>::infinity();
+                    for (std::size_t v = 0; v < forest_.size(); ++v)
+                    {
+                        const double d2 = (forest_[v].state.p.head<2>() - q).squaredNorm();
+                        if (!forest_[v].arrived && d2 < best)
+                        {
+                            best = d2;
+                            closest = v;
+                        }
+                    }
+                    if (!std::isfinite(best))
+                        return std::nullopt;
+                    return closest;
+                }
+
+                /** Extend vertex \a index towards \a q: the steered heading for every |gamma| and, unless
+                    \a straight, evenly spaced headings from it cycling through the |gamma| values; the candidate
+                    ending closest to q joins the forest. A straight connection is held until it crosses (or for the
+                    longest edge). */
+                void extend(std::size_t index, const Eigen::Vector2d &q, bool straight)
+                {
+                    const FlowVehicleState from = forest_[index].state;
                     Eigen::Vector2d current = Eigen::Vector2d::Zero();
                     try
                     {
-                        current = flow.velocity(from.p, from.t).head<2>();
+                        current = graph_.problem().flow->velocity(from.p, from.t).head<2>();
                     }
                     catch (const OutOfDomainError &)
                     {
                         return;
                     }
+                    const int extra = std::max(0, settings_.extendHeadings);
                     const double length = (from.p.head<2>() - q).norm();
                     std::optional<Vertex> chosen;
                     double chosenMiss = std::numeric_limits<double>::infinity();
-                    const std::size_t candidates = glides.size() + (straight ? 0 : static_cast<std::size_t>(extra));
+                    const std::size_t candidates = glides_.size() + (straight ? 0 : static_cast<std::size_t>(extra));
                     double steered0 = 0.0;
                     for (std::size_t c = 0; c < candidates; ++c)
                     {
-                        const auto &[glide, speed] = glides[c % glides.size()];
+                        const auto &[glide, speed] = glides_[c % glides_.size()];
                         const auto [steered, ground] = steer(from.p.head<2>(), q, current, speed);
                         if (c == 0)
                             steered0 = steered;
                         const double heading =
-                            c < glides.size()
+                            c < glides_.size()
                                 ? steered
-                                : steered0 + 2.0 * kPi * static_cast<double>(c - glides.size() + 1) / (extra + 1);
+                                : steered0 + 2.0 * kPi * static_cast<double>(c - glides_.size() + 1) / (extra + 1);
                         const double duration = ground > 0.0 && !straight
-                                                    ? std::min(settings.maxEdgeDuration, length / ground)
-                                                    : settings.maxEdgeDuration;
+                                                    ? std::min(settings_.maxEdgeDuration, length / ground)
+                                                    : settings_.maxEdgeDuration;
                         if (!(duration > 0.0))
                             continue;
                         // Each candidate integrates a whole edge (nine of them with the default extra headings).
-                        if (stop && stop())
+                        if (stop_ && stop_())
                             return;
-                        ++integrations;
-                        FlowHold held = graph.hold(from, {heading, glide}, duration, toTarget, &integrator);
-                        if (held.failed || held.legs.empty())
+                        std::optional<Vertex> edge = edgeFrom(index, {heading, glide}, duration);
+                        if (!edge)
                             continue;
-                        const auto cut = stage.clip(held.legs);
-                        if (!cut)
-                            continue;
-                        const TrajectoryPoint &end = held.legs.back().trajectory.back();
-                        // An edge cut or timed out exactly on the target has arrived there too.
-                        const bool arrived = (held.stopped && !*cut) || stage.toTarget(end.p) <= onTarget;
-                        if ((arrived && !stage.arrives(end.p)) || !(end.t > from.t))
-                            continue;
-                        const double miss = (end.p.head<2>() - q).norm();
+                        const double miss = (edge->state.p.head<2>() - q).norm();
                         if (miss < chosenMiss)
                         {
                             chosenMiss = miss;
-                            const bool diving = divingAfter(graph, held.legs.back());
-                            chosen = Vertex{{end.p, end.t, diving},
-                                            static_cast<int>(index),
-                                            forest[index].root,
-                                            std::move(held.legs),
-                                            arrived};
+                            chosen = std::move(edge);
                         }
                     }
                     if (!chosen)
                         return;
-                    forest.push_back(std::move(*chosen));
-                    if (forest.back().arrived)
-                        arrivals.push_back(static_cast<int>(forest.size()) - 1);
-                };
-                // First every root tries straight connections to points spread along the target (in a steady
-                // current the fastest way across a stage is straight, which random extensions rarely find).
-                const std::size_t spread = static_cast<std::size_t>(std::max(1, settings.branches));
-                // Each extension integrates a whole edge per candidate: the stop is polled before every one.
-                for (std::size_t r = 0; r < roots.size(); ++r)
-                    for (std::size_t i = 0; i < spread && !(stop && stop()); ++i)
-                        extend(r, stage.along((static_cast<double>(i) + 0.5) / static_cast<double>(spread)), true);
-                for (int s = 0; s < settings.samplesPerStage; ++s)
+                    forest_.push_back(std::move(*chosen));
+                    if (forest_.back().arrived)
+                        arrivals_.push_back(static_cast<int>(forest_.size()) - 1);
+                }
+
+                /** The tree edge holding \a control from vertex \a index for \a duration (or until it crosses the
+                    target), cut to the stage's regions; nothing if it fails, hits an obstacle, does not advance in
+                    time or reaches the target without arriving there. */
+                std::optional<Vertex> edgeFrom(std::size_t index, const FlowControl &control, double duration)
                 {
-                    if (stop && stop())
+                    const FlowVehicleState &from = forest_[index].state;
+                    ++integrations_;
+                    FlowHold held = graph_.hold(
+                        from, control, duration, [this](const Eigen::Vector3d &p) { return stage_.toTarget(p); },
+                        &integrator_);
+                    if (held.failed || held.legs.empty())
+                        return std::nullopt;
+                    const auto cut = stage_.clip(held.legs);
+                    if (!cut)
+                        return std::nullopt;
+                    const TrajectoryPoint &end = held.legs.back().trajectory.back();
+                    // An edge cut or timed out exactly on the target has arrived there too.
+                    const bool arrived =
+                        (held.stopped && !*cut) || stage_.toTarget(end.p) <= graph_.settings().integrator.absTol;
+                    if ((arrived && !stage_.arrives(end.p)) || !(end.t > from.t))
+                        return std::nullopt;
+                    const bool diving = divingAfter(graph_, held.legs.back());
+                    return Vertex{{end.p, end.t, diving},
+                                  static_cast<int>(index),
+                                  forest_[index].root,
+                                  std::move(held.legs),
+                                  arrived};
+                }
+
+                /** The arrived vertices' branches: each root's path followed by the tree edges to the vertex. Sets
+                    \a stopped (and returns none) if the stop comes first. */
+                std::vector<SynthesisBranch> arrivedBranches(bool &stopped) const
+                {
+                    std::vector<SynthesisBranch> arrived;
+                    // Every arrival copies its root's whole path: 40,000 of them took 0.07 s in test_termination's
+                    // 12 x 3 grid with 200 branches, so the stop is polled before each.
+                    for (int vertex : arrivals_)
                     {
-                        stopped = true;
-                        break;
-                    }
-                    const Eigen::Vector2d q = stage.sample(rng, settings.goalBias);
-                    std::size_t nearest = 0;
-                    double best = std::numeric_limits<double>::infinity();
-                    for (std::size_t v = 0; v < forest.size(); ++v)
-                    {
-                        const double d2 = (forest[v].state.p.head<2>() - q).squaredNorm();
-                        if (!forest[v].arrived && d2 < best)
+                        if (stop_ && stop_())
                         {
-                            best = d2;
-                            nearest = v;
+                            stopped = true;
+                            arrived.clear();
+                            return arrived;
                         }
+                        std::vector<const Vertex *> chain;
+                        int v = vertex;
+                        for (; forest_[static_cast<std::size_t>(v)].parent >= 0;
+                             v = forest_[static_cast<std::size_t>(v)].parent)
+                            chain.push_back(&forest_[static_cast<std::size_t>(v)]);
+                        SynthesisBranch branch =
+                            roots_[static_cast<std::size_t>(forest_[static_cast<std::size_t>(v)].root)];
+                        for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+                            branch.legs.insert(branch.legs.end(), (*it)->legs.begin(), (*it)->legs.end());
+                        branch.state = forest_[static_cast<std::size_t>(vertex)].state;
+                        arrived.push_back(std::move(branch));
                     }
-                    if (!std::isfinite(best))
-                        break;
-                    extend(nearest, q, false);
-                }
-                std::vector<SynthesisBranch> arrived;
-                if (stopped)
                     return arrived;
-                // Every arrival copies its root's whole path: 40,000 of them took 0.07 s in test_termination's 12 x 3
-                // grid with 200 branches, so the stop is polled before each.
-                for (int vertex : arrivals)
-                {
-                    if (stop && stop())
-                    {
-                        stopped = true;
-                        arrived.clear();
-                        return arrived;
-                    }
-                    std::vector<const Vertex *> chain;
-                    int v = vertex;
-                    for (; forest[static_cast<std::size_t>(v)].parent >= 0;
-                         v = forest[static_cast<std::size_t>(v)].parent)
-                        chain.push_back(&forest[static_cast<std::size_t>(v)]);
-                    SynthesisBranch branch = roots[static_cast<std::size_t>(forest[static_cast<std::size_t>(v)].root)];
-                    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-                        branch.legs.insert(branch.legs.end(), (*it)->legs.begin(), (*it)->legs.end());
-                    branch.state = forest[static_cast<std::size_t>(vertex)].state;
-                    arrived.push_back(std::move(branch));
                 }
-                return arrived;
-            }
+
+                const FlowGraph &graph_;
+                const std::vector<SynthesisBranch> &roots_;
+                const RrtSynthesisSettings &settings_;
+                const StopRequest &stop_;
+                std::size_t &integrations_;
+                const Stage stage_;
+                const std::vector<std::pair<double, double>> glides_;
+                const IntegratorSettings integrator_;
+                std::mt19937_64 rng_;
+                std::vector<Vertex> forest_;
+                std::vector<int> arrivals_;
+            };
 
             /** The final shot of the thesis: from a branch on a line feeding the goal, one shot into its region,
                 checked against the synthesis environment. */
@@ -508,8 +575,9 @@ namespace ompl
                         const unsigned long seed = settings.seed * 1000003ULL + k * 7919ULL +
                                                    static_cast<unsigned long>(fromNode) * 131ULL +
                                                    static_cast<unsigned long>(target);
-                        arrived = growStage(graph, roots, fromNode, target, settings, environment, seed, stop,
-                                            integrations, stopped);
+                        arrived =
+                            StageForest(graph, roots, fromNode, target, settings, environment, seed, stop, integrations)
+                                .run(stopped);
                         if (stopped)
                             break;
                         // One final shot per root (hundreds with many branches): the stop is polled before each.
