@@ -10,9 +10,6 @@
 #include <limits>
 #include <memory>
 #include <string>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/goals/GoalState.h>
 #include "TestFlows.hpp"
 #include "ompl_glider/flow/FlowField.hpp"
 #include "ompl_glider/model/GliderModel.hpp"
@@ -61,25 +58,6 @@ namespace testsupport
     };
 
     /** The fastest time to go d in a uniform current w at speed V (> |w|). */
-    /** A 2-D vessel query: start, and a goal disc of radius \a tolerance around \a goal. */
-    inline ompl::base::ProblemDefinitionPtr asvProblem(const ompl::base::SpaceInformationPtr &si,
-                                                       const Eigen::Vector2d &start, const Eigen::Vector2d &goal,
-                                                       double tolerance)
-    {
-        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-        ompl::base::ScopedState<> s(si), g(si);
-        s[0] = start.x();
-        s[1] = start.y();
-        g[0] = goal.x();
-        g[1] = goal.y();
-        pdef->addStartState(s);
-        auto goalState = std::make_shared<ompl::base::GoalState>(si);
-        goalState->setState(g);
-        goalState->setThreshold(tolerance);
-        pdef->setGoal(goalState);
-        return pdef;
-    }
-
     inline double uniformTime(const Eigen::Vector2d &d, const Eigen::Vector2d &w, double speed)
     {
         const double a = speed * speed - w.squaredNorm();

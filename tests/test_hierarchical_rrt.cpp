@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <cmath>
 #include "FlowPlanTestSupport.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 #include "GliderBasin.hpp"
 #include "ompl_glider/env/Environment.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
@@ -46,7 +47,7 @@ namespace
             vehicle.asvSpeed = 0.5;
             vehicle.headings = 36;
             planner = std::make_shared<HierarchicalRRT>(si, flow, env, vehicle);
-            auto pdef = testsupport::asvProblem(si, start, goal, tolerance);
+            auto pdef = makeAsvProblem(si, start, goal, tolerance);
             planner->setProblemDefinition(pdef);
         }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include "FlowPlanTestSupport.hpp"
+#include "ompl_glider/base/AsvQuery.hpp"
 #include "GliderBasin.hpp"
 #include "ompl_glider/base/GliderTrimStateSpace.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
@@ -48,7 +49,7 @@ namespace
             vehicle.kind = VehicleKind::Asv;
             vehicle.asvSpeed = speed;
             planner = std::make_shared<PFTDSP>(si, flow, nullptr, vehicle);
-            auto pdef = testsupport::asvProblem(si, start, goal, tolerance);
+            auto pdef = makeAsvProblem(si, start, goal, tolerance);
             planner->setProblemDefinition(pdef);
         }
 
@@ -311,7 +312,7 @@ BOOST_AUTO_TEST_CASE(every_phase_keeps_tight_time_limits)
                 FlowGraphVehicle vehicle;
                 vehicle.asvSpeed = 0.5;
                 c.planner = std::make_shared<HierarchicalRRT>(c.si, phase.flow, nullptr, vehicle);
-                c.planner->setProblemDefinition(testsupport::asvProblem(c.si, {0.5, 1.0}, {8.5, 2.0}, 0.5));
+                c.planner->setProblemDefinition(makeAsvProblem(c.si, {0.5, 1.0}, {8.5, 2.0}, 0.5));
             }
             for (const auto &[key, value] : phase.params)
                 BOOST_REQUIRE(c.planner->params().setParam(key, value));

@@ -59,6 +59,7 @@ namespace
         {"scenarios/examples/geographic_cmems.json", 600, with(kOneBatch, {"num_positions=150"})},
         {"scenarios/examples/grid_seabed.yaml", 600, with(kOneBatch, {"num_positions=150"})},
         {"scenarios/examples/islands_and_zones.yaml", 600, with(kOneBatch, {"num_positions=150"})},
+        {"scenarios/examples/glider_every_vehicle_key.yaml", 600, with(kOneBatch, {"num_positions=150"})},
         // Unsolved in one batch of 150 (two batches take minutes): its approximate plan is compared.
         {"scenarios/real_glorys_rockall_slocum.yaml", 600, with(kOneBatch, {"num_positions=150"})},
         {"scenarios/real_hycom_hatteras_abyssal_glider.yaml", 600, with(kOneBatch, {"num_positions=80"})},
@@ -95,10 +96,7 @@ namespace
         {"scenarios/zermelo_bryson_ho_shear_asv.yaml", 600, kNoFit},
     };
 
-    const std::vector<LeftOut> kLeftOut{
-        {"scenarios/examples/glider_every_vehicle_key.yaml",
-         "does not load at bca0b1d: planner.params.samples is not a TrimFMT parameter (num_positions is)"},
-    };
+    const std::vector<LeftOut> kLeftOut{};
 
     constexpr double kRelativeTolerance = 1e-9;
 

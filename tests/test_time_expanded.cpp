@@ -1,5 +1,6 @@
 #define BOOST_TEST_MODULE time_expanded
 #include <boost/test/unit_test.hpp>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <array>
 #include <cmath>

@@ -37,7 +37,7 @@ planner:
   name: TrimFMT
   time_limit_s: 60
   seed: 7
-  params: {samples: 3000}
+  params: {num_positions: 3000}
 benchmark:
   planners: [TrimFMT]
   runs: 10

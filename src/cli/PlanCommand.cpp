@@ -200,7 +200,10 @@ namespace ompl
                 if (hasSawtoothBaselines(scenario))
                 {
                     const auto table = sawtoothBaselines(scenario);
-                    report += "\nregular sawtooth baselines (thesis 4.3.4):\n" + formatSawtoothTable(table);
+                    report += "\nregular sawtooth baselines (thesis 4.3.4):\n" +
+                              (table.empty() ? std::string("none: no frequency of the table gives a whole number of "
+                                                           "cycles over the track\n")
+                                             : formatSawtoothTable(table));
                     if (const auto best = cheapestSawtooth(table, true))
                         report += "cheapest sawtooth on the planner's grid: " +
                                   formatNumber("%.4f J", best->plan.energy.total()) +

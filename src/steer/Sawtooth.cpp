@@ -146,6 +146,10 @@ namespace ompl
             std::vector<SawtoothResult> rows;
             for (double f : settings.cyclesPerKm)
             {
+                // A track that is not a whole number of kilometres takes only the frequencies that fit it.
+                const auto cycles = wholeNumber(f * length_ / 1000.0);
+                if (!cycles || *cycles < 1)
+                    continue;
                 // A hair deeper than the limit, so that rounding cannot push the glide angle below gamma_min.
                 const double shallowest = shallowestDepth(f) * (1.0 + 1e-9);
                 for (int k = 0; shallowest + k * settings.depthStep <= settings.maxDepth + 1e-9; ++k)
@@ -154,8 +158,7 @@ namespace ompl
                     continue;
                 const double dx = settings.grid->x();
                 const double dz = settings.grid->y();
-                const auto cycles = wholeNumber(f * length_ / 1000.0);
-                if (!cycles || !wholeNumber(length_ / (2.0 * *cycles * dx)))
+                if (!wholeNumber(length_ / (2.0 * *cycles * dx)))
                     continue;
                 const long first = static_cast<long>(std::ceil(shallowest / dz - 1e-9));
                 for (long k = first; k * dz <= settings.maxDepth + 1e-9; ++k)

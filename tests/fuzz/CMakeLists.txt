@@ -27,7 +27,8 @@ set(src ${OMPL_GLIDER_ROOT}/src)
 # Sources shared by the loaders: util, model, netcdf, flow, env and the YAML reader.
 file(GLOB fuzz_loader_sources ${src}/util/*.cpp ${src}/model/*.cpp ${src}/netcdf/*.cpp ${src}/flow/*.cpp
     ${src}/env/*.cpp)
-add_library(ompl_glider_fuzz_loaders STATIC ${fuzz_loader_sources} ${src}/io/YamlReader.cpp ${src}/io/Scenario.cpp)
+add_library(ompl_glider_fuzz_loaders STATIC ${fuzz_loader_sources} ${src}/io/YamlReader.cpp ${src}/io/Scenario.cpp
+    ${src}/io/ScenarioFlow.cpp)
 add_library(ompl_glider_fuzz_tdsp STATIC ${src}/util/AtomicFile.cpp ${src}/util/Error.cpp
     ${src}/tdsp/PiecewiseConstant.cpp ${src}/tdsp/TimeDependentGraph.cpp ${src}/tdsp/PfTdspSolver.cpp
     ${src}/io/TdspJson.cpp)

@@ -31,7 +31,8 @@ namespace ompl
         /** \brief What a sawtooth table covers. */
         struct SawtoothTableSettings
         {
-            /** \brief Frequencies (cycles per km); each must give a whole number of cycles over the track. */
+            /** \brief Frequencies (cycles per km); those that give no whole number of cycles over the track are left
+                out. */
             std::vector<double> cyclesPerKm{1, 2, 3, 4, 5};
             /** \brief Depth step (m) from the shallowest depth the glide-angle limit allows. */
             double depthStep{7.5};
