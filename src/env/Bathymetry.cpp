@@ -183,8 +183,7 @@ namespace ompl
             else
                 factor *= *netcdf::lengthUnitFactor(*units);
             const auto [lat, lon] = readCoordinates(file, var, frame);
-            const GeoBox box = outline(frame, lower, upper);
-            const double lonMin = box.lonMin, lonMax = box.lonMax, latMin = box.latMin, latMax = box.latMax;
+            const auto [lonMin, lonMax, latMin, latMax] = outline(frame, lower, upper);
             const auto [i0, i1] = window(file, lat.values, latMin, latMax, "latitude");
             const auto [j0, j1] = window(file, lon.values, lonMin, lonMax, "longitude");
             const std::size_t nLat = i1 - i0 + 1, nLon = j1 - j0 + 1;
