@@ -214,3 +214,40 @@ BOOST_AUTO_TEST_CASE(a_glider_carried_out_of_the_planning_bounds_flies_on_and_is
     BOOST_CHECK_MESSAGE(outside, "no fix outside the planning bounds");
     BOOST_CHECK_MESSAGE(r.arrived, "ended " << og::toString(r.end) << " " << r.miss << " m from the goal");
 }
+
+BOOST_AUTO_TEST_CASE(a_forecast_with_no_way_to_the_goal_is_doubted_where_the_measured_current_allows)
+{
+    // The forecast opposes the glider with 0.5 m/s, more than its top speed, so every plan on it is approximate;
+    // the truth helps it east at 0.1 m/s. The pilot sends the goal itself once the glider has measured that, and it
+    // arrives. Where the truth is the forecast, the current it measures cannot be stemmed, and the goal is not sent
+    // in place of a plan.
+    const fs::path dir = scratch("closed_loop_doubted_forecast");
+    const std::string helps = writeTruth(dir, "helps", 151.0, -35.0, 24, "0.1", "0.0");
+    const std::string opposes = writeTruth(dir, "opposes", 151.0, -35.0, 24, "-0.5", "0.0");
+    for (const bool truthHelps : {true, false})
+    {
+        BOOST_TEST_CONTEXT((truthHelps ? "the truth helps" : "the truth is the forecast"))
+        {
+            std::string text = uniformMission("{type: netcdf, path: " + (truthHelps ? helps : opposes) + "}");
+            const std::string from = "{type: uniform, velocity: [0.3, 0.0, 0.0]}";
+            text.replace(text.find(from), from.size(), "{type: netcdf, path: " + opposes + "}");
+            const og::Scenario scenario = load(text + "simulate: {timeout_s: 172800}\n");
+            og::SimulateOptions options;
+            options.solve.timeLimit = 2.0;
+            options.replanTimeLimit = 1.0;
+            const og::SimulationResult r = og::simulateScenario(scenario, options);
+            BOOST_REQUIRE(!r.surfacings.empty());
+            BOOST_CHECK(!r.firstPlan.solved);
+            bool sentInstead = false;
+            for (const og::SurfacingRecord &s : r.surfacings)
+            {
+                if (s.sentGoal)
+                    BOOST_CHECK(s.missionFiles.empty());
+                sentInstead = sentInstead || (s.sentGoal && s.plan && s.plan->waypoints.size() >= 2);
+            }
+            BOOST_CHECK_EQUAL(sentInstead, truthHelps);
+            if (truthHelps)
+                BOOST_CHECK_MESSAGE(r.arrived, "ended " << og::toString(r.end) << " " << r.miss << " m from the goal");
+        }
+    }
+}

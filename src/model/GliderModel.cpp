@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace ompl
 {
@@ -24,10 +25,10 @@ namespace ompl
                     throw std::invalid_argument(std::string("GliderParams: ") + name + " must be positive and finite");
             }
 
-            // Maximise f over [lo, hi]: dense sampling, then golden-section refinement around the best sample, so
-            // that a maximum in the interior is found to near machine precision.
+            // The maximum of f over [lo, hi] and where it is: dense sampling, then golden-section refinement around
+            // the best sample, so that a maximum in the interior is found to near machine precision.
             template <typename F>
-            double maximise(const F &f, double lo, double hi)
+            std::pair<double, double> maximise(const F &f, double lo, double hi)
             {
                 constexpr int samples = 512;
                 double best = -1.0;
@@ -53,7 +54,9 @@ namespace ompl
                     else
                         a = c;
                 }
-                return std::max(best, f(0.5 * (a + b)));
+                const double mid = 0.5 * (a + b), atMid = f(mid);
+                return atMid >= best ? std::make_pair(atMid, mid)
+                                     : std::make_pair(best, lo + (hi - lo) * bestIndex / samples);
             }
         }  // namespace
 
@@ -184,8 +187,13 @@ namespace ompl
                 const auto speed = [&](double magnitude)
                 { return glideSpeed(sign * magnitude, ballast).value_or(0.0); };
                 const auto horizontal = [&](double magnitude) { return speed(magnitude) * std::cos(magnitude); };
-                maxSpeed_ = std::max(maxSpeed_, maximise(speed, glideMin_, glideMax_));
-                maxHorizontalSpeed_ = std::max(maxHorizontalSpeed_, maximise(horizontal, glideMin_, glideMax_));
+                maxSpeed_ = std::max(maxSpeed_, maximise(speed, glideMin_, glideMax_).first);
+                const auto [fastest, at] = maximise(horizontal, glideMin_, glideMax_);
+                if (fastest > maxHorizontalSpeed_)
+                {
+                    maxHorizontalSpeed_ = fastest;
+                    fastestGlide_ = at;
+                }
             }
         }
 
