@@ -421,12 +421,16 @@ BOOST_AUTO_TEST_CASE(list_settings_outside_the_masterdata_are_refused)
 BOOST_AUTO_TEST_CASE(the_default_mission_flown_in_the_demo_truth_arrives_with_files_a_slocum_accepts_at_every_surfacing)
 {
     // The mission files a pilot would send at each surfacing of a closed-loop mission pass the same checks as the
-    // plain export: the glider simulated following them arrives in a truth that differs from the forecast.
+    // plain export: the glider simulated following them arrives in a truth that differs from the forecast. The
+    // plans get 2 s each, far from the 20 s a first batch of this mission takes, so that whether a batch ends just
+    // inside a limit (which changes the route, and whether the jet sweeps the glider past the goal) does not decide
+    // the test on a busy or an idle machine.
     const fs::path data = scratch() / "demo", out = scratch() / "simulate";
     BOOST_REQUIRE_EQUAL(cli("make-demo-data --forecasts --out '" + data.string() + "'").code, 0);
     const Run r = cli("simulate --truth '" + (data / "eac_truth.nc").string() + "' --forecasts '" +
-                      (data / "forecasts.yaml").string() + "' --assimilate-dac --time-limit 20 --no-plots --no-page" +
-                      " --out '" + out.string() + "'");
+                      (data / "forecasts.yaml").string() +
+                      "' --assimilate-dac --time-limit 2 --replan-time-limit 2 --no-plots --no-page" + " --out '" +
+                      out.string() + "'");
     BOOST_TEST_INFO(r.err);
     BOOST_CHECK_EQUAL(r.code, 0);
     const json mission = json::parse(slurp(out / "mission.json"));
