@@ -178,10 +178,7 @@ namespace
                     }
                     catch (const og::InputError &e)
                     {
-                        row[key] = {{"arrived", false},
-                                    {"end", "no_plan"},
-                                    {"error", e.what()},
-                                    {"replans", 0},
+                        row[key] = {{"arrived", false}, {"end", "no_plan"}, {"error", e.what()}, {"replans", 0},
                                     {"wall_s", 0.0}};
                     }
                 }
@@ -273,21 +270,18 @@ namespace
             }
             const double n = static_cast<double>(feasible.size());
             const auto [lo, hi] = wilson(arrived, n);
-            // A way that never arrives has no ratio to the oracle's.
-            auto ratio = [](const std::vector<double> &values)
-            { return values.empty() ? std::string("– | ") : og::formatNumber("%.3f | ", median(values)); };
             md << "| " << title << " | " << arrived << " / " << n << " | "
                << og::formatNumber("%.1f %%", 100.0 * arrived / std::max(1.0, n))
-               << og::formatNumber(" [%.1f, ", 100.0 * lo) << og::formatNumber("%.1f] | ", 100.0 * hi) << ratio(energy)
-               << ratio(time) << og::formatNumber("%.1f | ", median(replans))
-               << og::formatNumber("%.0f |\n", median(wall));
+               << og::formatNumber(" [%.1f, ", 100.0 * lo) << og::formatNumber("%.1f] | ", 100.0 * hi)
+               << og::formatNumber("%.3f | ", median(energy)) << og::formatNumber("%.3f | ", median(time))
+               << og::formatNumber("%.1f | ", median(replans)) << og::formatNumber("%.0f |\n", median(wall));
             table.push_back({{"way", key},
                              {"arrived", arrived},
                              {"feasible", n},
                              {"rate", arrived / std::max(1.0, n)},
                              {"wilson95", {lo, hi}},
-                             {"median_energy_over_oracle", energy.empty() ? json(nullptr) : json(median(energy))},
-                             {"median_time_over_oracle", time.empty() ? json(nullptr) : json(median(time))},
+                             {"median_energy_over_oracle", median(energy)},
+                             {"median_time_over_oracle", median(time)},
                              {"median_replans", median(replans)},
                              {"median_wall_s", median(wall)}});
         }

@@ -156,11 +156,6 @@ BOOST_AUTO_TEST_CASE(speed_maxima_bound_every_allowed_glide)
         BOOST_TEST(model.maxSpeed() <= top + 1e-9);
         BOOST_TEST(model.maxHorizontalSpeed() >= topHorizontal - 1e-12);
         BOOST_TEST(model.maxHorizontalSpeed() <= topHorizontal + 1e-9);
-        const double fastest = model.fastestGlideAngle();
-        BOOST_TEST(fastest >= model.glideAngleMin());
-        BOOST_TEST(fastest <= model.glideAngleMax());
-        BOOST_TEST(std::abs(*model.glideSpeed(fastest, 0.0) * std::cos(fastest) - model.maxHorizontalSpeed()) <=
-                   1e-9);
     };
     check();
     // The thesis's "top horizontal speed 0.868 m/s" (section 7.3).

@@ -313,22 +313,6 @@ namespace ompl
                 return state;
             }
 
-            /** The vehicle's fastest way through the water: the pitches (rad) of the glider's fastest dive and
-                climb, and its horizontal speed (m/s); a vessel's speed with no pitch. */
-            struct FastestGlide
-            {
-                double divePitch{0.0}, climbPitch{0.0}, speed{0.0};
-            };
-
-            FastestGlide fastestGlide(const Scenario &scenario)
-            {
-                if (scenario.vehicle == VehicleKind::Asv)
-                    return FastestGlide{0.0, 0.0, scenario.asvSpeed};
-                const GliderModel glider = scenario.gliderModel();
-                const double gamma = glider.fastestGlideAngle();
-                return FastestGlide{glider.pitchAngle(-gamma), glider.pitchAngle(gamma), glider.maxHorizontalSpeed()};
-            }
-
             /** A dive's fixes, times and measured current. */
             struct Dive
             {
@@ -352,7 +336,6 @@ namespace ompl
                       world_(world),
                       replanLimit_(replanLimit),
                       assimilate_(assimilate),
-                      fastest_(fastestGlide(scenario)),
                       current_(std::move(first)),
                       flownForecast_(std::move(firstForecast)),
                       state_(state),
@@ -464,7 +447,6 @@ namespace ompl
                                       formatNumber("%.2f h", record.plan->duration() / 3600.0) +
                                       (record.plan->solved ? "" : " (approximate)")
                                 : ": kept the last plan (" + record.replanProblem + ")") +
-                           (record.sentGoal ? "; sent the goal as the one waypoint at the fastest glide" : "") +
                            formatNumber(" in %.1f s", record.replanSeconds);
                 }
 
@@ -494,63 +476,21 @@ namespace ompl
                     {
                         record.replanProblem = "no plan: " + next.plan.failureReason;
                         // With nothing left to follow a pilot sends the goal itself, to try again next time.
-                        record.sentGoal = run_ >= current_.runs.size() && sendGoal(current_.runs, false);
+                        if (out_.follow == FollowMode::Exports && run_ >= current_.runs.size() &&
+                            !current_.runs.empty())
+                        {
+                            WaypointRun direct = current_.runs.back();
+                            direct.waypoints = {scenario_.goal.position.head<2>()};
+                            current_.runs = {direct};
+                            run_ = waypoint_ = 0;
+                            record.replanProblem += "; sent the goal as the one waypoint";
+                        }
                         return;
                     }
-                    // A forecast that offers no way to the goal from here is doubted, not followed: its nearest
-                    // approach drifts with the very current it got wrong. The pilot sends the goal itself, and the
-                    // glider's autopilot steers for it by the current it measured.
-                    const bool approximate = !next.plan.solved;
-                    std::vector<WaypointRun> pattern = next.runs;
                     current_ = std::move(next);
                     flownForecast_ = forecast.flow;
                     run_ = waypoint_ = segment_ = 0;
                     elapsed_ = 0.0;
-                    record.sentGoal = approximate && sendGoal(pattern, true);
-                    if (record.sentGoal)
-                        record.missionFiles.clear();
-                }
-
-                /** Follow the goal itself as the one waypoint, at the glider's fastest glide between \a pattern's
-                    depth targets. With \a instead (of a plan there is to fly), only when the straight way there is
-                    clear and the current measured lets the vehicle make way towards it. False (nothing changed)
-                    when it does not, or when the vehicle follows trims or has no pattern. */
-                bool sendGoal(const std::vector<WaypointRun> &pattern, bool instead)
-                {
-                    if (out_.follow != FollowMode::Exports || pattern.empty())
-                        return false;
-                    const Eigen::Vector3d &goal = scenario_.goal.position;
-                    if (instead && !worthSendingGoal(pattern.back()))
-                        return false;
-                    WaypointRun direct = pattern.back();
-                    direct.waypoints = {goal.head<2>()};
-                    if (scenario_.vehicle != VehicleKind::Asv)
-                    {
-                        direct.yo.divePitch = fastest_.divePitch;
-                        direct.yo.climbPitch = fastest_.climbPitch;
-                    }
-                    current_.runs = {direct};
-                    current_.files.clear();
-                    run_ = waypoint_ = 0;
-                    return true;
-                }
-
-                /** True when heading for the goal from the fix, with \a run's depth targets, is clear of obstacles
-                    and the current measured lets the vehicle make way towards it. */
-                bool worthSendingGoal(const WaypointRun &run) const
-                {
-                    const Eigen::Vector3d &goal = scenario_.goal.position;
-                    // Against a current it cannot stem the vehicle only drifts off with it; the last plan at least
-                    // rides the flow the forecast expects to turn.
-                    const Eigen::Vector2d toGoal = (goal - state_.p).head<2>().normalized();
-                    const Eigen::Vector2d &c = state_.currentEstimate;
-                    const double across = (c - c.dot(toGoal) * toGoal).norm();
-                    if (!(across < fastest_.speed) ||
-                        std::sqrt(fastest_.speed * fastest_.speed - across * across) + c.dot(toGoal) <= 0.0)
-                        return false;
-                    const double depth = scenario_.vehicle == VehicleKind::Asv ? 0.0 : run.yo.climbDepth;
-                    const Eigen::Vector3d from(state_.p.x(), state_.p.y(), depth), to(goal.x(), goal.y(), depth);
-                    return world_.isPathValid({from, to});
                 }
 
                 const Scenario &scenario_;
@@ -560,7 +500,6 @@ namespace ompl
                 const Environment &world_;
                 const double replanLimit_;
                 const bool assimilate_;
-                const FastestGlide fastest_;
                 PlanPackage current_;
                 FlowFieldPtr flownForecast_;
                 FlightState &state_;
@@ -722,8 +661,7 @@ namespace ompl
                           {"dac_forecast_ms", {r.dacForecast.x(), r.dacForecast.y()}},
                           {"goal_distance_m", r.goalDistance},
                           {"forecast", r.forecast},
-                          {"forecast_issued_s", r.forecastIssued},
-                          {"sent_goal", r.sentGoal}};
+                          {"forecast_issued_s", r.forecastIssued}};
                 if (scenario.geo)
                 {
                     const auto [lon, lat] = lonLat(r.fix);

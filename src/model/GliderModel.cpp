@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 namespace ompl
 {
@@ -25,10 +24,10 @@ namespace ompl
                     throw std::invalid_argument(std::string("GliderParams: ") + name + " must be positive and finite");
             }
 
-            // The maximum of f over [lo, hi] and where it is: dense sampling, then golden-section refinement around
-            // the best sample, so that a maximum in the interior is found to near machine precision.
+            // Maximise f over [lo, hi]: dense sampling, then golden-section refinement around the best sample, so
+            // that a maximum in the interior is found to near machine precision.
             template <typename F>
-            std::pair<double, double> maximise(const F &f, double lo, double hi)
+            double maximise(const F &f, double lo, double hi)
             {
                 constexpr int samples = 512;
                 double best = -1.0;
@@ -54,9 +53,7 @@ namespace ompl
                     else
                         a = c;
                 }
-                const double mid = 0.5 * (a + b), atMid = f(mid);
-                return atMid >= best ? std::make_pair(atMid, mid)
-                                     : std::make_pair(best, lo + (hi - lo) * bestIndex / samples);
+                return std::max(best, f(0.5 * (a + b)));
             }
         }  // namespace
 
@@ -187,13 +184,8 @@ namespace ompl
                 const auto speed = [&](double magnitude)
                 { return glideSpeed(sign * magnitude, ballast).value_or(0.0); };
                 const auto horizontal = [&](double magnitude) { return speed(magnitude) * std::cos(magnitude); };
-                maxSpeed_ = std::max(maxSpeed_, maximise(speed, glideMin_, glideMax_).first);
-                const auto [fastest, at] = maximise(horizontal, glideMin_, glideMax_);
-                if (fastest > maxHorizontalSpeed_)
-                {
-                    maxHorizontalSpeed_ = fastest;
-                    fastestGlide_ = at;
-                }
+                maxSpeed_ = std::max(maxSpeed_, maximise(speed, glideMin_, glideMax_));
+                maxHorizontalSpeed_ = std::max(maxHorizontalSpeed_, maximise(horizontal, glideMin_, glideMax_));
             }
         }
 

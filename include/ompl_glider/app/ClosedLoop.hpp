@@ -58,9 +58,6 @@ namespace ompl
             double replanSeconds{0.0};
             /** \brief Why the replan was not used, when it was not ("" otherwise). */
             std::string replanProblem;
-            /** \brief True when the vehicle was sent the goal itself as its one waypoint, at its fastest glide: the
-                replan offered no way there, and the glider steers by the current it measured. */
-            bool sentGoal{false};
             /** \brief The Slocum mission files of the replan (what a pilot would send), name -> contents. */
             std::map<std::string, std::string> missionFiles;
             /** \brief result.json of the replan. */

@@ -102,10 +102,6 @@ namespace ompl
             /** \brief The largest horizontal speed through the water over the allowed glide angles (m/s). */
             double maxHorizontalSpeed() const { return maxHorizontalSpeed_; }
 
-            /** \brief The |gamma| (rad) of the largest horizontal speed through the water, within the allowed glide
-                angles. */
-            double fastestGlideAngle() const { return fastestGlide_; }
-
         private:
             /** \brief Recompute the cached speed maxima after the limits change. */
             void updateSpeedBounds();
@@ -115,7 +111,6 @@ namespace ompl
             double glideMax_;
             double maxSpeed_{0.0};
             double maxHorizontalSpeed_{0.0};
-            double fastestGlide_{0.0};
         };
 
         /** \brief A surface vessel at a constant speed through the water, steered by heading. */
