@@ -429,7 +429,7 @@ BOOST_AUTO_TEST_CASE(the_default_mission_flown_in_the_demo_truth_arrives_with_fi
     BOOST_REQUIRE_EQUAL(cli("make-demo-data --forecasts --out '" + data.string() + "'").code, 0);
     const Run r = cli("simulate --truth '" + (data / "eac_truth.nc").string() + "' --forecasts '" +
                       (data / "forecasts.yaml").string() +
-                      "' --assimilate-dac --time-limit 2 --replan-time-limit 2 --no-plots --no-page" + " --out '" +
+                      "' --assimilate-dac --time-limit 2 --replan-time-limit 2 --no-plots --no-page --out '" +
                       out.string() + "'");
     BOOST_TEST_INFO(r.err);
     BOOST_CHECK_EQUAL(r.code, 0);
