@@ -126,5 +126,9 @@ namespace ompl
                    "\n           (chosen from the scenario: " + describeScales(defaults.scales) + ")\n";
         }
 
+        double arrivalAllowance(const Plan &plan)
+        {
+            return std::max(1e-3, 1e-3 * plan.length());
+        }
     }  // namespace glider
 }  // namespace ompl

@@ -134,7 +134,7 @@ namespace ompl
             const PlanReplay replay = replayPlan(plan, *planned, mission);
             check.worstLandingError = replay.worstLandingError;
             check.goalDistance = replay.goalDistance;
-            const double allowance = std::max(1e-3, 1e-3 * plan.length());
+            const double allowance = arrivalAllowance(plan);
             if (!(replay.worstLandingError <= allowance))
                 check.problems.push_back(
                     formatNumber("a segment re-integrates %.3g m from its end", replay.worstLandingError));

@@ -1,9 +1,13 @@
 #include "ompl_glider/app/Tradeoff.hpp"
 
+#include "ompl_glider/app/Ensemble.hpp"
+#include "ompl_glider/flow/EnsembleMean.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include "ompl_glider/app/Ensemble.hpp"
 #include "ompl_glider/app/Replay.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/flow/GriddedFlow.hpp"
@@ -255,6 +259,15 @@ namespace ompl
         MissionOutcome planMission(const Mission &mission)
         {
             MissionOutcome outcome;
+            if (mission.ensemble)
+            {
+                EnsembleOutcome robust = planOnEnsemble(mission);
+                outcome.plan = std::move(robust.plan);
+                outcome.notes = std::move(robust.notes);
+                outcome.plannedIn = std::move(robust.plannedIn);
+                outcome.extras.ensemble = std::move(robust.report);
+                return outcome;
+            }
             const bool window = mission.departureWindow && mission.objective == ObjectiveKind::Energy;
             if (!window && !mission.goal.arriveBy)
             {

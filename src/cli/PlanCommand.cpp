@@ -192,7 +192,10 @@ namespace ompl
                 const Mission mission = makeMission(scenario, solveOverrides(options.params, options.timeLimit));
                 const MissionOutcome outcome = planMission(mission);
                 const Plan &plan = outcome.plan;
-                const PlanCheckReport check = checkMissionPlan(plan, mission);
+                Mission planned = mission;
+                if (outcome.plannedIn)
+                    planned.flow = outcome.plannedIn;
+                const PlanCheckReport check = checkMissionPlan(plan, planned);
                 std::string report;
                 for (const std::string &note : outcome.notes)
                     report += note + "\n";

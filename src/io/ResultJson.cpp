@@ -326,6 +326,61 @@ namespace ompl
                 return rows;
             }
 
+            /** At most this many points of a member's track go into result.json: the fan is a picture, and ten
+                members of two plans at a point a minute would be most of the file. */
+            constexpr std::size_t fanTrackPoints = 200;
+
+            json candidateToJson(const EnsembleCandidate &c, const EnsembleReport &report, const std::string &field,
+                                 const GeoFrame *geo)
+            {
+                json members = json::array();
+                for (std::size_t k = 0; k < c.members.size(); ++k)
+                {
+                    const MemberReplay &r = c.members[k];
+                    Trajectory track;
+                    const std::size_t stride =
+                        std::max<std::size_t>(1, (r.track.size() + fanTrackPoints - 1) / fanTrackPoints);
+                    for (std::size_t i = 0; i < r.track.size(); i += stride)
+                        track.push_back(r.track[i]);
+                    if (!r.track.empty() && (r.track.size() - 1) % stride != 0)
+                        track.push_back(r.track.back());
+                    const std::string name = field + ".members[" + std::to_string(k) + "]";
+                    json lonLatRows;
+                    json member = {{"arrived", r.arrived},
+                                   {"grounded", r.grounded},
+                                   {"miss_m", std::isfinite(r.goalDistance) ? json(r.goalDistance) : json(nullptr)},
+                                   {"track", trajectoryToJson(track, name + ".track", geo, lonLatRows)}};
+                    if (geo)
+                        member["track_lonlat"] = lonLatRows;
+                    members.push_back(member);
+                }
+                return {{"basis", c.basis},
+                        {"solved", c.solved},
+                        {"energy_J", finite(c.energy, field + ".energy_J")},
+                        {"duration_s", finite(c.duration, field + ".duration_s")},
+                        {"arrived_planning", c.arrivals(report.planning)},
+                        {"arrived_held_out", c.arrivals(report.heldOut)},
+                        {"members", members}};
+            }
+
+            /** The ensemble plan search: members, the chosen plan and the mean plan in every member. */
+            void addEnsembleFields(json &j, const EnsembleReport &report, const GeoFrame *geo)
+            {
+                json members = json::array();
+                for (std::size_t k = 0; k < report.sources.size(); ++k)
+                    members.push_back(
+                        {{"source", report.sources[k]},
+                         {"role", std::find(report.heldOut.begin(), report.heldOut.end(), k) == report.heldOut.end()
+                                      ? "planning"
+                                      : "held_out"}});
+                j["ensemble"] = {{"members", members},
+                                 {"min_arrival", finite(report.minArrival, "ensemble.min_arrival")},
+                                 {"candidates", report.candidates},
+                                 {"predicted_arrival", finite(report.predictedArrival, "ensemble.predicted_arrival")},
+                                 {"chosen", candidateToJson(report.chosen, report, "ensemble.chosen", geo)},
+                                 {"mean_plan", candidateToJson(report.meanPlan, report, "ensemble.mean_plan", geo)}};
+            }
+
             /** The energy-time front (with the deadline) and the departure trials, when there are. */
             void addSearchFields(json &j, const ResultExtras &extras)
             {
@@ -362,6 +417,12 @@ namespace ompl
                 }
             }
         }  // namespace
+
+        std::size_t EnsembleCandidate::arrivals(const std::vector<std::size_t> &which) const
+        {
+            return static_cast<std::size_t>(
+                std::count_if(which.begin(), which.end(), [&](std::size_t k) { return members.at(k).arrived; }));
+        }
 
         nlohmann::json planToJson(const Plan &plan, const Scenario *scenario, const ResultExtras &extras)
         {
@@ -408,6 +469,8 @@ namespace ompl
                     j["replay_trajectory_lonlat"] = replayLonLat;
             }
             addSearchFields(j, extras);
+            if (extras.ensemble)
+                addEnsembleFields(j, *extras.ensemble, geo);
 
             if (plan.discrete)
             {

@@ -64,6 +64,10 @@ namespace ompl
             ShooterSettings shooter;
             /** \brief The flow as forecast (time-varying or not). */
             FlowFieldPtr flow;
+            /** \brief The forecast ensemble, if any. */
+            std::optional<ForecastEnsemble> ensemble;
+            /** \brief Options of the ensemble plan search. */
+            EnsembleSpec ensembleSpec;
             /** \brief Bounds, seabed, islands, zones and land (never null). */
             EnvironmentPtr environment;
             /** \brief Start state. */

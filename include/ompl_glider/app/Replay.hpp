@@ -38,6 +38,10 @@ namespace ompl
         PlanReplay replayPlan(const Plan &plan, const FlowField &flow, const Mission &mission,
                               const IntegratorSettings &settings = IntegratorSettings{1e-9, 1e-9, 0.5, 10.0});
 
+        /** \brief How far (m) beyond the goal's tolerance a replay of \a plan may end and still count as arriving:
+            what independent integrations of the same chain differ by. */
+        double arrivalAllowance(const Plan &plan);
+
         /** \brief For a mission whose planner chooses its size-dependent settings from the scenario (its entry in
             PlannerRegistry::global() has scaleDefaults), the settings it will choose for the parameters its params
             leave out (chooseTimeOptimalDefaults) and the scales they come from, as summary lines ("defaults   ...");

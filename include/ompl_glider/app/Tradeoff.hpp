@@ -21,6 +21,9 @@ namespace ompl
             ResultExtras extras;
             /** \brief Lines for the summary: the departures chosen and the deadline search. */
             std::vector<std::string> notes;
+            /** \brief The flow the plan was planned in when it is not the mission's (an ensemble's trimmed mean);
+                null otherwise. Its consistency is checked there. */
+            FlowFieldPtr plannedIn;
         };
 
         /** \brief Plan \a mission (solveMission) and, for an energy mission, honour goal.arrive_by_s and
@@ -33,7 +36,8 @@ namespace ompl
               T; the fastest takes T'".
             - a **departure window** by sampling departures (departureCandidates) and planning each (with the
               deadline, if any); the least energy wins.
-            Each solve gets the mission's whole time limit. Other missions are solveMission with the replay track
+            Each solve gets the mission's whole time limit. A mission with a forecast ensemble is planOnEnsemble().
+            Other missions are solveMission with the replay track
             recorded. */
         MissionOutcome planMission(const Mission &mission);
 

@@ -41,6 +41,60 @@ namespace ompl
 
         /** \brief What result.json records beside the plan: the open-loop replay track, the energy-time front of
             an arrival deadline and the departures tried (docs/result-json.md). */
+        /** \brief How a plan fares in one forecast ensemble member, flown open loop from the start (replayPlan). */
+        struct MemberReplay
+        {
+            /** \brief True if it ends within the goal's tolerance without leaving the water. */
+            bool arrived{false};
+            /** \brief Distance (m) from its end to the goal. */
+            double goalDistance{0.0};
+            /** \brief True if it left the water (land, seabed, zone or bounds). */
+            bool grounded{false};
+            /** \brief The open-loop track [t, x, y, z] (the plots' fan). */
+            Trajectory track;
+        };
+
+        /** \brief One plan of an ensemble plan search and how it fares in every member. */
+        struct EnsembleCandidate
+        {
+            /** \brief The members whose mean flow it was planned in. */
+            std::vector<std::size_t> basis;
+            /** \brief True if it reaches the goal in the flow it was planned in. */
+            bool solved{false};
+            /** \brief Its energy (J) and duration (s): the same in every member, since the trims (or headings) are
+                flown open loop for the planned durations. */
+            double energy{0.0};
+            /** \brief See energy. */
+            double duration{0.0};
+            /** \brief Its replay in every member, by member index. */
+            std::vector<MemberReplay> members;
+
+            /** \brief How many of \a which it arrives in. */
+            std::size_t arrivals(const std::vector<std::size_t> &which) const;
+        };
+
+        /** \brief What an ensemble plan search found (docs/result-json.md, "ensemble"). */
+        struct EnsembleReport
+        {
+            /** \brief Where each member came from (file and realization). */
+            std::vector<std::string> sources;
+            /** \brief The members the search chose by; the rest are held out to measure the choice. */
+            std::vector<std::size_t> planning;
+            /** \brief See planning. */
+            std::vector<std::size_t> heldOut;
+            /** \brief ensemble.min_arrival (0: the most members). */
+            double minArrival{0.0};
+            /** \brief The plan chosen. */
+            EnsembleCandidate chosen;
+            /** \brief The plan made on the mean of the planning members (the baseline). */
+            EnsembleCandidate meanPlan;
+            /** \brief Every plan tried, in order (the first is meanPlan). */
+            std::size_t candidates{0};
+            /** \brief The chosen plan's predicted arrival probability: its arrival rate in the held-out members,
+                or in the planning members when none is held out. */
+            double predictedArrival{0.0};
+        };
+
         struct ResultExtras
         {
             /** \brief The plan's segments flown open loop in the true (time-varying) flow, [t, x, y, z]. */
@@ -51,6 +105,8 @@ namespace ompl
             std::vector<TradeoffPoint> front;
             /** \brief The departures a best-departure search tried. */
             std::vector<DepartureTrial> departures;
+            /** \brief The ensemble plan search, when the scenario has a flow ensemble. */
+            std::optional<EnsembleReport> ensemble;
         };
 
         /** \brief The pinned result.json document of a plan (docs/result-json.md). With a scenario it also records

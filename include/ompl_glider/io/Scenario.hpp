@@ -61,6 +61,26 @@ namespace ompl
             double memoryLimitMb{4096.0};
         };
 
+        /** \brief A forecast ensemble: members on one grid and their mean. */
+        struct ForecastEnsemble
+        {
+            /** \brief The members, in file order. */
+            std::vector<std::shared_ptr<FlowField>> members;
+            /** \brief Where each member came from. */
+            std::vector<std::string> sources;
+            /** \brief Pointwise mean of the members. */
+            std::shared_ptr<FlowField> mean;
+        };
+
+        /** \brief Options of the ensemble plan search (`ensemble`). */
+        struct EnsembleSpec
+        {
+            /** \brief The least fraction of members to arrive in (0: the most members). */
+            double minArrival{0.0};
+            /** \brief Members that plan (the first N; the rest are held out); 0: all. */
+            std::size_t planMembers{0};
+        };
+
         /** \brief A forecast issued during a mission (`flow.forecasts`): a replan at or after its issue time uses
             the newest one, as a forecast aggregation serves them. */
         struct IssuedForecast
@@ -123,6 +143,10 @@ namespace ompl
             std::shared_ptr<FlowField> flow;
             /** \brief Forecasts issued during the mission, by issue time (`flow.forecasts`); empty: the one flow. */
             std::vector<IssuedForecast> forecasts;
+            /** \brief The forecast ensemble (`flow.ensemble`). */
+            std::optional<ForecastEnsemble> ensemble;
+            /** \brief Options of the ensemble plan search. */
+            EnsembleSpec ensembleSpec;
             /** \brief The field the vehicle really meets (`truth`); null: the forecast. */
             std::shared_ptr<FlowField> truth;
             /** \brief Where the truth came from (a file, or the analytic type), for messages and outputs. */

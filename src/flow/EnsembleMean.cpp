@@ -1,0 +1,197 @@
+#include "ompl_glider/flow/EnsembleMean.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include "ompl_glider/flow/FlowFactory.hpp"
+#include "ompl_glider/flow/GriddedFlow.hpp"
+
+namespace ompl
+{
+    namespace glider
+    {
+        namespace
+        {
+            struct Weighted
+            {
+                std::vector<FlowFieldPtr> members;
+                std::vector<double> weights;  // normalised to sum 1
+            };
+
+            /** Averages the members' look-ups: for members that share no grid, at K look-ups per query. */
+            class AveragedFlow : public FlowField
+            {
+            public:
+                explicit AveragedFlow(Weighted weighted) : w_(std::move(weighted))
+                {
+                    timeVarying_ = std::any_of(w_.members.begin(), w_.members.end(),
+                                               [](const FlowFieldPtr &m) { return m->isTimeVarying(); });
+                    for (const FlowFieldPtr &m : w_.members)
+                    {
+                        const FlowExtent e = m->extent();
+                        extent_.lower = extent_.lower.cwiseMax(e.lower);
+                        extent_.upper = extent_.upper.cwiseMin(e.upper);
+                        extent_.timeBegin = std::max(extent_.timeBegin, e.timeBegin);
+                        extent_.timeEnd = std::min(extent_.timeEnd, e.timeEnd);
+                    }
+                }
+                Eigen::Vector3d velocity(const Eigen::Vector3d &p, double t) const override
+                {
+                    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+                    for (std::size_t k = 0; k < w_.members.size(); ++k)
+                        sum += w_.weights[k] * w_.members[k]->velocity(p, t);
+                    return sum;
+                }
+                bool isTimeVarying() const override { return timeVarying_; }
+                double maxSpeed() const override
+                {
+                    return bound([](const FlowField &m) { return m.maxSpeed(); });
+                }
+                double maxVerticalSpeed() const override
+                {
+                    return bound([](const FlowField &m) { return m.maxVerticalSpeed(); });
+                }
+                double maxSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const override
+                {
+                    return bound([&](const FlowField &m) { return m.maxSpeedIn(lower, upper); });
+                }
+                double maxVerticalSpeedIn(const Eigen::Vector3d &lower, const Eigen::Vector3d &upper) const override
+                {
+                    return bound([&](const FlowField &m) { return m.maxVerticalSpeedIn(lower, upper); });
+                }
+                FlowExtent extent() const override { return extent_; }
+                bool isLand(const Eigen::Vector3d &p) const override
+                {
+                    return std::any_of(w_.members.begin(), w_.members.end(),
+                                       [&](const FlowFieldPtr &m) { return m->isLand(p); });
+                }
+                std::string typeName() const override { return "ensemble mean"; }
+
+            private:
+                /** |sum w_k v_k| <= sum w_k |v_k|, so the weighted sum of the members' bounds is one. */
+                template <typename Bound>
+                double bound(const Bound &of) const
+                {
+                    double sum = 0.0;
+                    for (std::size_t k = 0; k < w_.members.size(); ++k)
+                        sum += w_.weights[k] * of(*w_.members[k]);
+                    return sum;
+                }
+
+                Weighted w_;
+                bool timeVarying_{false};
+                FlowExtent extent_;
+            };
+
+            bool sameGrid(const GriddedFlow &a, const GriddedFlow &b)
+            {
+                return a.times() == b.times() && a.depths() == b.depths() && a.ys() == b.ys() && a.xs() == b.xs() &&
+                       a.beyondWindow() == b.beyondWindow() && (a.mapping() == nullptr) == (b.mapping() == nullptr);
+            }
+
+            /** The averaged node values on the members' one grid, or null when they share none. */
+            FlowFieldPtr griddedMean(const Weighted &w)
+            {
+                std::vector<const GriddedFlow *> grids;
+                for (const FlowFieldPtr &m : w.members)
+                {
+                    const auto *g = dynamic_cast<const GriddedFlow *>(m.get());
+                    if (!g || !sameGrid(*g, *dynamic_cast<const GriddedFlow *>(w.members.front().get())))
+                        return nullptr;
+                    grids.push_back(g);
+                }
+                const GriddedFlow &first = *grids.front();
+                GriddedFlow::Grid grid;
+                grid.times = first.times();
+                grid.depths = first.depths();
+                grid.ys = first.ys();
+                grid.xs = first.xs();
+                const std::size_t nt = grid.times.size(), nz = grid.depths.size(), ny = grid.ys.size(),
+                                  nx = grid.xs.size();
+                const bool vertical = std::any_of(grids.begin(), grids.end(),
+                                                  [](const GriddedFlow *g) { return g->maxVerticalSpeed() > 0.0; });
+                grid.land.assign(nz * ny * nx, 0);
+                grid.u.assign(nt * nz * ny * nx, 0.0f);
+                grid.v.assign(grid.u.size(), 0.0f);
+                if (vertical)
+                    grid.w.assign(grid.u.size(), 0.0f);
+                std::size_t node = 0;
+                for (std::size_t iz = 0; iz < nz; ++iz)
+                    for (std::size_t iy = 0; iy < ny; ++iy)
+                        for (std::size_t ix = 0; ix < nx; ++ix, ++node)
+                            grid.land[node] =
+                                std::any_of(grids.begin(), grids.end(),
+                                            [&](const GriddedFlow *g) { return g->nodeIsLand(iz, iy, ix); });
+                std::size_t n = 0;
+                for (std::size_t it = 0; it < nt; ++it)
+                    for (std::size_t iz = 0; iz < nz; ++iz)
+                        for (std::size_t iy = 0; iy < ny; ++iy)
+                            for (std::size_t ix = 0; ix < nx; ++ix, ++n)
+                            {
+                                if (grid.land[n % grid.land.size()])
+                                    continue;
+                                Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+                                for (std::size_t k = 0; k < grids.size(); ++k)
+                                    sum += w.weights[k] * grids[k]->nodeVelocity(it, iz, iy, ix);
+                                grid.u[n] = static_cast<float>(sum.x());
+                                grid.v[n] = static_cast<float>(sum.y());
+                                if (vertical)
+                                    grid.w[n] = static_cast<float>(sum.z());
+                            }
+                return std::make_shared<GriddedFlow>(grid, first.beyondWindow(), "ensemble mean", first.mapping(),
+                                                     first.typeName());
+            }
+
+            /** The mean of uniform members is the uniform flow of their mean vector. */
+            FlowFieldPtr uniformMean(const Weighted &w)
+            {
+                Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+                for (std::size_t k = 0; k < w.members.size(); ++k)
+                {
+                    if (w.members[k]->typeName() != "uniform")
+                        return nullptr;
+                    sum += w.weights[k] * w.members[k]->velocity(Eigen::Vector3d::Zero(), 0.0);
+                }
+                return makeAnalyticFlow("uniform", {{"velocity", {sum.x(), sum.y(), sum.z()}}});
+            }
+        }  // namespace
+
+        FlowFieldPtr ensembleMean(const std::vector<FlowFieldPtr> &members, const std::vector<double> &weights)
+        {
+            if (members.empty())
+                throw std::invalid_argument("an ensemble mean needs at least one member");
+            if (weights.size() != members.size())
+                throw std::invalid_argument("an ensemble mean needs one weight per member");
+            double total = 0.0;
+            for (std::size_t k = 0; k < members.size(); ++k)
+            {
+                if (!members[k])
+                    throw std::invalid_argument("ensemble member " + std::to_string(k) + " is null");
+                if (!std::isfinite(weights[k]) || weights[k] < 0.0)
+                    throw std::invalid_argument("ensemble weight " + std::to_string(k) + " is negative or not finite");
+                total += weights[k];
+            }
+            if (!(total > 0.0))
+                throw std::invalid_argument("an ensemble mean needs a positive weight");
+            Weighted w;
+            for (std::size_t k = 0; k < members.size(); ++k)
+                if (weights[k] > 0.0)
+                {
+                    w.members.push_back(members[k]);
+                    w.weights.push_back(weights[k] / total);
+                }
+            if (w.members.size() == 1)
+                return w.members.front();
+            if (FlowFieldPtr mean = griddedMean(w))
+                return mean;
+            if (FlowFieldPtr mean = uniformMean(w))
+                return mean;
+            return std::make_shared<AveragedFlow>(std::move(w));
+        }
+
+        FlowFieldPtr ensembleMean(const std::vector<FlowFieldPtr> &members)
+        {
+            return ensembleMean(members, std::vector<double>(members.size(), 1.0));
+        }
+    }  // namespace glider
+}  // namespace ompl
