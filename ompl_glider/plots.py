@@ -10,6 +10,8 @@ Every function takes plain dicts as read from the files the command writes (docs
   inversions marked (the irregular sawtooth).
 - ``side_view_figure``: depth against x for planar (x-z) scenarios.
 - ``front_figure``: the energy-time front of an arrival deadline (energy against duration, the deadline marked).
+- ``ensemble_figure``: an ensemble plan search's fan: the chosen plan and the ensemble-mean plan flown open loop in
+  every member.
 - ``tdsp_figure``: travel-time functions and policies of TDSP nodes against departure time (small multiples).
 - ``benchmark_figures``: Planner Arena database plots (solved share, time, cost; cost against time).
 
@@ -644,6 +646,63 @@ def side_view_figure(result, flow=None):
     return fig
 
 
+# ------------------------------------------------------------------------------------------------ ensemble
+
+MEAN_PLAN = "#878787"
+
+
+def ensemble_figure(result, flow=None):
+    """The fan of an ensemble plan search (``ensemble``): the chosen plan and the plan on the ensemble mean, each
+    flown open loop in every member, beside each other; a member's track ends in a dot where it arrives and a cross
+    where it misses, and held-out members are dashed."""
+    ensemble = result.get("ensemble") or {}
+    if not ensemble.get("chosen"):
+        raise PlotError("no ensemble in the result")
+    xmin, xmax, ymin, ymax = _bounds(result, flow)
+    for key in ("chosen", "mean_plan"):
+        for member in ensemble[key]["members"]:
+            for row in member.get("track") or []:
+                xmin, xmax = min(xmin, row[1]), max(xmax, row[1])
+                ymin, ymax = min(ymin, row[2]), max(ymax, row[2])
+    units = _Axes(max(xmax - xmin, ymax - ymin), result.get("origin"))
+    s = units.scale
+    aspect = (ymax - ymin) / max(xmax - xmin, 1e-9)
+    fig, axes = plt.subplots(1, 2, figsize=(13, min(max(6.2 * aspect, 2.5), 8) + 1.2), sharex=True, sharey=True,
+                             constrained_layout=True)
+    roles = [m.get("role") for m in ensemble.get("members") or []]
+    total = len(roles)
+    for ax, key, colour, name in ((axes[0], "chosen", PATH, "chosen plan"),
+                                  (axes[1], "mean_plan", MEAN_PLAN, "plan on the ensemble mean")):
+        plan = ensemble[key]
+        _draw_environment(ax, result, flow, units)
+        for k, member in enumerate(plan["members"]):
+            track = np.array(member.get("track") or [], dtype=float)
+            if not len(track):
+                continue
+            held = k < total and roles[k] == "held_out"
+            ax.plot(track[:, 1] / s, track[:, 2] / s, color=colour, lw=1.0, alpha=0.7,
+                    ls=(0, (4, 2)) if held else "-", zorder=5)
+            ax.plot(track[-1, 1] / s, track[-1, 2] / s, "o" if member.get("arrived") else "X", ms=6, mfc=colour,
+                    mec="white", zorder=7)
+        _draw_start_goal(ax, result, units)
+        arrived = sum(1 for m in plan["members"] if m.get("arrived"))
+        ax.set_title("%s (mean of %d members): arrives in %d of %d" % (name, len(plan["basis"]), arrived,
+                                                                       len(plan["members"])), fontsize=10)
+        ax.set_xlim(xmin / s, xmax / s)
+        ax.set_ylim(ymin / s, ymax / s)
+        ax.set_aspect("equal")
+        ax.grid(True, alpha=0.3)
+        ax.set_xlabel(units.label("x"))
+    axes[0].set_ylabel(units.label("y"))
+    axes[0].legend(handles=[Line2D([], [], color=PATH, lw=1.0, label="member replay (dashed: held out)"),
+                            Line2D([], [], ls="", marker="o", mfc=PATH, mec="white", label="arrives"),
+                            Line2D([], [], ls="", marker="X", mfc=PATH, mec="white", label="misses")],
+                   loc="best", fontsize=8, framealpha=0.85)
+    fig.suptitle(_title(result) + "\nopen loop in each ensemble member; predicted arrival %.2f"
+                 % ensemble.get("predicted_arrival", 0.0), fontsize=11)
+    return fig
+
+
 # ------------------------------------------------------------------------------------------------ TDSP
 
 def front_figure(result):
@@ -904,6 +963,8 @@ def plot_result(result, out_dir, flow=None, dpi=150):
         written.append(_save(depth_profile_figure(result, flow), out_dir, "depth_profile.png", dpi))
     if (result.get("energy_time_front") or {}).get("points"):
         written.append(_save(front_figure(result), out_dir, "pareto.png", dpi))
+    if (result.get("ensemble") or {}).get("chosen"):
+        written.append(_save(ensemble_figure(result, flow), out_dir, "ensemble_fan.png", dpi))
     return written
 
 

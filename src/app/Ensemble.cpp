@@ -86,6 +86,27 @@ namespace ompl
             return out;
         }
 
+        std::string ensembleTable(const EnsembleReport &report)
+        {
+            auto cell = [](const MemberReplay &r)
+            {
+                const std::string miss =
+                    std::isfinite(r.goalDistance) ? formatNumber("%9.0f m", r.goalDistance) : std::string("        ? m");
+                return std::string(r.arrived ? "arrives " : r.grounded ? "grounds " : "misses  ") + miss;
+            };
+            std::string out = "  members     open loop in each member (end to goal):\n"
+                              "              member  role      chosen plan          mean plan            source\n";
+            for (std::size_t k = 0; k < report.chosen.members.size(); ++k)
+            {
+                const bool held = std::find(report.heldOut.begin(), report.heldOut.end(), k) != report.heldOut.end();
+                out += formatNumber("              %6.0f  ", static_cast<double>(k)) +
+                       (held ? "held out  " : "planning  ") + cell(report.chosen.members[k]) + "  " +
+                       cell(report.meanPlan.members[k]) + "  " +
+                       (k < report.sources.size() ? report.sources[k] : std::string()) + "\n";
+            }
+            return out;
+        }
+
         EnsembleOutcome planOnEnsemble(const Mission &mission)
         {
             if (!mission.ensemble || mission.ensemble->members.empty())

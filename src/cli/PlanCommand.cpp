@@ -9,6 +9,7 @@
 #include "ompl_glider/cli/CommandSupport.hpp"
 #include "ompl_glider/cli/Commands.hpp"
 #include <ompl/util/Console.h>
+#include "ompl_glider/app/Ensemble.hpp"
 #include "ompl_glider/app/ScenarioSummary.hpp"
 #include "ompl_glider/app/Solve.hpp"
 #include "ompl_glider/app/Tradeoff.hpp"
@@ -200,6 +201,8 @@ namespace ompl
                 for (const std::string &note : outcome.notes)
                     report += note + "\n";
                 report += planSummary(plan, check) + frontSummary(outcome.extras);
+                if (outcome.extras.ensemble)
+                    report += ensembleTable(*outcome.extras.ensemble);
                 if (hasSawtoothBaselines(scenario))
                 {
                     const auto table = sawtoothBaselines(scenario);

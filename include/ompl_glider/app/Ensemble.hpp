@@ -29,6 +29,10 @@ namespace ompl
             member's time window counts as a miss at an unknown distance (NaN). */
         MemberReplay replayInMember(const Plan &plan, const FlowField &member, const Mission &mission);
 
+        /** \brief The summary's table of \a report: each member's role and source, and whether the chosen plan and
+            the mean plan arrive there open loop, with the miss. */
+        std::string ensembleTable(const EnsembleReport &report);
+
         /** \brief Plan \a mission (which has an ensemble) for the most members, by trimmed means: plan in the mean
             of the planning members (the baseline); replay the plan open loop in every member; while some planning
             member is missed, drop from the mean the member missed farthest (a grounding is the farthest) and plan
