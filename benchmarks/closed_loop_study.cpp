@@ -1,8 +1,12 @@
-// The closed-loop study (issue 26): missions sampled in the demo EAC domain, each flown four ways in the demo truth
-// (open loop on the forecast, closed loop, closed loop with current assimilation, and the oracle that plans on the
-// truth), with the success rate, energy and time against the oracle's, replans and wall time.
+// The closed-loop study (issues 26 and 29): missions sampled in the demo EAC domain, each flown four ways in the demo
+// truth (open loop on the forecast, closed loop, closed loop with current assimilation, and the oracle that plans on
+// the truth), with the success rate, energy and time against the oracle's, replans and wall time. When the data has
+// the forecast ensembles, three more: the plan on the ensemble mean and the ensemble plan (docs/ensemble.md), each
+// flown open loop by its trims (what the ensemble search predicts arrival for), and the ensemble plan closed loop;
+// and the calibration of the ensemble plan's predicted arrival against its open-loop arrival in the truth.
 //   closed_loop_study --out DIR [--data DIR] [--missions M] [--seed S] [--shard i/N] [--time-limit S]
-//                     [--replan-time-limit S] [--follow exports|trims]
+//                     [--replan-time-limit S] [--ensemble-time-limit S] [--ensemble-replan-time-limit S]
+//                     [--follow exports|trims]
 //   closed_loop_study --merge DIR        DIR/study.md and DIR/study.json from every DIR/shard_*_of_*.json
 // Mission k's start, goal and departure depend only on (seed, k), and mission k belongs to shard k mod N, so any
 // split gives the same missions (docs/cluster.md).
@@ -40,6 +44,8 @@ namespace
         unsigned missions{120};
         unsigned long seed{1};
         double timeLimit{2.0}, replanTimeLimit{0.5};
+        // An ensemble search makes up to five plans: five times the time gives each what a single plan gets.
+        double ensembleTimeLimit{10.0}, ensembleReplanTimeLimit{2.5};
     };
 
     struct Candidate
@@ -94,6 +100,13 @@ namespace
         }
     }
 
+    std::string issueDate(int issue)
+    {
+        std::ostringstream d;
+        d << "202401" << (issue + 1 < 10 ? "0" : "") << issue + 1;
+        return d.str();
+    }
+
     std::string isoDay(double day)
     {
         const double epoch = *og::isoEpoch(og::demo::epochIso());
@@ -104,14 +117,14 @@ namespace
     std::string scenarioText(const Candidate &c, const std::string &data, double timeLimit)
     {
         const int issue = static_cast<int>(std::floor(c.departureDay));
-        std::ostringstream forecast;
-        forecast << "eac_forecast_202401" << (issue + 1 < 10 ? "0" : "") << issue + 1 << ".nc";
+        const std::string ensemble = data + "/eac_ensemble_" + issueDate(issue) + ".nc";
         std::ostringstream y;
         y.precision(10);
         y << "name: study\n"
           << "vehicle: {preset: slocum_g2_1000m, max_glide_change_deg: 110, max_heading_change_deg: 45}\n"
-          << "flow: {type: netcdf, path: " << data << "/" << forecast.str() << ", forecasts: " << data
-          << "/forecasts.yaml}\n"
+          << "flow: {type: netcdf, path: " << data << "/eac_forecast_" << issueDate(issue) << ".nc, forecasts: " << data
+          << "/forecasts.yaml" << (std::filesystem::exists(ensemble) ? ", ensemble: " + ensemble : std::string())
+          << "}\n"
           << "truth: {type: netcdf, path: " << data << "/eac_truth.nc}\n"
           << "departure_time: \"" << isoDay(c.departureDay) << "\"\n"
           << "origin: {lon: " << 0.5 * (c.lon0 + c.lon1) << ", lat: " << 0.5 * (c.lat0 + c.lat1) << "}\n"
@@ -159,8 +172,13 @@ namespace
                 og::SimulateOptions base;
                 base.follow = o.follow == "trims" ? og::FollowMode::Trims : og::FollowMode::Exports;
                 base.replanTimeLimit = o.replanTimeLimit;
+                // The four single-forecast ways plan without the ensembles.
+                og::Scenario plain = scenario;
+                plain.ensemble.reset();
+                for (og::IssuedForecast &f : plain.forecasts)
+                    f.ensemble.reset();
                 // The oracle plans (and replans) on the truth itself: feasible missions are those it completes.
-                og::Scenario oracle = scenario;
+                og::Scenario oracle = plain;
                 oracle.forecasts.clear();
                 oracle.flow = scenario.truth;
                 og::SimulateOptions open = base, assimilate = base;
@@ -168,17 +186,40 @@ namespace
                 assimilate.assimilateDac = true;
                 // A way that cannot fly (its first plan fails on the forecast) has not arrived.
                 using Way = std::tuple<const char *, const og::Scenario *, const og::SimulateOptions *>;
-                for (const auto &[key, s, options] :
-                     {Way{"oracle", &oracle, &base}, Way{"open_loop", &scenario, &open},
-                      Way{"closed_loop", &scenario, &base}, Way{"closed_loop_dac", &scenario, &assimilate}})
+                std::vector<Way> ways{Way{"oracle", &oracle, &base}, Way{"open_loop", &plain, &open},
+                                      Way{"closed_loop", &plain, &base}, Way{"closed_loop_dac", &plain, &assimilate}};
+                og::Scenario meanPlan = plain, robustOpen = scenario;
+                og::SimulateOptions trimsOpen = open, robustTrimsOpen = open, robustClosed = base;
+                if (scenario.ensemble)
+                {
+                    meanPlan.forecasts.clear();
+                    meanPlan.flow = scenario.ensemble->mean;
+                    robustOpen.forecasts.clear();
+                    trimsOpen.follow = og::FollowMode::Trims;
+                    robustTrimsOpen.follow = og::FollowMode::Trims;
+                    robustTrimsOpen.solve.timeLimit = o.ensembleTimeLimit;
+                    robustClosed.solve.timeLimit = o.ensembleTimeLimit;
+                    robustClosed.replanTimeLimit = o.ensembleReplanTimeLimit;
+                    ways.insert(ways.end(), {Way{"open_loop_mean", &meanPlan, &trimsOpen},
+                                             Way{"open_loop_robust", &robustOpen, &robustTrimsOpen},
+                                             Way{"closed_loop_robust", &scenario, &robustClosed}});
+                }
+                for (const auto &[key, s, options] : ways)
                 {
                     try
                     {
-                        row[key] = way(og::simulateScenario(*s, *options));
+                        const og::SimulationResult r = og::simulateScenario(*s, *options);
+                        row[key] = way(r);
+                        row[key]["plan_energy_J"] = r.firstPlan.energy.total();
+                        if (r.firstResult.contains("ensemble"))
+                            row[key]["predicted_arrival"] = r.firstResult["ensemble"]["predicted_arrival"];
                     }
                     catch (const og::InputError &e)
                     {
-                        row[key] = {{"arrived", false}, {"end", "no_plan"}, {"error", e.what()}, {"replans", 0},
+                        row[key] = {{"arrived", false},
+                                    {"end", "no_plan"},
+                                    {"error", e.what()},
+                                    {"replans", 0},
                                     {"wall_s", 0.0}};
                     }
                 }
@@ -190,10 +231,15 @@ namespace
             std::cerr << "mission " << k << ": " << row.dump() << "\n";
             rows.push_back(row);
         }
-        const json shard = {
-            {"shard", o.shard},   {"missions", o.missions},      {"seed", o.seed},
-            {"follow", o.follow}, {"time_limit_s", o.timeLimit}, {"replan_time_limit_s", o.replanTimeLimit},
-            {"rows", rows}};
+        const json shard = {{"shard", o.shard},
+                            {"missions", o.missions},
+                            {"seed", o.seed},
+                            {"follow", o.follow},
+                            {"time_limit_s", o.timeLimit},
+                            {"replan_time_limit_s", o.replanTimeLimit},
+                            {"ensemble_time_limit_s", o.ensembleTimeLimit},
+                            {"ensemble_replan_time_limit_s", o.ensembleReplanTimeLimit},
+                            {"rows", rows}};
         og::writeFileAtomically(o.out + "/shard_" + std::to_string(index) + "_of_" + std::to_string(count) + ".json",
                                 shard.dump(1) + "\n");
     }
@@ -216,6 +262,71 @@ namespace
         std::sort(v.begin(), v.end());
         const std::size_t n = v.size();
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    }
+
+    /** The ensemble plan against the mean plan, open loop in the truth, and the calibration of its predicted
+        arrival (Brier score and reliability table), into \a md; null when no mission has the ensemble ways. */
+    json ensembleCalibration(const std::vector<const json *> &feasible, std::ostringstream &md)
+    {
+        std::vector<std::pair<double, bool>> forecasts;  // (predicted, arrived)
+        std::vector<double> energyRatio;
+        for (const json *row : feasible)
+        {
+            if (!row->contains("open_loop_robust") || !row->contains("open_loop_mean"))
+                continue;
+            const json &robust = row->at("open_loop_robust"), &mean = row->at("open_loop_mean");
+            if (robust.contains("predicted_arrival"))
+                forecasts.emplace_back(robust["predicted_arrival"].get<double>(), robust.value("arrived", false));
+            if (robust.contains("plan_energy_J") && mean.contains("plan_energy_J") &&
+                mean["plan_energy_J"].get<double>() > 0.0)
+                energyRatio.push_back(robust["plan_energy_J"].get<double>() / mean["plan_energy_J"].get<double>());
+        }
+        if (forecasts.empty())
+            return nullptr;
+        double brier = 0.0, climatology = 0.0;
+        for (const auto &[p, o] : forecasts)
+        {
+            brier += (p - (o ? 1.0 : 0.0)) * (p - (o ? 1.0 : 0.0));
+            climatology += o ? 1.0 : 0.0;
+        }
+        const double n = static_cast<double>(forecasts.size());
+        brier /= n;
+        climatology /= n;
+        const double reference = climatology * (1.0 - climatology);
+        md << "\n**Ensemble plan against the mean plan** (both open loop by their trims in the truth): median plan "
+              "energy ratio (ensemble / mean) "
+           << og::formatNumber("%.3f", median(energyRatio)) << " over " << energyRatio.size() << " missions.\n\n"
+           << "**Calibration** of the ensemble plan's predicted arrival against its open-loop arrival in the truth, "
+           << forecasts.size() << " missions: Brier score " << og::formatNumber("%.3f", brier)
+           << " (always predicting the observed rate " << og::formatNumber("%.3f", climatology) << " scores "
+           << og::formatNumber("%.3f", reference) << ").\n\n"
+           << "| predicted | missions | mean predicted | arrived |\n|---|---|---|---|\n";
+        const std::vector<double> edges{0.0, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0 + 1e-9};
+        json bins = json::array();
+        for (std::size_t b = 0; b + 1 < edges.size(); ++b)
+        {
+            double count = 0.0, predicted = 0.0, arrived = 0.0;
+            for (const auto &[p, o] : forecasts)
+                if (p >= edges[b] && p < edges[b + 1])
+                {
+                    count += 1.0;
+                    predicted += p;
+                    arrived += o ? 1.0 : 0.0;
+                }
+            md << og::formatNumber("| %.1f", edges[b]) << og::formatNumber("-%.1f | ", std::min(1.0, edges[b + 1]))
+               << count << " | " << (count > 0 ? og::formatNumber("%.2f", predicted / count) : std::string("–"))
+               << " | " << (count > 0 ? og::formatNumber("%.2f", arrived / count) : std::string("–")) << " |\n";
+            bins.push_back({{"from", edges[b]},
+                            {"to", std::min(1.0, edges[b + 1])},
+                            {"missions", count},
+                            {"mean_predicted", count > 0 ? json(predicted / count) : json(nullptr)},
+                            {"arrived_rate", count > 0 ? json(arrived / count) : json(nullptr)}});
+        }
+        return {{"missions", forecasts.size()},
+                {"brier", brier},
+                {"climatology_brier", reference},
+                {"median_energy_ratio_robust_over_mean", median(energyRatio)},
+                {"reliability", bins}};
     }
 
     void runMerge(const std::string &dir)
@@ -246,13 +357,18 @@ namespace
             {"open_loop", "open loop on the forecast"},
             {"closed_loop", "closed loop"},
             {"closed_loop_dac", "closed loop + assimilation"},
-            {"oracle", "oracle (planned on the truth)"}};
+            {"oracle", "oracle (planned on the truth)"},
+            {"open_loop_mean", "open loop, trims: plan on the ensemble mean"},
+            {"open_loop_robust", "open loop, trims: ensemble plan"},
+            {"closed_loop_robust", "closed loop, ensemble plans"}};
         std::ostringstream md;
         md << "| way | arrived | rate (95% Wilson) | median energy / oracle | median time / oracle | replans per "
               "mission | wall per mission (s) |\n|---|---|---|---|---|---|---|\n";
         json table = json::array();
         for (const auto &[key, title] : ways)
         {
+            if (std::none_of(feasible.begin(), feasible.end(), [&](const json *row) { return row->contains(key); }))
+                continue;
             double arrived = 0.0;
             std::vector<double> energy, time, replans, wall;
             for (const json *row : feasible)
@@ -292,9 +408,12 @@ namespace
            << feasible.size() << " of " << rows.size() << " sampled missions are feasible (the oracle arrives); "
            << errors << " could not be set up. Ratios are over the missions where both that way and the oracle "
            << "arrive.\n";
+        const json calibration = ensembleCalibration(feasible, md);
         og::writeFileAtomically(dir + "/study.md", md.str());
-        og::writeFileAtomically(dir + "/study.json",
-                                json{{"settings", settings}, {"table", table}, {"rows", rows}}.dump(1) + "\n");
+        og::writeFileAtomically(
+            dir + "/study.json",
+            json{{"settings", settings}, {"table", table}, {"calibration", calibration}, {"rows", rows}}.dump(1) +
+                "\n");
         std::cout << md.str();
     }
 }  // namespace
@@ -311,6 +430,9 @@ int main(int argc, char **argv)
     app.add_option("--shard", o.shard, "This shard i/N (missions k with k mod N = i)");
     app.add_option("--time-limit", o.timeLimit, "First plan's time limit (s)");
     app.add_option("--replan-time-limit", o.replanTimeLimit, "Each replan's time limit (s)");
+    app.add_option("--ensemble-time-limit", o.ensembleTimeLimit, "An ensemble search's first plan time limit (s)");
+    app.add_option("--ensemble-replan-time-limit", o.ensembleReplanTimeLimit,
+                   "An ensemble search's time limit at each replan (s)");
     app.add_option("--follow", o.follow, "exports or trims")->check(CLI::IsMember({"exports", "trims"}));
     app.add_option("--merge", o.merge, "Merge the shard files of this directory");
     app.add_option("--scenario", o.scenario, "Print mission K's scenario (YAML) and exit, to fly it by hand");

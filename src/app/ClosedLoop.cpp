@@ -175,11 +175,14 @@ namespace ompl
                 return env.withBounds(lower, upper);
             }
 
-            /** The scenario as a replan sees it: from \a start at \a departure on \a flow, in \a world. */
+            /** The scenario as a replan sees it: from \a start at \a departure on \a flow (with \a ensemble, if any),
+                in \a world. */
             Scenario replanScenario(const Scenario &scenario, const Eigen::Vector3d &start, double departure,
-                                    const std::shared_ptr<FlowField> &flow, const Environment &world)
+                                    const std::shared_ptr<FlowField> &flow,
+                                    const std::optional<ForecastEnsemble> &ensemble, const Environment &world)
             {
                 Scenario s = scenario;
+                s.ensemble = ensemble;
                 s.environment = replanEnvironment(scenario, world, start.head<2>());
                 s.start.position = start;
                 s.start.position.z() =
@@ -252,6 +255,7 @@ namespace ompl
             {
                 Scenario firstScenario = scenario;
                 firstScenario.flow = first.flow;
+                firstScenario.ensemble = first.ensemble;
                 const auto planStart = Clock::now();
                 PlanPackage current = planPackage(firstScenario, options.solve, out.follow, estimate);
                 report(options, "first plan (" + current.plan.planner + ", " + first.path +
@@ -427,7 +431,10 @@ namespace ompl
                     ++out_.replans;
                     try
                     {
-                        Scenario s = replanScenario(scenario_, from, state_.t, flow, world_);
+                        // A corrected forecast plans alone: the members' errors are not what the measurements
+                        // correct.
+                        Scenario s = replanScenario(scenario_, from, state_.t, flow,
+                                                    assimilate_ ? std::nullopt : forecast.ensemble, world_);
                         // The replan's forecast over the dive just measured: its level is what the measurement
                         // corrects.
                         const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
@@ -516,7 +523,7 @@ namespace ompl
         IssuedForecast forecastAt(const Scenario &scenario, double t)
         {
             if (scenario.forecasts.empty())
-                return IssuedForecast{"the scenario's flow", scenario.departureTime, scenario.flow};
+                return IssuedForecast{"the scenario's flow", scenario.departureTime, scenario.flow, scenario.ensemble};
             const IssuedForecast *best = nullptr;
             for (const IssuedForecast &f : scenario.forecasts)
                 if (f.issued <= t + 1e-6)

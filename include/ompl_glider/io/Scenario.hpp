@@ -91,6 +91,8 @@ namespace ompl
             double issued{0.0};
             /** \brief The field, on the scenario's clock; held beyond its last time (persistence past the horizon). */
             std::shared_ptr<FlowField> flow;
+            /** \brief The ensemble issued with it (the entry's `ensemble`), if any. */
+            std::optional<ForecastEnsemble> ensemble;
         };
 
         /** \brief How `ompl_glider simulate` flies a mission (`simulate` and `replan` blocks; docs/simulate.md). */
