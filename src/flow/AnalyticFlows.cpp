@@ -139,6 +139,7 @@ namespace ompl
                 bool isTimeVarying() const override { return false; }
                 double maxSpeed() const override { return v_.norm(); }
                 double maxVerticalSpeed() const override { return std::abs(v_.z()); }
+                std::optional<Eigen::Vector3d> uniformVelocity() const override { return v_; }
                 std::string typeName() const override { return "uniform"; }
 
             private:

@@ -148,9 +148,10 @@ namespace ompl
                 Eigen::Vector3d sum = Eigen::Vector3d::Zero();
                 for (std::size_t k = 0; k < w.members.size(); ++k)
                 {
-                    if (w.members[k]->typeName() != "uniform")
+                    const std::optional<Eigen::Vector3d> uniform = w.members[k]->uniformVelocity();
+                    if (!uniform)
                         return nullptr;
-                    sum += w.weights[k] * w.members[k]->velocity(Eigen::Vector3d::Zero(), 0.0);
+                    sum += w.weights[k] * *uniform;
                 }
                 return makeAnalyticFlow("uniform", {{"velocity", {sum.x(), sum.y(), sum.z()}}});
             }

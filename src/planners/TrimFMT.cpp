@@ -322,13 +322,14 @@ namespace ompl
                 OMPL_ERROR("%s: no valid start state", getName().c_str());
                 return ompl::base::PlannerStatus::INVALID_START;
             }
-            if (planningFlow_ && planningFlow_->typeName() == "uniform" && !planningFlow_->isTimeVarying())
-                im.bound_.uniformCurrent_ = planningFlow_->velocity(start.position, departureTime_).head<2>();
+            if (planningFlow_)
+                if (const std::optional<Eigen::Vector3d> uniform = planningFlow_->uniformVelocity())
+                    im.bound_.uniformCurrent_ = uniform->head<2>();
             lowerBound_ = im.bound_.costToGo(im.start(), problem.startAttitude_.glideAngle < 0.0);
             if (problem.gliderGoal_ && planningFlow_)
-                if (const std::string proof = trimfmt::uniformCurrentProof(
-                        *planningFlow_, space->model(), im.start(), problem.gliderGoal_->position(),
-                        problem.gliderGoal_->tolerance(), departureTime_);
+                if (const std::string proof =
+                        trimfmt::uniformCurrentProof(*planningFlow_, space->model(), im.start(),
+                                                     problem.gliderGoal_->position(), problem.gliderGoal_->tolerance());
                     !proof.empty())
                 {
                     unreachable_ = proof;

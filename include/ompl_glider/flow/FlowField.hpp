@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace ompl
@@ -68,6 +69,9 @@ namespace ompl
                 current. */
             virtual bool isLand(const Eigen::Vector3d & /*p*/) const { return false; }
 
+            /** \brief The one velocity of a uniform current (the same everywhere and always), or nothing: closed-form
+                bounds and proofs hold only for such a field, whatever its name. */
+            virtual std::optional<Eigen::Vector3d> uniformVelocity() const { return std::nullopt; }
             /** \brief A short human-readable name of the field type, e.g. "uniform" or "netcdf". */
             virtual std::string typeName() const = 0;
         };

@@ -30,12 +30,12 @@ namespace ompl
             }
 
             std::string uniformCurrentProof(const FlowField &flow, const GliderModel &model,
-                                            const Eigen::Vector3d &start, const Eigen::Vector3d &goal, double tolerance,
-                                            double time)
+                                            const Eigen::Vector3d &start, const Eigen::Vector3d &goal, double tolerance)
             {
-                if (flow.typeName() != "uniform" || flow.isTimeVarying())
+                const std::optional<Eigen::Vector3d> uniform = flow.uniformVelocity();
+                if (!uniform)
                     return "";
-                const Eigen::Vector2d c = flow.velocity(start, time).head<2>();
+                const Eigen::Vector2d c = uniform->head<2>();
                 const Eigen::Vector2d offset = (goal - start).head<2>();
                 const double distance = offset.norm(), speed = c.norm();
                 if (distance <= tolerance || !(speed > 0.0))

@@ -26,8 +26,8 @@ namespace ompl
                 asin(tolerance / distance) about its bearing; if the disk stays at least u from that cone, no mix of
                 trims, durations and headings ends there. Other flows get no proof. */
             std::string uniformCurrentProof(const FlowField &flow, const GliderModel &model,
-                                            const Eigen::Vector3d &start, const Eigen::Vector3d &goal, double tolerance,
-                                            double time);
+                                            const Eigen::Vector3d &start, const Eigen::Vector3d &goal,
+                                            double tolerance);
 
             /** \brief The admissible lower bound on the energy still to pay (hotel load at the top ground speed, and
                 the pumping that the depth band and the flattest glide force over the remaining distance). */
