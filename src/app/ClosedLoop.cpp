@@ -196,11 +196,29 @@ namespace ompl
                 return s;
             }
 
+            /** The nodes of \a plan after the one nearest (horizontally) to \a fix: the route still ahead of a vehicle
+                that surfaced there, a replan's warm start. */
+            std::vector<Eigen::Vector3d> routeAhead(const Plan &plan, const Eigen::Vector3d &fix)
+            {
+                std::vector<Eigen::Vector3d> ahead;
+                if (plan.waypoints.empty())
+                    return ahead;
+                std::size_t nearest = 0;
+                for (std::size_t i = 1; i < plan.waypoints.size(); ++i)
+                    if ((plan.waypoints[i].state.position - fix).head<2>().norm() <
+                        (plan.waypoints[nearest].state.position - fix).head<2>().norm())
+                        nearest = i;
+                for (std::size_t i = nearest + 1; i < plan.waypoints.size(); ++i)
+                    ahead.push_back(plan.waypoints[i].state.position);
+                return ahead;
+            }
+
             PlanPackage planPackage(const Scenario &scenario, const SolveOptions &solve, FollowMode follow,
-                                    const Eigen::Vector2d &reference)
+                                    const Eigen::Vector2d &reference, std::vector<Eigen::Vector3d> warmStart = {})
             {
                 PlanPackage package;
-                const Mission mission = makeMission(scenario, solve);
+                Mission mission = makeMission(scenario, solve);
+                mission.warmStart = std::move(warmStart);
                 const MissionOutcome outcome = planMission(mission);
                 package.plan = outcome.plan;
                 package.result = planToJson(outcome.plan, &scenario, outcome.extras);
@@ -439,7 +457,8 @@ namespace ompl
                         // corrects.
                         const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
                                                                       record.fix.head<2>(), diveStartTime_, record.t);
-                        PlanPackage next = planPackage(s, solve, out_.follow, reference);
+                        PlanPackage next =
+                            planPackage(s, solve, out_.follow, reference, routeAhead(current_.plan, record.fix));
                         record.replanSeconds = secondsSince(replanStart);
                         adopt(std::move(next), forecast, record);
                     }

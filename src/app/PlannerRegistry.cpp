@@ -39,8 +39,9 @@ namespace ompl
             }
 
             /** The chain as a Plan built in \a flow, with the fields every extractor fills the same way. */
-            Plan chainPlan(const PlannerInputs &inputs, const FlowFieldPtr &flow, const std::vector<VehicleState> &nodes,
-                           const std::vector<PlanLeg> &legs, bool exact, const std::string &name, std::size_t shots)
+            Plan chainPlan(const PlannerInputs &inputs, const FlowFieldPtr &flow,
+                           const std::vector<VehicleState> &nodes, const std::vector<PlanLeg> &legs, bool exact,
+                           const std::string &name, std::size_t shots)
             {
                 const TrimShooter &shooter = inputs.context().cache->shooter();
                 const PlanBuilder builder(shooter.model(), shooter.energyModel(), flow, shooter.settings().integrator);
@@ -73,15 +74,21 @@ namespace ompl
             {
                 const Mission &mission = *inputs.mission;
                 const auto &shooter = inputs.context().cache->shooterPtr();
+                std::shared_ptr<TrimFMT> planner;
                 if (!mission.flow->isTimeVarying())
-                    return std::make_shared<TrimFMT>(si, shooter, mission.departureTime);
-                auto forecast =
-                    std::make_shared<const TrimShooter>(shooter->model(), shooter->energyModel(), mission.flow,
-                                                        shooter->environment(), shooter->settings());
-                auto planner = std::make_shared<TrimFMT>(
-                    si, forecast, mission.departureTime,
-                    mission.frozenFlowTime ? frozenFlow(mission.flow, *mission.frozenFlowTime) : inputs.planningFlow());
-                planner->setFrozen(mission.frozenFlowTime.has_value());
+                    planner = std::make_shared<TrimFMT>(si, shooter, mission.departureTime);
+                else
+                {
+                    auto forecast =
+                        std::make_shared<const TrimShooter>(shooter->model(), shooter->energyModel(), mission.flow,
+                                                            shooter->environment(), shooter->settings());
+                    planner = std::make_shared<TrimFMT>(si, forecast, mission.departureTime,
+                                                        mission.frozenFlowTime
+                                                            ? frozenFlow(mission.flow, *mission.frozenFlowTime)
+                                                            : inputs.planningFlow());
+                    planner->setFrozen(mission.frozenFlowTime.has_value());
+                }
+                planner->setWarmStart(mission.warmStart);
                 return planner;
             }
 
@@ -223,7 +230,8 @@ namespace ompl
                 legs.push_back({shot->trim, shot->duration});
                 nodes.push_back(next);
             }
-            return chainPlan(inputs, inputs.planningFlow(), nodes, legs, pdef->hasExactSolution(), planner.getName(), shots);
+            return chainPlan(inputs, inputs.planningFlow(), nodes, legs, pdef->hasExactSolution(), planner.getName(),
+                             shots);
         }
 
         Plan planFromControlPath(const ompl::base::Planner &planner, const PlannerInputs &inputs)
@@ -244,7 +252,8 @@ namespace ompl
                 legs.push_back({GliderControlSpace::toTrim(path->getControl(i)), path->getControlDuration(i)});
                 nodes.push_back(space.toVehicleState(path->getState(i + 1)));
             }
-            return chainPlan(inputs, inputs.planningFlow(), nodes, legs, pdef->hasExactSolution(), planner.getName(), shots);
+            return chainPlan(inputs, inputs.planningFlow(), nodes, legs, pdef->hasExactSolution(), planner.getName(),
+                             shots);
         }
 
         PlannerRegistry PlannerRegistry::withDefaults()

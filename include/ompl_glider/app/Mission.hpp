@@ -89,6 +89,9 @@ namespace ompl
             unsigned long seed{1};
             /** \brief Planner parameters in the order they are set: planner.params, then the overrides. */
             std::vector<PlannerSetting> params;
+            /** \brief Positions (m) of an earlier plan still ahead, which a replan's TrimFMT starts from
+                (TrimFMT::setWarmStart); empty for a first plan. */
+            std::vector<Eigen::Vector3d> warmStart;
             /** \brief Plan in the flow frozen at this time instead of the true one (thesis 7.2's static
                 comparisons; planner.params.frozen_flow_time_s), then replay the plan in the true flow. */
             std::optional<double> frozenFlowTime;

@@ -191,6 +191,12 @@ namespace ompl
             void setShotSeeds(unsigned int n) { shotSeeds_ = n; }
             /** \brief Glide angles of the shooter's seed table. */
             unsigned int getShotSeeds() const { return shotSeeds_; }
+            /** \brief Positions (m) of an earlier plan still ahead (a replan's previous plan, from its new start):
+                the first batch includes them beside its own samples, so the replan's search has the old route's
+                edges to start from. Not a grid's: a grid is the positions asked for, nothing else. */
+            void setWarmStart(std::vector<Eigen::Vector3d> positions) { warmStart_ = std::move(positions); }
+            /** \brief The warm start's positions. */
+            const std::vector<Eigen::Vector3d> &getWarmStart() const { return warmStart_; }
             /** \brief Seed of the sample generators. */
             void setSeed(unsigned long seed) { seed_ = seed; }
             /** \brief Seed of the sample generators. */
@@ -284,6 +290,7 @@ namespace ompl
             double timeStep_{0.0};
             FlowFieldPtr planningFlow_;
             std::string sampler_{"auto"};
+            std::vector<Eigen::Vector3d> warmStart_;
             unsigned int numPositions_{0};
             unsigned int depthLevels_{0};
             Eigen::Vector3d gridSpacing_{50.0, 50.0, 10.0};

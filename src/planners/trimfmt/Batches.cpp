@@ -24,6 +24,8 @@ namespace ompl
                 im.glides_.fly(im.start(), departureTime_, im.problem_.startAttitude_, im.chainLegs_, ptc);
             for (const auto &glide : chain)
                 first.push_back(glide.end);
+            if (sampler_ != "grid")
+                first.insert(first.end(), warmStart_.begin(), warmStart_.end());
             // Flown leg by leg, the chain is a first plan when it reaches the goal: the search then only needs to beat
             // it, and prunes everything that cannot.
             if (!chain.empty() && goal && im.problem_.goalDistance(chain.back().end) <= goal->tolerance())
