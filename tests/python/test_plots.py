@@ -199,6 +199,38 @@ def test_energy_time_front_gives_pareto_png(tmp_path, fixture_result):
         plots.front_figure(fixture_result)
 
 
+def test_ensemble_fan_draws_every_member_of_both_plans(tmp_path, fixture_result):
+    result = dict(fixture_result)
+    traj = np.asarray(result["trajectory"], dtype=float)
+
+    def plan(offsets, arrived):
+        members = []
+        for k, (dy, ok) in enumerate(zip(offsets, arrived)):
+            drift = np.linspace(0.0, dy, len(traj))
+            track = np.column_stack([traj[:, 0], traj[:, 1], traj[:, 2] + drift, traj[:, 3]])
+            members.append({"arrived": ok, "grounded": False, "miss_m": abs(dy), "track": track.tolist()})
+        return {"basis": [0, 1, 2], "solved": True, "energy_J": 1.0, "duration_s": 1.0,
+                "arrived_planning": sum(arrived[:3]), "arrived_held_out": sum(arrived[3:]), "members": members}
+
+    result["ensemble"] = {
+        "members": [{"source": "m%d" % k, "role": "planning" if k < 3 else "held_out"} for k in range(4)],
+        "min_arrival": 0.0, "candidates": 2, "predicted_arrival": 0.5,
+        "chosen": plan([10.0, -20.0, 30.0, 900.0], [True, True, True, False]),
+        "mean_plan": plan([400.0, -500.0, 600.0, 700.0], [False, False, False, False])}
+    written = plots.plot_file(write(tmp_path / "result.json", result), str(tmp_path / "png"), dpi=DPI)
+    fan = [p for p in written if p.endswith("ensemble_fan.png")]
+    assert fan
+    check_png(fan[0])
+    fig = plots.ensemble_figure(result, None)
+    for ax, arrivals in zip(fig.axes[:2], ("arrives in 3 of 4", "arrives in 0 of 4")):
+        assert arrivals in ax.get_title()
+        # One line and one end marker per member.
+        ends = [line for line in ax.get_lines() if line.get_marker() in ("o", "X") and len(line.get_xdata()) == 1]
+        assert len([e for e in ends if e.get_marker() == "X"]) >= (1 if "3 of 4" in arrivals else 4)
+    with pytest.raises(plots.PlotError):
+        plots.ensemble_figure(fixture_result)
+
+
 def _calls(function):
     """The calls of plots.function in plots.py's source."""
     with open(plots.__file__) as f:
