@@ -516,7 +516,7 @@ namespace ompl
         IssuedForecast forecastAt(const Scenario &scenario, double t)
         {
             if (scenario.forecasts.empty())
-                return IssuedForecast{"the scenario's flow", scenario.departureTime, scenario.flow};
+                return IssuedForecast{"the scenario's flow", scenario.departureTime, scenario.flow, scenario.ensemble};
             const IssuedForecast *best = nullptr;
             for (const IssuedForecast &f : scenario.forecasts)
                 if (f.issued <= t + 1e-6)

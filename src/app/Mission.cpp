@@ -128,6 +128,8 @@ namespace ompl
             m.shooter.maxGlideChange = scenario.maxGlideChange;
             m.shooter.maxHeadingChange = scenario.maxHeadingChange;
             m.flow = scenario.flow;
+            m.ensemble = scenario.ensemble;
+            m.ensembleSpec = scenario.ensembleSpec;
             m.environment = scenario.environment;
             m.start = scenario.start;
             m.goal = scenario.goal;

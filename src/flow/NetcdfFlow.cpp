@@ -129,7 +129,23 @@ namespace ompl
                 std::vector<int> dims;
                 Axis time, depth, lat, lon;
                 double timeScale{1.0}, timeEpoch{0.0};
+                /** The ensemble-member dimension: its position among dims (-1: none), name and length. */
+                int memberPosition{-1};
+                std::string memberName;
+                std::size_t memberCount{1};
             };
+
+            /** A dimension numbering ensemble members: its coordinate's CF standard_name realization, or the name
+                real products give it (CF's realization, member, ensemble, ECMWF's number). */
+            bool isMemberDimension(const File &file, int dim)
+            {
+                static const std::vector<std::string> names{"realization", "member", "ensemble", "number"};
+                if (std::find(names.begin(), names.end(), netcdf::lower(file.dimensionName(dim))) != names.end())
+                    return true;
+                const auto coordinate = file.coordinateVariable(dim);
+                return coordinate &&
+                       netcdf::lower(file.text(*coordinate, "standard_name").value_or("")) == "realization";
+            }
 
             /** ROMS and CROCO write their native grid: terrain-following s-levels (s_rho, s_w), 2-D lon/lat and
                 C-grid staggered u, v (xi_u, eta_v, ...). None of that maps onto the regular lon/lat/z grid here, so
@@ -167,6 +183,16 @@ namespace ompl
                 {
                     const int dim = layout.dims[i];
                     const std::string dimName = file.dimensionName(dim);
+                    if (isMemberDimension(file, dim))
+                    {
+                        if (layout.memberPosition >= 0)
+                            file.fail("variable '" + name + "' has two ensemble-member dimensions ('" +
+                                      layout.memberName + "' and '" + dimName + "')");
+                        layout.memberPosition = static_cast<int>(i);
+                        layout.memberName = dimName;
+                        layout.memberCount = file.dimensionLength(dim);
+                        continue;
+                    }
                     const auto coordinate = file.coordinateVariable(dim);
                     if (!coordinate)
                     {
@@ -315,111 +341,151 @@ namespace ompl
             return departureOf(options, timeEpochs(layoutOf(file, u, 0.0)));
         }
 
+        namespace
+        {
+            /** Every member of a current file (one when it has no member dimension; \a ensemble false refuses a
+                member dimension), each a gridded flow named by its source: the path, or "PATH[DIM=K]" for member K
+                of an ensemble file. */
+            NetcdfMembers loadMembers(const NetcdfFlowOptions &options, const GeoFrame &frame, bool ensemble)
+            {
+                const File file(options.path);
+                refuseNativeModelGrid(file);
+                const auto [u, v] = horizontalComponents(file, options);
+                const auto w = findComponent(file, options.wName, "w", {"upward_sea_water_velocity"},
+                                             {"w", "wo", "water_w"}, false);
+                std::vector<int> components{u, v};
+                if (w)
+                    components.push_back(*w);
+                const Layout layout = layoutOf(file, u, frame.lon0());
+                for (int c : components)
+                {
+                    checkVelocityUnits(file, c);
+                    if (file.dimensions(c) != layout.dims)
+                        file.fail("variables '" + file.variableName(u) + "' and '" + file.variableName(c) +
+                                  "' have different dimensions");
+                }
+                const bool members = layout.memberPosition >= 0;
+                if (members && !ensemble)
+                    file.fail("dimension '" + layout.memberName + "' numbers " + std::to_string(layout.memberCount) +
+                              " ensemble members: load the file as an ensemble (flow.ensemble), not as one field");
+                if (members && layout.memberCount < 2)
+                    file.fail("dimension '" + layout.memberName + "' holds " + std::to_string(layout.memberCount) +
+                              " member; an ensemble needs at least 2");
+
+                // Scenario time 0 is the departure epoch.
+                const std::vector<double> epochs = timeEpochs(layout);
+                const double departure = departureOf(options, epochs);
+
+                GriddedFlow::Grid axes;
+                for (std::size_t k = 0; k < layout.time.size(); ++k)
+                    axes.times.push_back(epochs.empty() ? 0.0 : epochs[layout.time.fileIndex(k)] - departure);
+                axes.depths = layout.depth.values.empty() ? std::vector<double>{0.0} : layout.depth.sorted();
+                axes.ys = layout.lat.sorted();
+                axes.xs = layout.lon.sorted();
+                // One forecast time (the commonest download) is a steady field: it holds at every time, whatever
+                // the departure and beyond_forecast, instead of a window of [0 s, 0 s] that every plan leaves at
+                // once.
+                const bool steady = axes.times.size() == 1;
+                const bool hold = options.holdBeyondForecast || steady;
+                if (!epochs.empty() && !hold && (axes.times.front() > 0.0 || axes.times.back() < 0.0))
+                    file.fail("the departure " + netcdf::isoTime(departure) + " is outside the forecast window " +
+                              netcdf::isoTime(departure + axes.times.front()) + " to " +
+                              netcdf::isoTime(departure + axes.times.back()) + " (or set beyond_forecast: hold)");
+
+                const std::size_t nt = axes.times.size(), nz = axes.depths.size(), ny = axes.ys.size(),
+                                  nx = axes.xs.size(), spatial = nz * ny * nx;
+                // Row-major strides of the variable's own dimension order, for one time slab of one member.
+                std::vector<std::size_t> count(layout.dims.size()), start(layout.dims.size(), 0),
+                    stride(layout.dims.size(), 0);
+                std::size_t slab = 1;
+                for (std::size_t i = layout.dims.size(); i-- > 0;)
+                {
+                    const int position = static_cast<int>(i);
+                    count[i] = position == layout.time.position || position == layout.memberPosition
+                                   ? 1
+                                   : file.dimensionLength(layout.dims[i]);
+                    stride[i] = slab;
+                    slab *= count[i];
+                }
+                auto strideOf = [&](const Axis &axis)
+                { return axis.position < 0 ? 0 : stride[static_cast<std::size_t>(axis.position)]; };
+                const std::size_t sz = strideOf(layout.depth), sy = strideOf(layout.lat), sx = strideOf(layout.lon);
+
+                std::shared_ptr<GeographicMapping> mapping;
+                NetcdfMembers result;
+                std::vector<double> raw(slab);
+                for (std::size_t member = 0; member < layout.memberCount; ++member)
+                {
+                    if (members)
+                        start[static_cast<std::size_t>(layout.memberPosition)] = member;
+                    GriddedFlow::Grid grid = axes;
+                    grid.u.resize(nt * spatial);
+                    grid.v.resize(nt * spatial);
+                    if (w)
+                        grid.w.resize(nt * spatial);
+                    grid.land.assign(spatial, 0);
+                    std::vector<std::vector<float> *> outputs{&grid.u, &grid.v, &grid.w};
+                    for (std::size_t ci = 0; ci < components.size(); ++ci)
+                    {
+                        const auto packing = netcdf::Packing::of(file, components[ci]);
+                        std::vector<float> &out = *outputs[ci];
+                        for (std::size_t it = 0; it < nt; ++it)
+                        {
+                            if (layout.time.position >= 0)
+                                start[static_cast<std::size_t>(layout.time.position)] = layout.time.fileIndex(it);
+                            file.read(components[ci], start, count, raw.data());
+                            for (std::size_t iz = 0; iz < nz; ++iz)
+                                for (std::size_t iy = 0; iy < ny; ++iy)
+                                {
+                                    const std::size_t rowIn =
+                                        layout.depth.fileIndex(iz) * sz + layout.lat.fileIndex(iy) * sy;
+                                    const std::size_t rowOut = (iz * ny + iy) * nx;
+                                    for (std::size_t ix = 0; ix < nx; ++ix)
+                                    {
+                                        const double value = packing.decode(raw[rowIn + layout.lon.fileIndex(ix) * sx]);
+                                        if (std::isnan(value))
+                                            grid.land[rowOut + ix] = 1;
+                                        out[it * spatial + rowOut + ix] = static_cast<float>(value);
+                                    }
+                                }
+                        }
+                    }
+                    const std::string name =
+                        members ? options.path + "[" + layout.memberName + "=" + std::to_string(member) + "]"
+                                : options.path;
+                    if (std::all_of(grid.land.begin(), grid.land.end(), [](std::uint8_t l) { return l != 0; }))
+                        throw InputError(name + ": every grid node is land or fill");
+                    if (!mapping)
+                        try
+                        {
+                            mapping = std::make_shared<GeographicMapping>(frame, grid.xs.front(), grid.xs.back(),
+                                                                          grid.ys.front(), grid.ys.back());
+                        }
+                        catch (const InputError &e)
+                        {
+                            char extent[160];
+                            std::snprintf(extent, sizeof extent, "lon %.6g to %.6g, lat %.6g to %.6g deg",
+                                          grid.xs.front(), grid.xs.back(), grid.ys.front(), grid.ys.back());
+                            file.fail(std::string("the grid (") + extent +
+                                      ") does not fit the scenario's local tangent-plane frame: " + e.what());
+                        }
+                    result.flows.push_back(std::make_shared<GriddedFlow>(
+                        grid, hold ? GriddedFlow::BeyondWindow::Hold : GriddedFlow::BeyondWindow::Error, name, mapping,
+                        "netcdf"));
+                    result.sources.push_back(name);
+                }
+                return result;
+            }
+        }  // namespace
+
         std::shared_ptr<FlowField> loadNetcdfFlow(const NetcdfFlowOptions &options, const GeoFrame &frame)
         {
-            const File file(options.path);
-            refuseNativeModelGrid(file);
-            const auto [u, v] = horizontalComponents(file, options);
-            const auto w =
-                findComponent(file, options.wName, "w", {"upward_sea_water_velocity"}, {"w", "wo", "water_w"}, false);
-            std::vector<int> components{u, v};
-            if (w)
-                components.push_back(*w);
-            const Layout layout = layoutOf(file, u, frame.lon0());
-            for (int c : components)
-            {
-                checkVelocityUnits(file, c);
-                if (file.dimensions(c) != layout.dims)
-                    file.fail("variables '" + file.variableName(u) + "' and '" + file.variableName(c) +
-                              "' have different dimensions");
-            }
+            return loadMembers(options, frame, false).flows.front();
+        }
 
-            // Scenario time 0 is the departure epoch.
-            const std::vector<double> epochs = timeEpochs(layout);
-            const double departure = departureOf(options, epochs);
-
-            GriddedFlow::Grid grid;
-            for (std::size_t k = 0; k < layout.time.size(); ++k)
-                grid.times.push_back(epochs.empty() ? 0.0 : epochs[layout.time.fileIndex(k)] - departure);
-            grid.depths = layout.depth.values.empty() ? std::vector<double>{0.0} : layout.depth.sorted();
-            grid.ys = layout.lat.sorted();
-            grid.xs = layout.lon.sorted();
-            // One forecast time (the commonest download) is a steady field: it holds at every time, whatever the
-            // departure and beyond_forecast, instead of a window of [0 s, 0 s] that every plan leaves at once.
-            const bool steady = grid.times.size() == 1;
-            const bool hold = options.holdBeyondForecast || steady;
-            if (!epochs.empty() && !hold && (grid.times.front() > 0.0 || grid.times.back() < 0.0))
-                file.fail("the departure " + netcdf::isoTime(departure) + " is outside the forecast window " +
-                          netcdf::isoTime(departure + grid.times.front()) + " to " +
-                          netcdf::isoTime(departure + grid.times.back()) + " (or set beyond_forecast: hold)");
-
-            const std::size_t nt = grid.times.size(), nz = grid.depths.size(), ny = grid.ys.size(), nx = grid.xs.size(),
-                              spatial = nz * ny * nx;
-            // Row-major strides of the variable's own dimension order, for one time slab.
-            std::vector<std::size_t> count(layout.dims.size()), start(layout.dims.size(), 0),
-                stride(layout.dims.size(), 0);
-            std::size_t slab = 1;
-            for (std::size_t i = layout.dims.size(); i-- > 0;)
-            {
-                count[i] = static_cast<int>(i) == layout.time.position ? 1 : file.dimensionLength(layout.dims[i]);
-                stride[i] = slab;
-                slab *= count[i];
-            }
-            auto strideOf = [&](const Axis &axis)
-            { return axis.position < 0 ? 0 : stride[static_cast<std::size_t>(axis.position)]; };
-            const std::size_t sz = strideOf(layout.depth), sy = strideOf(layout.lat), sx = strideOf(layout.lon);
-
-            grid.u.resize(nt * spatial);
-            grid.v.resize(nt * spatial);
-            if (w)
-                grid.w.resize(nt * spatial);
-            grid.land.assign(spatial, 0);
-            std::vector<double> raw(slab);
-            std::vector<std::vector<float> *> outputs{&grid.u, &grid.v, &grid.w};
-            for (std::size_t ci = 0; ci < components.size(); ++ci)
-            {
-                const auto packing = netcdf::Packing::of(file, components[ci]);
-                std::vector<float> &out = *outputs[ci];
-                for (std::size_t it = 0; it < nt; ++it)
-                {
-                    if (layout.time.position >= 0)
-                        start[static_cast<std::size_t>(layout.time.position)] = layout.time.fileIndex(it);
-                    file.read(components[ci], start, count, raw.data());
-                    for (std::size_t iz = 0; iz < nz; ++iz)
-                        for (std::size_t iy = 0; iy < ny; ++iy)
-                        {
-                            const std::size_t rowIn = layout.depth.fileIndex(iz) * sz + layout.lat.fileIndex(iy) * sy;
-                            const std::size_t rowOut = (iz * ny + iy) * nx;
-                            for (std::size_t ix = 0; ix < nx; ++ix)
-                            {
-                                const double value = packing.decode(raw[rowIn + layout.lon.fileIndex(ix) * sx]);
-                                if (std::isnan(value))
-                                    grid.land[rowOut + ix] = 1;
-                                out[it * spatial + rowOut + ix] = static_cast<float>(value);
-                            }
-                        }
-                }
-            }
-            if (std::all_of(grid.land.begin(), grid.land.end(), [](std::uint8_t l) { return l != 0; }))
-                file.fail("every grid node is land or fill");
-
-            std::shared_ptr<GeographicMapping> mapping;
-            try
-            {
-                mapping = std::make_shared<GeographicMapping>(frame, grid.xs.front(), grid.xs.back(), grid.ys.front(),
-                                                              grid.ys.back());
-            }
-            catch (const InputError &e)
-            {
-                char extent[160];
-                std::snprintf(extent, sizeof extent, "lon %.6g to %.6g, lat %.6g to %.6g deg", grid.xs.front(),
-                              grid.xs.back(), grid.ys.front(), grid.ys.back());
-                file.fail(std::string("the grid (") + extent +
-                          ") does not fit the scenario's local tangent-plane frame: " + e.what());
-            }
-            return std::make_shared<GriddedFlow>(
-                grid, hold ? GriddedFlow::BeyondWindow::Hold : GriddedFlow::BeyondWindow::Error, options.path, mapping,
-                "netcdf");
+        NetcdfMembers loadNetcdfMembers(const NetcdfFlowOptions &options, const GeoFrame &frame)
+        {
+            return loadMembers(options, frame, true);
         }
 
         std::pair<double, double> netcdfFlowCenter(const std::string &path)

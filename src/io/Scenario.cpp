@@ -231,15 +231,15 @@ namespace ompl
                 auto flow = root.get("flow");
                 if (flow && flow->isMap() && flow->has("type") && flow->require("type").text() == "netcdf")
                 {
-                    const auto path = flow->require("path");
+                    const auto [key, path] = flowFile(*flow);
                     try
                     {
-                        const auto center = netcdfFlowCenter(resolvePath(baseDir, path.text()));
+                        const auto center = netcdfFlowCenter(path);
                         s.geo.emplace(center.first, center.second);
                     }
                     catch (const std::exception &e)
                     {
-                        path.fail(e.what());
+                        key.fail(e.what());
                     }
                 }
             }
@@ -704,7 +704,7 @@ namespace ompl
             const YamlValue root = YamlValue::parseDocument(text, where);
             root.allowOnly({"name", "description", "vehicle", "flow", "bounds", "environment", "origin", "start",
                             "goal", "departure_time", "departure_time_s", "departure_window_s", "planner", "objective",
-                            "benchmark", "truth", "simulate", "replan"});
+                            "benchmark", "truth", "simulate", "replan", "ensemble"});
             scenario_io::Reader r{where, baseDir, options, Scenario(), std::nullopt, std::nullopt, false, std::nullopt};
             Scenario &s = r.s;
             s.origin = origin;
@@ -743,6 +743,7 @@ namespace ompl
 
             r.frame(root);
             r.flow(root, departureKey);
+            r.ensembleOptions(root);
             r.bounds(root);
             r.environment(root);
             r.startAndGoal();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include "ScenarioReader.hpp"
+#include "ompl_glider/flow/EnsembleMean.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/flow/GriddedFlow.hpp"
 #include "ompl_glider/util/Error.hpp"
@@ -27,14 +28,32 @@ namespace ompl
                     const std::string type = block->require("type").text();
                     if (type == "netcdf")
                     {
-                        block->allowOnly({"type", "path", "variables", "beyond_forecast", "forecasts"});
-                        const auto path = block->require("path");
-                        s.flow = netcdf(*block, resolvePath(baseDir, path.text()), false);
-                        if (const auto g = std::dynamic_pointer_cast<const GriddedFlow>(s.flow);
-                            g && g->times().size() == 1)
-                            s.warnings.push_back(path.where() + resolvePath(baseDir, path.text()) +
-                                                 " has a single forecast time: it is held as a steady field at every "
-                                                 "time");
+                        block->allowOnly({"type", "path", "variables", "beyond_forecast", "forecasts", "ensemble"});
+                        // The flow's file sets the clock of everything else: the ensemble, later forecasts, the truth.
+                        const auto [key, path] = flowFile(*block);
+                        try
+                        {
+                            epoch = netcdfDepartureEpoch(netcdfOptions(*block, path, false));
+                        }
+                        catch (const std::exception &e)
+                        {
+                            key.fail(e.what());
+                        }
+                        if (block->has("path"))
+                        {
+                            s.flow = netcdf(*block, path, false);
+                            if (const auto g = std::dynamic_pointer_cast<const GriddedFlow>(s.flow);
+                                g && g->times().size() == 1)
+                                s.warnings.push_back(key.where() + path +
+                                                     " has a single forecast time: it is held as a steady field at "
+                                                     "every time");
+                        }
+                        if (block->has("ensemble"))
+                        {
+                            s.ensemble = ensemble(*block, baseDir, false);
+                            if (!s.flow)
+                                s.flow = s.ensemble->mean;
+                        }
                         // The loaded field's clock starts at the departure epoch.
                         s.departureTime = 0.0;
                         gridded = true;
@@ -67,7 +86,19 @@ namespace ompl
                 }
             }
 
-            std::shared_ptr<FlowField> Reader::netcdf(const YamlValue &block, const std::string &path, bool hold) const
+            std::pair<YamlValue, std::string> Reader::flowFile(const YamlValue &block) const
+            {
+                if (!block.has("path") && block.has("ensemble"))
+                {
+                    const YamlValue key = block.require("ensemble");
+                    const YamlValue first = key.isSequence() && !key.items().empty() ? key.items().front() : key;
+                    return {first, resolvePath(baseDir, first.text())};
+                }
+                const YamlValue key = block.require("path");
+                return {key, resolvePath(baseDir, key.text())};
+            }
+
+            NetcdfFlowOptions Reader::netcdfOptions(const YamlValue &block, const std::string &path, bool hold) const
             {
                 NetcdfFlowOptions options;
                 options.path = path;
@@ -85,6 +116,12 @@ namespace ompl
                 options.departureIso = s.departureIso;
                 options.departureTimeS = s.departureTime;
                 options.departureEpoch = epoch;
+                return options;
+            }
+
+            std::shared_ptr<FlowField> Reader::netcdf(const YamlValue &block, const std::string &path, bool hold) const
+            {
+                const NetcdfFlowOptions options = netcdfOptions(block, path, hold);
                 const YamlValue at = block.has("path") ? block.require("path") : block;
                 try
                 {
@@ -113,21 +150,79 @@ namespace ompl
                 }
             }
 
+            ForecastEnsemble Reader::ensemble(const YamlValue &block, const std::string &dir, bool hold) const
+            {
+                const YamlValue key = block.require("ensemble");
+                const std::vector<YamlValue> files = key.isSequence() ? key.items() : std::vector<YamlValue>{key};
+                if (files.empty())
+                    key.fail("expected an ensemble file (with a member dimension) or a list of member files");
+                ForecastEnsemble e;
+                std::vector<std::shared_ptr<GriddedFlow>> grids;
+                for (const YamlValue &item : files)
+                {
+                    NetcdfMembers members;
+                    try
+                    {
+                        members = loadNetcdfMembers(netcdfOptions(block, resolvePath(dir, item.text()), hold), *s.geo);
+                    }
+                    catch (const std::exception &ex)
+                    {
+                        item.fail(ex.what());
+                    }
+                    for (std::size_t k = 0; k < members.flows.size(); ++k)
+                    {
+                        if (!grids.empty())
+                            if (const std::string difference = gridDifference(*members.flows[k], *grids.front());
+                                !difference.empty())
+                                item.fail(members.sources[k] + ": " + difference + " (" + e.sources.front() + ")");
+                        grids.push_back(members.flows[k]);
+                        e.members.push_back(members.flows[k]);
+                        e.sources.push_back(members.sources[k]);
+                    }
+                }
+                if (e.members.size() < 2)
+                    key.fail("an ensemble needs at least 2 members; " + e.sources.front() + " is one field");
+                e.mean = ensembleMean(
+                    grids, "the mean of " + std::to_string(grids.size()) + " members of " + e.sources.front());
+                return e;
+            }
+
+            void Reader::ensembleOptions(const YamlValue &root)
+            {
+                const auto block = root.get("ensemble");
+                if (!block)
+                    return;
+                block->allowOnly({"min_arrival", "plan_members"});
+                // The robust planner plans over the scenario's ensemble, or, in the closed loop, each forecast's.
+                std::optional<std::size_t> members;
+                if (s.ensemble)
+                    members = s.ensemble->members.size();
+                for (const IssuedForecast &f : s.forecasts)
+                    if (f.ensemble)
+                        members = std::min(members.value_or(f.ensemble->members.size()), f.ensemble->members.size());
+                if (!members)
+                    block->fail(
+                        "ensemble options need an ensemble: flow.ensemble, or ensemble: on the flow.forecasts "
+                        "entries");
+                if (auto fraction = block->get("min_arrival"))
+                {
+                    s.ensembleSpec.minArrival = fraction->number();
+                    if (!(s.ensembleSpec.minArrival >= 0.0 && s.ensembleSpec.minArrival <= 1.0))
+                        fraction->fail("must be a fraction of the members in [0, 1], got " +
+                                       formatSignificant(s.ensembleSpec.minArrival, 8));
+                }
+                if (auto count = block->get("plan_members"))
+                {
+                    s.ensembleSpec.planMembers = count->count();
+                    if (s.ensembleSpec.planMembers > *members)
+                        count->fail(std::to_string(s.ensembleSpec.planMembers) + " members to plan on, but the " +
+                                    (s.ensemble ? "ensemble has " : "smallest forecast ensemble has ") +
+                                    std::to_string(*members));
+                }
+            }
+
             void Reader::forecasts(const YamlValue &flowBlock)
             {
-                const auto key = flowBlock.require("path");
-                try
-                {
-                    NetcdfFlowOptions first;
-                    first.path = resolvePath(baseDir, key.text());
-                    first.departureIso = s.departureIso;
-                    first.departureTimeS = s.departureTime;
-                    epoch = netcdfDepartureEpoch(first);
-                }
-                catch (const std::exception &e)
-                {
-                    key.fail(e.what());
-                }
                 // A manifest's errors name the manifest. The generator records its truth beside its forecasts; a
                 // scenario names its truth itself.
                 auto manifest = [&](const std::string &path)
@@ -158,7 +253,7 @@ namespace ompl
                     list.fail("expected a list of {path, issued} (or a manifest file listing them)");
                 for (const YamlValue &item : list.items())
                 {
-                    item.allowOnly({"path", "issued", "issued_s", "variables", "beyond_forecast"});
+                    item.allowOnly({"path", "issued", "issued_s", "variables", "beyond_forecast", "ensemble"});
                     IssuedForecast f;
                     f.path = resolvePath(dir, item.require("path").text());
                     if (item.has("issued") == item.has("issued_s"))
@@ -172,11 +267,20 @@ namespace ompl
                         f.issued = item.require("issued_s").number();
                     // Past its horizon a forecast is held (persistence), as a pilot plans on the last field.
                     f.flow = netcdf(item, f.path, true);
-                    const FlowExtent extent = f.flow->extent();
-                    if (!(f.issued >= extent.timeBegin - 1.0 && f.issued <= extent.timeEnd))
-                        item.fail(f.path + " is issued at t = " + formatSignificant(f.issued, 8) + " s but holds [" +
-                                  formatSignificant(extent.timeBegin, 8) + ", " + formatSignificant(extent.timeEnd, 8) +
-                                  "] s");
+                    auto checkIssued = [&](const YamlValue &at, const FlowField &flow, const std::string &name)
+                    {
+                        const FlowExtent extent = flow.extent();
+                        if (!(f.issued >= extent.timeBegin - 1.0 && f.issued <= extent.timeEnd))
+                            at.fail(name + " is issued at t = " + formatSignificant(f.issued, 8) + " s but holds [" +
+                                    formatSignificant(extent.timeBegin, 8) + ", " +
+                                    formatSignificant(extent.timeEnd, 8) + "] s");
+                    };
+                    checkIssued(item, *f.flow, f.path);
+                    if (item.has("ensemble"))
+                    {
+                        f.ensemble = ensemble(item, dir, true);
+                        checkIssued(item.require("ensemble"), *f.ensemble->mean, f.ensemble->sources.front());
+                    }
                     if (!s.forecasts.empty() && !(f.issued > s.forecasts.back().issued))
                         item.fail("forecasts must be listed by increasing issue time");
                     s.forecasts.push_back(f);

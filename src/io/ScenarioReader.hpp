@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include "YamlReader.hpp"
+#include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 
 namespace ompl
@@ -53,7 +54,15 @@ namespace ompl
                 void vehicle(const YamlValue &root);
                 void frame(const YamlValue &root);
                 void flow(const YamlValue &root, std::optional<YamlValue> departureKey);
+                /** The key and resolved path of the file that sets a NetCDF flow block's clock and frame: `path`, or
+                    without it the first file of `ensemble`. */
+                std::pair<YamlValue, std::string> flowFile(const YamlValue &block) const;
+                NetcdfFlowOptions netcdfOptions(const YamlValue &block, const std::string &path, bool hold) const;
                 std::shared_ptr<FlowField> netcdf(const YamlValue &block, const std::string &path, bool hold) const;
+                /** The block's `ensemble` (a file with a member dimension, or a list of files), read as the block's
+                    own file is (variables, beyond_forecast, or \a hold), with paths relative to \a dir. */
+                ForecastEnsemble ensemble(const YamlValue &block, const std::string &dir, bool hold) const;
+                void ensembleOptions(const YamlValue &root);
                 std::shared_ptr<FlowField> analytic(const YamlValue &block, const std::string &type) const;
                 void forecasts(const YamlValue &flowBlock);
                 void forecastList(const YamlValue &list, const std::string &dir);

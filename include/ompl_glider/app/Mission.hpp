@@ -64,6 +64,10 @@ namespace ompl
             ShooterSettings shooter;
             /** \brief The flow as forecast (time-varying or not). */
             FlowFieldPtr flow;
+            /** \brief The forecast ensemble (the scenario's `flow.ensemble`), if any. */
+            std::optional<ForecastEnsemble> ensemble;
+            /** \brief How to plan over the ensemble (the scenario's `ensemble` block). */
+            EnsembleSpec ensembleSpec;
             /** \brief Bounds, seabed, islands, zones and land (never null). */
             EnvironmentPtr environment;
             /** \brief Start state. */

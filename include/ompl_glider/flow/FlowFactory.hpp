@@ -52,6 +52,24 @@ namespace ompl
             wrong units. */
         std::shared_ptr<FlowField> loadNetcdfFlow(const NetcdfFlowOptions &options, const GeoFrame &frame);
 
+        class GriddedFlow;
+
+        /** \brief The members of a NetCDF ensemble file (loadNetcdfMembers()). */
+        struct NetcdfMembers
+        {
+            /** \brief Each member as loadNetcdfFlow() loads one field, in the order of the member dimension. */
+            std::vector<std::shared_ptr<GriddedFlow>> flows;
+            /** \brief Where each came from: "FILE[DIM=K]" for the K-th (0-based) along the member dimension DIM,
+                or FILE for a file without one; also the flow's name in its messages. */
+            std::vector<std::string> sources;
+        };
+
+        /** \brief The members of a NetCDF ensemble file: along its member dimension (one named realization, member,
+            ensemble or number, or whose coordinate has the CF standard_name realization), or the file as a single
+            member when it has none; loadNetcdfFlow() refuses a file with a member dimension. Throws InputError
+            "FILE: problem" as loadNetcdfFlow() does, and for a member dimension of fewer than 2. */
+        NetcdfMembers loadNetcdfMembers(const NetcdfFlowOptions &options, const GeoFrame &frame);
+
         /** \brief Seconds since 1970-01-01T00:00Z of an ISO-8601 UTC time, or nothing if it is not one. */
         std::optional<double> isoEpoch(const std::string &iso);
 

@@ -61,6 +61,29 @@ namespace ompl
             double memoryLimitMb{4096.0};
         };
 
+        /** \brief A forecast ensemble: members on one grid and their mean (`flow.ensemble`, docs/scenario.md). */
+        struct ForecastEnsemble
+        {
+            /** \brief The members, in file order (and along each file's member dimension). */
+            std::vector<std::shared_ptr<FlowField>> members;
+            /** \brief Where each member came from: "FILE[realization=K]" (K 0-based along the file's member
+                dimension) or the file. */
+            std::vector<std::string> sources;
+            /** \brief The pointwise mean of the members on their grid (land where any member is land), computed once
+                at load. */
+            std::shared_ptr<FlowField> mean;
+        };
+
+        /** \brief Options of the planner that plans over an ensemble (the `ensemble` block). */
+        struct EnsembleSpec
+        {
+            /** \brief Least fraction of members a plan must arrive in ([0, 1]); 0: the plan that arrives in the most
+                members. */
+            double minArrival{0.0};
+            /** \brief Members planned on: 0 all, else the first N plan and the rest are held out to measure it. */
+            std::size_t planMembers{0};
+        };
+
         /** \brief A forecast issued during a mission (`flow.forecasts`): a replan at or after its issue time uses
             the newest one, as a forecast aggregation serves them. */
         struct IssuedForecast
@@ -71,6 +94,8 @@ namespace ompl
             double issued{0.0};
             /** \brief The field, on the scenario's clock; held beyond its last time (persistence past the horizon). */
             std::shared_ptr<FlowField> flow;
+            /** \brief The ensemble issued with it (the entry's `ensemble`), on the same clock and held alike. */
+            std::optional<ForecastEnsemble> ensemble;
         };
 
         /** \brief How `ompl_glider simulate` flies a mission (`simulate` and `replan` blocks; docs/simulate.md). */
@@ -121,6 +146,10 @@ namespace ompl
             EnergyCoefficients energy;
             /** \brief The flow (type name in flow->typeName()). */
             std::shared_ptr<FlowField> flow;
+            /** \brief The forecast ensemble (`flow.ensemble`); with no `flow.path`, flow is its mean. */
+            std::optional<ForecastEnsemble> ensemble;
+            /** \brief Options of planning over an ensemble (`ensemble`). */
+            EnsembleSpec ensembleSpec;
             /** \brief Forecasts issued during the mission, by issue time (`flow.forecasts`); empty: the one flow. */
             std::vector<IssuedForecast> forecasts;
             /** \brief The field the vehicle really meets (`truth`); null: the forecast. */
