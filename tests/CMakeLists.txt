@@ -33,6 +33,12 @@ if(TEST test_real_weak_currents)
     set_tests_properties(test_real_weak_currents PROPERTIES TIMEOUT 1200)
 endif()
 
+# The demo data with its ensembles is written twice (about two minutes each on a loaded two-core machine) and every
+# ensemble is loaded once, as the closed loop loads them.
+if(TEST test_demo_forecasts)
+    set_tests_properties(test_demo_forecasts PROPERTIES TIMEOUT 1200)
+endif()
+
 # The plan identity test (issue 28) plans every scenario in scenarios/ against tests/data/plan_identity.json:
 # `ctest -L plan_identity` runs it alone, `-LE plan_identity` leaves it out of a quick run.
 if(TEST test_plan_identity)

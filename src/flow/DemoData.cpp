@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <numeric>
 #include <vector>
 #include "DemoOcean.hpp"
 #include "ompl_glider/netcdf/NetcdfFile.hpp"
@@ -90,6 +91,13 @@ namespace ompl
                 void put(int var, const std::vector<float> &values)
                 {
                     check(nc_put_var_float(id_, var, values.data()), "cannot write data");
+                }
+                /** A hyperslab of values already in the variable's own type (no conversion). */
+                template <typename T>
+                void put(int var, const std::vector<std::size_t> &start, const std::vector<std::size_t> &count,
+                         const std::vector<T> &values)
+                {
+                    check(nc_put_vara(id_, var, start.data(), count.data(), values.data()), "cannot write data");
                 }
                 void close()
                 {
@@ -182,7 +190,8 @@ namespace ompl
                             });
             }
 
-            /** The parts in which the HYCOM and CMEMS layouts differ; everything else is written alike. */
+            /** The parts in which the HYCOM and CMEMS layouts differ, and the ocean (or oceans) a file holds;
+                everything else is written alike. */
             struct ForecastLayout
             {
                 std::string title;
@@ -194,7 +203,8 @@ namespace ompl
                 std::array<std::array<std::string, 3>, 2> velocityNames;  // name, long_name, standard_name
                 std::string velocityUnits;
                 bool packed;  // shorts with a scale factor (HYCOM) or floats (CMEMS)
-                StateOfDay state;
+                // One state: a forecast. More: an ensemble, its members along a leading CF realization dimension.
+                std::vector<StateOfDay> members;
                 int deflateLevel;
             };
 
@@ -203,6 +213,8 @@ namespace ompl
                 const ForecastGrid &g = layout.grid;
                 Writer w(path);
                 globalAttributes(w, layout.title);
+                const bool ensemble = layout.members.size() > 1;
+                const int dr = ensemble ? w.dimension("realization", layout.members.size()) : -1;
                 const int dt = w.dimension("time", g.times.size()), dz = w.dimension("depth", g.depths.size());
                 const int dy = w.dimension(layout.latName, g.lats.size());
                 const int dx = w.dimension(layout.lonName, g.lons.size());
@@ -215,6 +227,20 @@ namespace ompl
                 for (const auto &[name, value] : layout.depthAttributes)
                     w.text(vz, name, value);
                 latLonAttributes(w, vy, vx);
+                const int vr = ensemble ? w.variable("realization", NC_INT, {dr}) : -1;
+                if (ensemble)
+                {
+                    w.text(vr, "standard_name", "realization");
+                    w.text(vr, "long_name", "ensemble member");
+                    w.text(vr, "units", "1");
+                }
+                std::vector<int> dims{dt, dz, dy, dx};
+                std::vector<std::size_t> chunks{1, 1, g.lats.size(), g.lons.size()};
+                if (ensemble)
+                {
+                    dims.insert(dims.begin(), dr);
+                    chunks.insert(chunks.begin(), 1);
+                }
                 // The stored scale_factor is a float, as in HYCOM: pack with exactly the value readers apply.
                 const double scale = static_cast<double>(0.001f);
                 const short packedFill = -30000;
@@ -222,8 +248,8 @@ namespace ompl
                 std::vector<int> velocity;
                 for (const auto &[name, longName, standard] : layout.velocityNames)
                 {
-                    const int var = w.variable(name, layout.packed ? NC_SHORT : NC_FLOAT, {dt, dz, dy, dx});
-                    w.compress(var, {1, 1, g.lats.size(), g.lons.size()}, layout.deflateLevel);
+                    const int var = w.variable(name, layout.packed ? NC_SHORT : NC_FLOAT, dims);
+                    w.compress(var, chunks, layout.deflateLevel);
                     w.text(var, "long_name", longName);
                     w.text(var, "standard_name", standard);
                     w.text(var, "units", layout.velocityUnits);
@@ -247,36 +273,46 @@ namespace ompl
                 w.put(vz, g.depths);
                 w.put(vy, g.lats);
                 w.put(vx, g.lons);
+                if (ensemble)
+                {
+                    std::vector<double> index(layout.members.size());
+                    std::iota(index.begin(), index.end(), 0.0);
+                    w.put(vr, index);
+                }
                 // Sample at the coordinates as stored, so that the file's values belong to its nodes.
                 ForecastGrid stored = g;
                 if (layout.coordinateType == NC_FLOAT)
                     for (auto *axis : {&stored.depths, &stored.lats, &stored.lons})
                         for (double &x : *axis)
                             x = static_cast<float>(x);
+                // One member at a time, so that an ensemble needs the memory of one forecast.
+                std::vector<std::size_t> start(dims.size(), 0),
+                    count{g.times.size(), g.depths.size(), g.lats.size(), g.lons.size()};
+                if (ensemble)
+                    count.insert(count.begin(), 1);
+                auto write = [&](auto pack, auto fill)
+                {
+                    using T = decltype(fill);
+                    std::vector<T> u, v;
+                    for (std::size_t k = 0; k < layout.members.size(); ++k)
+                    {
+                        sample<T>(stored, layout.members[k], pack, fill, u, v);
+                        start[0] = ensemble ? k : 0;
+                        w.put(velocity[0], start, count, u);
+                        w.put(velocity[1], start, count, v);
+                    }
+                };
                 if (layout.packed)
-                {
-                    std::vector<short> u, v;
-                    sample<short>(
-                        stored, layout.state, [&](double x) { return static_cast<short>(std::lround(x / scale)); },
-                        packedFill, u, v);
-                    w.put(velocity[0], u);
-                    w.put(velocity[1], v);
-                }
+                    write([&](double x) { return static_cast<short>(std::lround(x / scale)); }, packedFill);
                 else
-                {
-                    std::vector<float> u, v;
-                    sample<float>(
-                        stored, layout.state, [](double x) { return static_cast<float>(x); }, floatFill, u, v);
-                    w.put(velocity[0], u);
-                    w.put(velocity[1], v);
-                }
+                    write([](double x) { return static_cast<float>(x); }, floatFill);
                 w.close();
             }
 
-            /** The HYCOM layout and grid of eac_hycom.nc, at \a times (days) of the ocean \a state, deflated at
-                \a deflateLevel. */
+            /** The HYCOM layout and grid of eac_hycom.nc, at \a times (days) of the ocean \a members (one: a
+                forecast; more: an ensemble), deflated at \a deflateLevel. */
             void writeHycom(const std::string &path, double epoch, const std::string &title,
-                            const std::vector<double> &times, const StateOfDay &state, int deflateLevel)
+                            const std::vector<double> &times, const std::vector<StateOfDay> &members, int deflateLevel)
             {
                 ForecastLayout layout;
                 layout.title = title;
@@ -301,7 +337,7 @@ namespace ompl
                                          {"water_v", "Northward Water Velocity", "northward_sea_water_velocity"}}};
                 layout.velocityUnits = "m/s";
                 layout.packed = true;
-                layout.state = state;
+                layout.members = members;
                 layout.deflateLevel = deflateLevel;
                 writeForecast(path, epoch, layout);
             }
@@ -336,7 +372,7 @@ namespace ompl
                                          {"vo", "Northward velocity", "northward_sea_water_velocity"}}};
                 layout.velocityUnits = "m s-1";
                 layout.packed = false;
-                layout.state = bundled;
+                layout.members = {bundled};
                 layout.deflateLevel = 9;
                 writeForecast(path, epoch, layout);
             }
@@ -381,13 +417,13 @@ namespace ompl
             const double epoch = *netcdf::parseIsoTime(demo::epochIso());
             writeHycom(files.hycom, epoch,
                        "Synthetic EAC forecast, HYCOM GOFS 3.1 layout (water_u/water_v packed shorts)",
-                       range(0.0, 1.0, 16), bundled, 9);
+                       range(0.0, 1.0, 16), {bundled}, 9);
             writeCmems(files.cmems, epoch);
             writeBathymetry(files.bathymetry);
             return files;
         }
 
-        DemoForecastFiles writeDemoForecasts(const std::string &directory)
+        DemoForecastFiles writeDemoForecasts(const std::string &directory, bool ensembles)
         {
             std::error_code ec;
             std::filesystem::create_directories(directory, ec);
@@ -402,22 +438,35 @@ namespace ompl
             const int level = 4;
             // The truth every 3 hours: a vehicle meets its changes between a forecast's 6-hourly fields.
             writeHycom(files.truth, epoch, "Synthetic EAC truth (hindcast), HYCOM GOFS 3.1 layout",
-                       range(0.0, 0.125, 121), demo::truthState, level);
+                       range(0.0, 0.125, 121), {demo::truthState}, level);
             std::string manifest =
                 "# written by ompl_glider make-demo-data --forecasts\ntruth: eac_truth.nc\nforecasts:\n";
             for (int issue = 0; issue < demo::forecastIssues; ++issue)
             {
                 const std::string issued = netcdf::isoTime(epoch + 86400.0 * issue);
-                const std::string name =
-                    "eac_forecast_" + issued.substr(0, 4) + issued.substr(5, 2) + issued.substr(8, 2) + ".nc";
+                const std::string date = issued.substr(0, 4) + issued.substr(5, 2) + issued.substr(8, 2);
+                const std::string name = "eac_forecast_" + date + ".nc";
+                const std::vector<double> times =
+                    range(issue, 0.25, static_cast<std::size_t>(4 * demo::forecastHorizonDays) + 1);
                 files.forecasts.push_back((dir / name).string());
                 files.issued.push_back(issued);
-                writeHycom(
-                    files.forecasts.back(), epoch,
-                    "Synthetic EAC forecast issued " + issued + ", HYCOM GOFS 3.1 layout",
-                    range(issue, 0.25, static_cast<std::size_t>(4 * demo::forecastHorizonDays) + 1),
-                    [issue](double day) { return demo::forecastState(issue, day); }, level);
-                manifest += "  - {path: " + name + ", issued: \"" + issued + "\"}\n";
+                writeHycom(files.forecasts.back(), epoch,
+                           "Synthetic EAC forecast issued " + issued + ", HYCOM GOFS 3.1 layout", times,
+                           {[issue](double day) { return demo::forecastState(issue, day); }}, level);
+                manifest += "  - {path: " + name + ", issued: \"" + issued + "\"";
+                if (ensembles)
+                {
+                    const std::string ensembleName = "eac_ensemble_" + date + ".nc";
+                    std::vector<StateOfDay> members;
+                    for (int k = 0; k < demo::ensembleMembers; ++k)
+                        members.push_back([issue, k](double day) { return demo::memberState(issue, k, day); });
+                    files.ensembles.push_back((dir / ensembleName).string());
+                    writeHycom(files.ensembles.back(), epoch,
+                               "Synthetic EAC ensemble issued " + issued + ", HYCOM GOFS 3.1 layout", times, members,
+                               level);
+                    manifest += ", ensemble: " + ensembleName;
+                }
+                manifest += "}\n";
             }
             writeFileAtomically(files.manifest, manifest);
             return files;

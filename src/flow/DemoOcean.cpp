@@ -224,15 +224,20 @@ namespace ompl
                 return modes;
             }
 
-            Eigen::Vector2d surfaceNoise(double lon, double lat, double day)
+            /** The noise at the surface. Realization 0 is the truth's; any other has the same modes (wavelengths,
+                directions, drifts, amplitudes: the same statistics) with phases of its own, so it is an independent
+                draw of the variability no forecast knows, as an ensemble member's own noise is. */
+            Eigen::Vector2d surfaceNoise(double lon, double lat, double day, int realization)
             {
                 const double x = (lon - noiseLon0) * kmPerDegreeLonEquator * std::cos(noiseLat0 * degree);
                 const double y = (lat - noiseLat0) * kmPerDegreeLat;
+                Draws phases(0x7068617365ULL ^ (static_cast<std::uint64_t>(realization) << 32));  // "phase"
                 Eigen::Vector2d v(0.0, 0.0);
                 for (const NoiseMode &m : noiseModes())
                 {
+                    const double phase = realization == 0 ? m.phase : twoPi * phases.uniform();
                     const double s =
-                        m.amplitude / std::hypot(m.kx, m.ky) * std::sin(m.kx * x + m.ky * y - m.omega * day + m.phase);
+                        m.amplitude / std::hypot(m.kx, m.ky) * std::sin(m.kx * x + m.ky * y - m.omega * day + phase);
                     v += Eigen::Vector2d(m.ky * s, -m.kx * s);
                 }
                 return v;
@@ -257,9 +262,11 @@ namespace ompl
                           smoothstep((frame.distance - core) / 40.0);
                 c.warm = eddyPart(warmEddy, lon, lat, day, state.warmEddyOffsetKm, state.warmEddyStrength);
                 c.cold = eddyPart(coldEddy, lon, lat, day, state.coldEddyOffsetKm, state.coldEddyStrength);
-                c.hasNoise = state.noiseWeight != 0.0;
-                c.noise = c.hasNoise ? Eigen::Vector2d(state.noiseWeight * surfaceNoise(lon, lat, day))
-                                     : Eigen::Vector2d(0.0, 0.0);
+                c.hasNoise = state.noiseWeight != 0.0 || state.memberNoiseWeight != 0.0;
+                c.noise = state.noiseWeight != 0.0 ? Eigen::Vector2d(state.noiseWeight * surfaceNoise(lon, lat, day, 0))
+                                                   : Eigen::Vector2d(0.0, 0.0);
+                if (state.memberNoiseWeight != 0.0)
+                    c.noise += state.memberNoiseWeight * surfaceNoise(lon, lat, day, state.noiseRealization);
                 return c;
             }
 
@@ -282,11 +289,11 @@ namespace ompl
                 return errorSaturationDays * std::tanh(lead / errorSaturationDays);
             }
 
-            /** The error of forecast \a issue (member 0 is the deterministic forecast; an ensemble's further members
-                would be further draws of the same distribution) at \a lead days: each part a + b errorGrowth(lead), in
-                a direction (or with a sign) and a size factor (0.85-1.15) drawn once per issue, so that the error grows
-                steadily along one direction as real ones do and every issue's error is of the calibrated size
-                (docs/data.md, "Truth and forecasts"). */
+            /** The error of forecast \a issue (member 0 is the deterministic forecast; the members of its ensemble
+                are further draws of the same distribution, member k draw k + 1) at \a lead days: each part
+                a + b errorGrowth(lead), in a direction (or with a sign) and a size factor (0.85-1.15) drawn once per
+                issue, so that the error grows steadily along one direction as real ones do and every issue's error
+                is of the calibrated size (docs/data.md, "Truth and forecasts"). */
             StateError forecastError(int issue, int member, double lead)
             {
                 Draws draws(0x666f726563617374ULL ^ (static_cast<std::uint64_t>(issue) << 32) ^
@@ -365,7 +372,7 @@ namespace ompl
 
             Eigen::Vector2d mesoscaleNoise(double lon, double lat, double depth, double day)
             {
-                return surfaceNoise(lon, lat, day) * std::exp(-depth / noiseDepthScale);
+                return surfaceNoise(lon, lat, day, 0) * std::exp(-depth / noiseDepthScale);
             }
 
             OceanState truthState(double day)
@@ -386,6 +393,19 @@ namespace ompl
                 return forecast;
             }
 
+            OceanState memberState(int issueDay, int member, double day)
+            {
+                // The spread about the forecast is drawn as the truth's difference from it is: the error model's
+                // state error at the same lead, and the noise the forecast does not know, as a realization of its
+                // own (one per issue and member).
+                const double lead = std::max(day - issueDay, 0.0);
+                OceanState state =
+                    perturbed(forecastState(issueDay, day), forecastError(issueDay, member + 1, lead), 1.0);
+                state.memberNoiseWeight = 1.0 - state.noiseWeight;
+                state.noiseRealization = 1 + issueDay * ensembleMembers + member;
+                return state;
+            }
+
             Eigen::Vector2d truthCurrent(double lon, double lat, double depth, double day)
             {
                 return current(lon, lat, depth, day, truthState(day));
@@ -394,6 +414,11 @@ namespace ompl
             Eigen::Vector2d forecastCurrent(int issueDay, double lon, double lat, double depth, double day)
             {
                 return current(lon, lat, depth, day, forecastState(issueDay, day));
+            }
+
+            Eigen::Vector2d memberCurrent(int issueDay, int member, double lon, double lat, double depth, double day)
+            {
+                return current(lon, lat, depth, day, memberState(issueDay, member, day));
             }
         }  // namespace demo
     }      // namespace glider

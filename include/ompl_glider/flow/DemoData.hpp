@@ -46,6 +46,12 @@ namespace ompl
                 /** \brief Weight of mesoscaleNoise() in the current: 1 in the truth, what a forecast knows of it
                     (decaying with lead) in a forecast, 0 in the bundled field. */
                 double noiseWeight{0.0};
+                /** \brief Weight of a noise realization of the state's own (noiseRealization) added to it: an ensemble
+                    member's draw of the part of the noise its forecast does not know; 0 elsewhere. */
+                double memberNoiseWeight{0.0};
+                /** \brief Which realization memberNoiseWeight weighs (> 0): mesoscaleNoise()'s modes with phases
+                    drawn from this index, so the same statistics and an independent pattern. */
+                int noiseRealization{0};
             };
 
             /** \brief Current (u east, v north) (m/s) at (lon, lat) (deg), depth (m, down) and day (days after
@@ -72,6 +78,16 @@ namespace ompl
             /** \brief The current forecast on day \a issueDay: current(..., forecastState(issueDay, day)); issue 0
                 is current(lon, lat, depth, day). */
             Eigen::Vector2d forecastCurrent(int issueDay, double lon, double lat, double depth, double day);
+
+            /** \brief Members of the ensemble issued with each forecast. */
+            constexpr int ensembleMembers = 10;
+            /** \brief Member \a member (0 .. ensembleMembers - 1) of the ensemble issued on day \a issueDay, for
+                \a day: that forecast's state perturbed by an independent draw of its error at the same lead, with a
+                noise realization of its own for the part of the noise the forecast does not know, so that the truth
+                looks like one more member (docs/data.md, "Ensembles"). */
+            OceanState memberState(int issueDay, int member, double day);
+            /** \brief The current of ensemble member \a member of issue \a issueDay: current(..., memberState()). */
+            Eigen::Vector2d memberCurrent(int issueDay, int member, double lon, double lat, double depth, double day);
         }  // namespace demo
 
         /** \brief Paths of the files writeDemoData wrote. */
@@ -98,14 +114,19 @@ namespace ompl
             std::vector<std::string> forecasts;
             /** \brief Issue time of each forecast (ISO-8601 UTC). */
             std::vector<std::string> issued;
-            /** \brief forecasts.yaml: the truth and the forecasts with their issue times, paths relative to it. */
+            /** \brief The ensemble issued with each forecast (eac_ensemble_YYYYMMDD.nc: its members along a CF
+                realization dimension, on the forecast's grid and times); empty unless asked for. */
+            std::vector<std::string> ensembles;
+            /** \brief forecasts.yaml: the truth and the forecasts with their issue times (and ensembles), paths
+                relative to it. */
             std::string manifest;
         };
 
         /** \brief Write eac_truth.nc, eac_forecast_YYYYMMDD.nc for every issue and forecasts.yaml into \a directory
-            (created if missing), each atomically, on the grid of eac_hycom.nc. Deterministic. Throws InputError
-            "PATH: problem". */
-        DemoForecastFiles writeDemoForecasts(const std::string &directory);
+            (created if missing), each atomically, on the grid of eac_hycom.nc; with \a ensembles also each issue's
+            eac_ensemble_YYYYMMDD.nc (demo::ensembleMembers members). Deterministic. Throws InputError "PATH:
+            problem". */
+        DemoForecastFiles writeDemoForecasts(const std::string &directory, bool ensembles);
     }  // namespace glider
 }  // namespace ompl
 
