@@ -1,15 +1,65 @@
+// An ensemble's members compared and averaged (the scenario's flow.ensemble and the ensemble plan search,
+// docs/ensemble.md).
 #include "ompl_glider/flow/EnsembleMean.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include "ompl_glider/flow/FlowFactory.hpp"
-#include "ompl_glider/flow/GriddedFlow.hpp"
+#include "ompl_glider/util/Format.hpp"
 
 namespace ompl
 {
     namespace glider
     {
+        namespace
+        {
+            std::string describe(const std::vector<double> &axis, const std::string &unit)
+            {
+                return std::to_string(axis.size()) + (axis.size() == 1 ? " value, " : " values, ") +
+                       formatSignificant(axis.front(), 10) + " to " + formatSignificant(axis.back(), 10) + unit;
+            }
+
+            /** The first node at which axis \a a differs from \a b (b's size if a is longer or shorter), a.size()
+                if none: values within a millionth of b's smallest spacing (or of 1 on a one-value axis) are the
+                same node, so that a float copy of a double axis still matches. */
+            std::size_t firstDifference(const std::vector<double> &a, const std::vector<double> &b)
+            {
+                if (a.size() != b.size())
+                    return b.size();
+                double spacing = 1.0;
+                for (std::size_t i = 1; i < b.size(); ++i)
+                    spacing = i == 1 ? b[1] - b[0] : std::min(spacing, b[i] - b[i - 1]);
+                for (std::size_t i = 0; i < a.size(); ++i)
+                    if (!(std::abs(a[i] - b[i]) <= 1e-6 * spacing))
+                        return i;
+                return a.size();
+            }
+        }  // namespace
+
+        std::string gridDifference(const GriddedFlow &member, const GriddedFlow &first)
+        {
+            const bool geographic = first.mapping() != nullptr;
+            const struct
+            {
+                const char *name;
+                const std::vector<double> &mine, &theirs;
+                const char *unit;
+            } axes[] = {{geographic ? "longitude" : "x", member.xs(), first.xs(), geographic ? " deg" : " m"},
+                        {geographic ? "latitude" : "y", member.ys(), first.ys(), geographic ? " deg" : " m"},
+                        {"depth", member.depths(), first.depths(), " m"},
+                        {"time", member.times(), first.times(), " s"}};
+            for (const auto &axis : axes)
+                if (const std::size_t i = firstDifference(axis.mine, axis.theirs); i != axis.mine.size())
+                    return std::string("its ") + axis.name + " axis (" + describe(axis.mine, axis.unit) +
+                           ") differs from member 0's (" + describe(axis.theirs, axis.unit) + ")" +
+                           (axis.mine.size() == axis.theirs.size()
+                                ? " at node " + std::to_string(i) + ": " + formatSignificant(axis.mine[i], 10) +
+                                      " against " + formatSignificant(axis.theirs[i], 10) + axis.unit
+                                : "");
+            return "";
+        }
+
         namespace
         {
             struct Weighted
@@ -85,12 +135,12 @@ namespace ompl
 
             bool sameGrid(const GriddedFlow &a, const GriddedFlow &b)
             {
-                return a.times() == b.times() && a.depths() == b.depths() && a.ys() == b.ys() && a.xs() == b.xs() &&
-                       a.beyondWindow() == b.beyondWindow() && (a.mapping() == nullptr) == (b.mapping() == nullptr);
+                return gridDifference(a, b).empty() && a.beyondWindow() == b.beyondWindow() &&
+                       (a.mapping() == nullptr) == (b.mapping() == nullptr);
             }
 
             /** The averaged node values on the members' one grid, or null when they share none. */
-            FlowFieldPtr griddedMean(const Weighted &w)
+            std::shared_ptr<FlowField> griddedMean(const Weighted &w, const std::string &name)
             {
                 std::vector<const GriddedFlow *> grids;
                 for (const FlowFieldPtr &m : w.members)
@@ -138,12 +188,12 @@ namespace ompl
                                 if (vertical)
                                     grid.w[n] = static_cast<float>(sum.z());
                             }
-                return std::make_shared<GriddedFlow>(grid, first.beyondWindow(), "ensemble mean", first.mapping(),
+                return std::make_shared<GriddedFlow>(grid, first.beyondWindow(), name, first.mapping(),
                                                      first.typeName());
             }
 
             /** The mean of uniform members is the uniform flow of their mean vector. */
-            FlowFieldPtr uniformMean(const Weighted &w)
+            std::shared_ptr<FlowField> uniformMean(const Weighted &w)
             {
                 Eigen::Vector3d sum = Eigen::Vector3d::Zero();
                 for (std::size_t k = 0; k < w.members.size(); ++k)
@@ -157,7 +207,8 @@ namespace ompl
             }
         }  // namespace
 
-        FlowFieldPtr ensembleMean(const std::vector<FlowFieldPtr> &members, const std::vector<double> &weights)
+        std::shared_ptr<FlowField> ensembleMean(const std::vector<FlowFieldPtr> &members,
+                                                const std::vector<double> &weights, const std::string &name)
         {
             if (members.empty())
                 throw std::invalid_argument("an ensemble mean needs at least one member");
@@ -181,18 +232,16 @@ namespace ompl
                     w.members.push_back(members[k]);
                     w.weights.push_back(weights[k] / total);
                 }
-            if (w.members.size() == 1)
-                return w.members.front();
-            if (FlowFieldPtr mean = griddedMean(w))
+            if (std::shared_ptr<FlowField> mean = griddedMean(w, name))
                 return mean;
-            if (FlowFieldPtr mean = uniformMean(w))
+            if (std::shared_ptr<FlowField> mean = uniformMean(w))
                 return mean;
             return std::make_shared<AveragedFlow>(std::move(w));
         }
 
-        FlowFieldPtr ensembleMean(const std::vector<FlowFieldPtr> &members)
+        std::shared_ptr<FlowField> ensembleMean(const std::vector<FlowFieldPtr> &members, const std::string &name)
         {
-            return ensembleMean(members, std::vector<double>(members.size(), 1.0));
+            return ensembleMean(members, std::vector<double>(members.size(), 1.0), name);
         }
     }  // namespace glider
 }  // namespace ompl

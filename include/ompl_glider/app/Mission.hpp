@@ -64,9 +64,9 @@ namespace ompl
             ShooterSettings shooter;
             /** \brief The flow as forecast (time-varying or not). */
             FlowFieldPtr flow;
-            /** \brief The forecast ensemble, if any. */
+            /** \brief The forecast ensemble (the scenario's `flow.ensemble`), if any. */
             std::optional<ForecastEnsemble> ensemble;
-            /** \brief Options of the ensemble plan search. */
+            /** \brief How to plan over the ensemble (the scenario's `ensemble` block). */
             EnsembleSpec ensembleSpec;
             /** \brief Bounds, seabed, islands, zones and land (never null). */
             EnvironmentPtr environment;

@@ -1,27 +1,39 @@
 #ifndef OMPL_GLIDER_FLOW_ENSEMBLE_MEAN_
 #define OMPL_GLIDER_FLOW_ENSEMBLE_MEAN_
 
+#include <memory>
+#include <string>
 #include <vector>
 #include "ompl_glider/flow/FlowField.hpp"
+#include "ompl_glider/flow/GriddedFlow.hpp"
 
 namespace ompl
 {
     namespace glider
     {
-        /** \brief The weighted pointwise mean of forecast ensemble members, sum_k w_k m_k / sum_k w_k over the
-            members of positive weight.
-            - Gridded members on one grid (the same axes and time policy) give a GriddedFlow of the averaged node
-              values, as fast to look up as one member; a node is land where any member has land.
-            - Analytic members that are all uniform give a uniform flow.
-            - Any other members give a flow that averages their look-ups (land where any is land, the
-              intersection of their extents, bounds that are the weighted sums of theirs).
+        /** \brief "" if \a member lies on \a first's grid (its longitude or x, latitude or y, depth and time axes
+            equal within a millionth of their spacing), else which axis differs and how, e.g. "its time axis (17
+            values, 0 to 345600 s) differs from member 0's (21 values, 0 to 432000 s)". */
+        std::string gridDifference(const GriddedFlow &member, const GriddedFlow &first);
 
-            Throws std::invalid_argument for no member, a null member, a weight count that differs from the
-            member count, a negative or non-finite weight, or no positive weight. */
-        FlowFieldPtr ensembleMean(const std::vector<FlowFieldPtr> &members, const std::vector<double> &weights);
+        /** \brief The weighted pointwise mean of forecast ensemble members, sum_k w_k m_k / sum_k w_k over the
+            members of positive weight, computed once where it can be, so that a query costs one look-up:
+            - gridded members on one grid (gridDifference() "" and the same time policy) give a GriddedFlow of the
+              averaged node values (in double, stored as float), named \a name, with member 0's mapping; a node is
+              land where any member has land or fill;
+            - uniform members give the uniform flow of their mean;
+            - any other members give a flow that averages their look-ups (land where any is land, the intersection
+              of their extents, bounds the weighted sums of theirs).
+
+            Throws std::invalid_argument for no member, a null member, a weight count that differs from the member
+            count, a negative or non-finite weight, or no positive weight. */
+        std::shared_ptr<FlowField> ensembleMean(const std::vector<FlowFieldPtr> &members,
+                                                const std::vector<double> &weights,
+                                                const std::string &name = "ensemble mean");
 
         /** \brief ensembleMean() with equal weights. */
-        FlowFieldPtr ensembleMean(const std::vector<FlowFieldPtr> &members);
+        std::shared_ptr<FlowField> ensembleMean(const std::vector<FlowFieldPtr> &members,
+                                                const std::string &name = "ensemble mean");
     }  // namespace glider
 }  // namespace ompl
 

@@ -61,23 +61,26 @@ namespace ompl
             double memoryLimitMb{4096.0};
         };
 
-        /** \brief A forecast ensemble: members on one grid and their mean. */
+        /** \brief A forecast ensemble: members on one grid and their mean (`flow.ensemble`, docs/scenario.md). */
         struct ForecastEnsemble
         {
-            /** \brief The members, in file order. */
+            /** \brief The members, in file order (and along each file's member dimension). */
             std::vector<std::shared_ptr<FlowField>> members;
-            /** \brief Where each member came from. */
+            /** \brief Where each member came from: "FILE[realization=K]" (K 0-based along the file's member
+                dimension) or the file. */
             std::vector<std::string> sources;
-            /** \brief Pointwise mean of the members. */
+            /** \brief The pointwise mean of the members on their grid (land where any member is land), computed once
+                at load. */
             std::shared_ptr<FlowField> mean;
         };
 
-        /** \brief Options of the ensemble plan search (`ensemble`). */
+        /** \brief Options of the planner that plans over an ensemble (the `ensemble` block). */
         struct EnsembleSpec
         {
-            /** \brief The least fraction of members to arrive in (0: the most members). */
+            /** \brief Least fraction of members a plan must arrive in ([0, 1]); 0: the plan that arrives in the most
+                members. */
             double minArrival{0.0};
-            /** \brief Members that plan (the first N; the rest are held out); 0: all. */
+            /** \brief Members planned on: 0 all, else the first N plan and the rest are held out to measure it. */
             std::size_t planMembers{0};
         };
 
@@ -91,7 +94,7 @@ namespace ompl
             double issued{0.0};
             /** \brief The field, on the scenario's clock; held beyond its last time (persistence past the horizon). */
             std::shared_ptr<FlowField> flow;
-            /** \brief The ensemble issued with it (the entry's `ensemble`), if any. */
+            /** \brief The ensemble issued with it (the entry's `ensemble`), on the same clock and held alike. */
             std::optional<ForecastEnsemble> ensemble;
         };
 
@@ -143,12 +146,12 @@ namespace ompl
             EnergyCoefficients energy;
             /** \brief The flow (type name in flow->typeName()). */
             std::shared_ptr<FlowField> flow;
+            /** \brief The forecast ensemble (`flow.ensemble`); with no `flow.path`, flow is its mean. */
+            std::optional<ForecastEnsemble> ensemble;
+            /** \brief Options of planning over an ensemble (`ensemble`). */
+            EnsembleSpec ensembleSpec;
             /** \brief Forecasts issued during the mission, by issue time (`flow.forecasts`); empty: the one flow. */
             std::vector<IssuedForecast> forecasts;
-            /** \brief The forecast ensemble (`flow.ensemble`). */
-            std::optional<ForecastEnsemble> ensemble;
-            /** \brief Options of the ensemble plan search. */
-            EnsembleSpec ensembleSpec;
             /** \brief The field the vehicle really meets (`truth`); null: the forecast. */
             std::shared_ptr<FlowField> truth;
             /** \brief Where the truth came from (a file, or the analytic type), for messages and outputs. */
