@@ -171,6 +171,52 @@ BOOST_AUTO_TEST_CASE(pinned_fields_have_their_names_and_values)
     BOOST_CHECK(!j.contains("origin"));
 }
 
+BOOST_AUTO_TEST_CASE(an_ensemble_search_records_every_member_of_both_plans)
+{
+    const Plan plan = gliderPlan();
+    ResultExtras extras;
+    EnsembleReport report;
+    report.sources = {"e.nc[realization=0]", "e.nc[realization=1]", "e.nc[realization=2]"};
+    report.planning = {0, 1};
+    report.heldOut = {2};
+    report.candidates = 2;
+    report.predictedArrival = 1.0;
+    auto candidate = [](std::vector<bool> arrived)
+    {
+        EnsembleCandidate c;
+        c.basis = {0, 1};
+        c.solved = true;
+        c.energy = 5.0;
+        c.duration = 60.0;
+        for (bool a : arrived)
+        {
+            MemberReplay r;
+            r.arrived = a;
+            r.goalDistance = a ? 10.0 : 900.0;
+            for (int i = 0; i <= 500; ++i)
+                r.track.push_back({static_cast<double>(i), Eigen::Vector3d(i, 0.0, 50.0)});
+            c.members.push_back(r);
+        }
+        return c;
+    };
+    report.chosen = candidate({true, false, true});
+    report.meanPlan = candidate({false, false, false});
+    report.meanPlan.members[1].goalDistance = std::nan("");  // left the member's window
+    extras.ensemble = report;
+    const json j = planToJson(plan, nullptr, extras);
+    const json &e = j.at("ensemble");
+    BOOST_TEST(e["members"].size() == 3u);
+    BOOST_TEST(e["members"][2]["role"].get<std::string>() == "held_out");
+    BOOST_TEST(e["predicted_arrival"].get<double>() == 1.0);
+    BOOST_TEST(e["chosen"]["arrived_planning"].get<int>() == 1);
+    BOOST_TEST(e["chosen"]["arrived_held_out"].get<int>() == 1);
+    BOOST_TEST(e["mean_plan"]["members"][1]["miss_m"].is_null());
+    const json &track = e["chosen"]["members"][0]["track"];
+    // At most 200 points of a member's 501, the last one kept.
+    BOOST_TEST(track.size() <= 201u);
+    BOOST_TEST(track.back()[0].get<double>() == 500.0);
+}
+
 BOOST_AUTO_TEST_CASE(asv_segments_carry_only_a_heading_and_discrete_round_trips)
 {
     Plan plan = gliderPlan();
