@@ -7,7 +7,9 @@
 //   closed_loop_study --out DIR [--data DIR] [--missions M] [--seed S] [--shard i/N] [--time-limit S]
 //                     [--replan-time-limit S] [--ensemble-time-limit S] [--ensemble-replan-time-limit S]
 //                     [--follow exports|trims]
-//   closed_loop_study --merge DIR        DIR/study.md and DIR/study.json from every DIR/shard_*_of_*.json
+//                     [--ways oracle,closed_loop,...]
+//   closed_loop_study --merge DIR [--merge DIR2 ...]   DIR/study.md and DIR/study.json from every shard_*_of_*.json
+//                     of those directories (a mission's ways from several runs are joined)
 // Mission k's start, goal and departure depend only on (seed, k), and mission k belongs to shard k mod N, so any
 // split gives the same missions (docs/cluster.md).
 #include <CLI/CLI.hpp>
@@ -16,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ompl/util/Console.h>
 #include <random>
@@ -39,7 +42,8 @@ namespace
 
     struct Options
     {
-        std::string out, data, merge, shard{"0/1"}, follow{"exports"};
+        std::string out, data, shard{"0/1"}, follow{"exports"};
+        std::vector<std::string> merge, ways;
         int scenario{-1};
         unsigned missions{120};
         unsigned long seed{1};
@@ -200,12 +204,16 @@ namespace
                     robustTrimsOpen.solve.timeLimit = o.ensembleTimeLimit;
                     robustClosed.solve.timeLimit = o.ensembleTimeLimit;
                     robustClosed.replanTimeLimit = o.ensembleReplanTimeLimit;
+                    // The control of the ensemble closed loop: the same time limits, one forecast.
                     ways.insert(ways.end(), {Way{"open_loop_mean", &meanPlan, &trimsOpen},
                                              Way{"open_loop_robust", &robustOpen, &robustTrimsOpen},
-                                             Way{"closed_loop_robust", &scenario, &robustClosed}});
+                                             Way{"closed_loop_robust", &scenario, &robustClosed},
+                                             Way{"closed_loop_long", &plain, &robustClosed}});
                 }
                 for (const auto &[key, s, options] : ways)
                 {
+                    if (!o.ways.empty() && std::find(o.ways.begin(), o.ways.end(), key) == o.ways.end())
+                        continue;
                     try
                     {
                         const og::SimulationResult r = og::simulateScenario(*s, *options);
@@ -242,6 +250,12 @@ namespace
                             {"rows", rows}};
         og::writeFileAtomically(o.out + "/shard_" + std::to_string(index) + "_of_" + std::to_string(count) + ".json",
                                 shard.dump(1) + "\n");
+    }
+
+    /** A table cell of a median ratio, "–" when no mission gave one (a way that never arrived). */
+    std::string cell(double ratio)
+    {
+        return std::isfinite(ratio) ? og::formatNumber("%.3f | ", ratio) : std::string("– | ");
     }
 
     /** Wilson score interval (95%) of k successes in n. */
@@ -329,26 +343,32 @@ namespace
                 {"reliability", bins}};
     }
 
-    void runMerge(const std::string &dir)
+    void runMerge(const std::vector<std::string> &dirs)
     {
-        std::vector<json> rows;
-        json settings;
-        for (const auto &entry : std::filesystem::directory_iterator(dir))
-        {
-            const std::string name = entry.path().filename().string();
-            if (name.rfind("shard_", 0) != 0 || entry.path().extension() != ".json")
-                continue;
-            std::ifstream in(entry.path());
-            const json shard = json::parse(in);
-            settings = shard;
-            settings.erase("rows");
-            settings.erase("shard");
-            for (const json &row : shard["rows"])
-                rows.push_back(row);
-        }
-        if (rows.empty())
+        const std::string &dir = dirs.front();
+        std::map<int, json> byMission;
+        json settings = json::array();
+        for (const std::string &from : dirs)
+            for (const auto &entry : std::filesystem::directory_iterator(from))
+            {
+                const std::string name = entry.path().filename().string();
+                if (name.rfind("shard_", 0) != 0 || entry.path().extension() != ".json")
+                    continue;
+                std::ifstream in(entry.path());
+                json shard = json::parse(in);
+                for (const json &row : shard["rows"])
+                    byMission[row["mission"].get<int>()].update(row);
+                shard.erase("rows");
+                shard.erase("shard");
+                shard["directory"] = from;
+                if (std::find(settings.begin(), settings.end(), shard) == settings.end())
+                    settings.push_back(shard);
+            }
+        if (byMission.empty())
             throw og::InputError(dir + ": no shard_*_of_*.json to merge");
-        std::sort(rows.begin(), rows.end(), [](const json &a, const json &b) { return a["mission"] < b["mission"]; });
+        std::vector<json> rows;
+        for (auto &[mission, row] : byMission)
+            rows.push_back(std::move(row));
         std::vector<const json *> feasible;
         for (const json &row : rows)
             if (row.contains("oracle") && row["oracle"]["arrived"].get<bool>())
@@ -360,7 +380,8 @@ namespace
             {"oracle", "oracle (planned on the truth)"},
             {"open_loop_mean", "open loop, trims: plan on the ensemble mean"},
             {"open_loop_robust", "open loop, trims: ensemble plan"},
-            {"closed_loop_robust", "closed loop, ensemble plans"}};
+            {"closed_loop_robust", "closed loop, ensemble plans"},
+            {"closed_loop_long", "closed loop at the ensemble plans' time limits (its control)"}};
         std::ostringstream md;
         md << "| way | arrived | rate (95% Wilson) | median energy / oracle | median time / oracle | replans per "
               "mission | wall per mission (s) |\n|---|---|---|---|---|---|---|\n";
@@ -389,7 +410,7 @@ namespace
             md << "| " << title << " | " << arrived << " / " << n << " | "
                << og::formatNumber("%.1f %%", 100.0 * arrived / std::max(1.0, n))
                << og::formatNumber(" [%.1f, ", 100.0 * lo) << og::formatNumber("%.1f] | ", 100.0 * hi)
-               << og::formatNumber("%.3f | ", median(energy)) << og::formatNumber("%.3f | ", median(time))
+               << cell(median(energy)) << cell(median(time))
                << og::formatNumber("%.1f | ", median(replans)) << og::formatNumber("%.0f |\n", median(wall));
             table.push_back({{"way", key},
                              {"arrived", arrived},
@@ -434,7 +455,11 @@ int main(int argc, char **argv)
     app.add_option("--ensemble-replan-time-limit", o.ensembleReplanTimeLimit,
                    "An ensemble search's time limit at each replan (s)");
     app.add_option("--follow", o.follow, "exports or trims")->check(CLI::IsMember({"exports", "trims"}));
-    app.add_option("--merge", o.merge, "Merge the shard files of this directory");
+    app.add_option("--merge", o.merge, "Merge the shard files of these directories (the first gets study.md)");
+    app.add_option("--ways", o.ways, "Fly only these ways (default: every way the data allows)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"oracle", "open_loop", "closed_loop", "closed_loop_dac", "open_loop_mean",
+                               "open_loop_robust", "closed_loop_robust", "closed_loop_long"}));
     app.add_option("--scenario", o.scenario, "Print mission K's scenario (YAML) and exit, to fly it by hand");
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
