@@ -7,7 +7,7 @@
 //   closed_loop_study --out DIR [--data DIR] [--missions M] [--seed S] [--shard i/N] [--time-limit S]
 //                     [--replan-time-limit S] [--ensemble-time-limit S] [--ensemble-replan-time-limit S]
 //                     [--follow exports|trims]
-//                     [--ways oracle,closed_loop,...]
+//                     [--ways oracle,closed_loop,...] [--from K]
 //   closed_loop_study --merge DIR [--merge DIR2 ...]   DIR/study.md and DIR/study.json from every shard_*_of_*.json
 //                     of those directories (a mission's ways from several runs are joined)
 // Mission k's start, goal and departure depend only on (seed, k), and mission k belongs to shard k mod N, so any
@@ -45,7 +45,7 @@ namespace
         std::string out, data, shard{"0/1"}, follow{"exports"};
         std::vector<std::string> merge, ways;
         int scenario{-1};
-        unsigned missions{120};
+        unsigned missions{120}, from{0};
         unsigned long seed{1};
         double timeLimit{2.0}, replanTimeLimit{0.5};
         // An ensemble search makes up to five plans: five times the time gives each what a single plan gets.
@@ -163,6 +163,8 @@ namespace
         json rows = json::array();
         for (unsigned k = index; k < o.missions; k += count)
         {
+            if (k < o.from)
+                continue;
             const Candidate c = candidate(o.seed, k);
             json row = {{"mission", k},
                         {"start", {c.lon0, c.lat0}},
@@ -410,8 +412,8 @@ namespace
             md << "| " << title << " | " << arrived << " / " << n << " | "
                << og::formatNumber("%.1f %%", 100.0 * arrived / std::max(1.0, n))
                << og::formatNumber(" [%.1f, ", 100.0 * lo) << og::formatNumber("%.1f] | ", 100.0 * hi)
-               << cell(median(energy)) << cell(median(time))
-               << og::formatNumber("%.1f | ", median(replans)) << og::formatNumber("%.0f |\n", median(wall));
+               << cell(median(energy)) << cell(median(time)) << og::formatNumber("%.1f | ", median(replans))
+               << og::formatNumber("%.0f |\n", median(wall));
             table.push_back({{"way", key},
                              {"arrived", arrived},
                              {"feasible", n},
@@ -447,6 +449,7 @@ int main(int argc, char **argv)
     app.add_option("--out", o.out, "Output directory of the shard files");
     app.add_option("--data", o.data, "make-demo-data --forecasts directory (default: out/demo-forecasts)");
     app.add_option("--missions", o.missions, "Missions sampled (default 120)");
+    app.add_option("--from", o.from, "Skip the missions before this one (to extend a study run)");
     app.add_option("--seed", o.seed, "Seed of the missions");
     app.add_option("--shard", o.shard, "This shard i/N (missions k with k mod N = i)");
     app.add_option("--time-limit", o.timeLimit, "First plan's time limit (s)");
