@@ -27,16 +27,19 @@ namespace ompl
                 return objective == ObjectiveKind::Time ? c.duration : c.energy;
             }
 
+            /** How far a replay ends from the goal, a grounding or a replay that left the member's window the
+                farthest of all. */
+            double miss(const MemberReplay &r)
+            {
+                return r.grounded || !std::isfinite(r.goalDistance) ? std::numeric_limits<double>::infinity()
+                                                                    : r.goalDistance;
+            }
+
             double medianMiss(const EnsembleCandidate &c, const std::vector<std::size_t> &which)
             {
                 std::vector<double> misses;
                 for (std::size_t k : which)
-                {
-                    const MemberReplay &r = c.members[k];
-                    misses.push_back(r.grounded || !std::isfinite(r.goalDistance)
-                                         ? std::numeric_limits<double>::infinity()
-                                         : r.goalDistance);
-                }
+                    misses.push_back(miss(c.members[k]));
                 std::nth_element(misses.begin(), misses.begin() + misses.size() / 2, misses.end());
                 return misses[misses.size() / 2];
             }
@@ -90,12 +93,13 @@ namespace ompl
         {
             auto cell = [](const MemberReplay &r)
             {
-                const std::string miss =
-                    std::isfinite(r.goalDistance) ? formatNumber("%9.0f m", r.goalDistance) : std::string("        ? m");
+                const std::string miss = std::isfinite(r.goalDistance) ? formatNumber("%9.0f m", r.goalDistance)
+                                                                       : std::string("        ? m");
                 return std::string(r.arrived ? "arrives " : r.grounded ? "grounds " : "misses  ") + miss;
             };
-            std::string out = "  members     open loop in each member (end to goal):\n"
-                              "              member  role      chosen plan          mean plan            source\n";
+            std::string out =
+                "  members     open loop in each member (end to goal):\n"
+                "              member  role      chosen plan          mean plan            source\n";
             for (std::size_t k = 0; k < report.chosen.members.size(); ++k)
             {
                 const bool held = std::find(report.heldOut.begin(), report.heldOut.end(), k) != report.heldOut.end();
@@ -170,19 +174,11 @@ namespace ompl
                 std::size_t worst = count;
                 double worstMiss = -1.0;
                 for (std::size_t k : basis)
-                {
-                    const MemberReplay &r = c.members[k];
-                    if (r.arrived)
-                        continue;
-                    const double miss = r.grounded || !std::isfinite(r.goalDistance)
-                                            ? std::numeric_limits<double>::infinity()
-                                            : r.goalDistance;
-                    if (miss > worstMiss)
+                    if (!c.members[k].arrived && miss(c.members[k]) > worstMiss)
                     {
-                        worstMiss = miss;
+                        worstMiss = miss(c.members[k]);
                         worst = k;
                     }
-                }
                 candidates.push_back(std::move(c));
                 plans.push_back(std::move(plan));
                 flows.push_back(one.flow);
@@ -191,23 +187,18 @@ namespace ompl
                 basis.erase(std::find(basis.begin(), basis.end(), worst));
             }
 
-            std::size_t chosen = 0;
+            // With min_arrival, the cheapest candidate meeting it; otherwise, or when none does, the rule's best.
             const double needed = report.minArrival * static_cast<double>(planningCount);
+            std::optional<std::size_t> cheapest;
             if (report.minArrival > 0.0)
-            {
-                std::optional<std::size_t> cheapest;
                 for (std::size_t i = 0; i < candidates.size(); ++i)
                     if (static_cast<double>(candidates[i].arrivals(report.planning)) >= needed - 1e-9 &&
                         (!cheapest || objectiveValue(candidates[i], mission.objective) <
                                           objectiveValue(candidates[*cheapest], mission.objective)))
                         cheapest = i;
-                if (cheapest)
-                    chosen = *cheapest;
-                else
-                    for (std::size_t i = 1; i < candidates.size(); ++i)
-                        if (better(candidates[i], candidates[chosen], report.planning, mission.objective))
-                            chosen = i;
-            }
+            std::size_t chosen = 0;
+            if (cheapest)
+                chosen = *cheapest;
             else
                 for (std::size_t i = 1; i < candidates.size(); ++i)
                     if (better(candidates[i], candidates[chosen], report.planning, mission.objective))

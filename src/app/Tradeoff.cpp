@@ -1,8 +1,5 @@
 #include "ompl_glider/app/Tradeoff.hpp"
 
-#include "ompl_glider/app/Ensemble.hpp"
-#include "ompl_glider/flow/EnsembleMean.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -146,7 +146,7 @@ namespace ompl
                 for (const FlowFieldPtr &m : w.members)
                 {
                     const auto *g = dynamic_cast<const GriddedFlow *>(m.get());
-                    if (!g || !sameGrid(*g, *dynamic_cast<const GriddedFlow *>(w.members.front().get())))
+                    if (!g || (!grids.empty() && !sameGrid(*g, *grids.front())))
                         return nullptr;
                     grids.push_back(g);
                 }
