@@ -2,8 +2,8 @@
 // truth (open loop on the forecast, closed loop, closed loop with current assimilation, and the oracle that plans on
 // the truth), with the success rate, energy and time against the oracle's, replans and wall time. When the data has
 // the forecast ensembles, three more: the plan on the ensemble mean and the ensemble plan (docs/ensemble.md), each
-// flown open loop by its trims (what the ensemble search predicts arrival for), and the ensemble plan closed loop;
-// and the calibration of the ensemble plan's predicted arrival against its open-loop arrival in the truth.
+// flown open loop by its trims (what the ensemble search predicts arrival for), and the ensemble plans closed loop,
+// with and without assimilation, each beside its control (one forecast at the same time limits); and the calibration of the ensemble plan's predicted arrival against its open-loop arrival in the truth.
 //   closed_loop_study --out DIR [--data DIR] [--missions M] [--seed S] [--shard i/N] [--time-limit S]
 //                     [--replan-time-limit S] [--ensemble-time-limit S] [--ensemble-replan-time-limit S]
 //                     [--follow exports|trims]
@@ -39,6 +39,19 @@ namespace og = ompl::glider;
 namespace
 {
     constexpr double kmPerDegreeLat = 110.574;
+
+    /** Every way a mission is flown, in the table's order: its key in the shard files and --ways, and its row. */
+    const std::vector<std::pair<std::string, std::string>> wayTitles = {
+        {"open_loop", "open loop on the forecast"},
+        {"closed_loop", "closed loop"},
+        {"closed_loop_dac", "closed loop + assimilation"},
+        {"oracle", "oracle (planned on the truth)"},
+        {"open_loop_mean", "open loop, trims: plan on the ensemble mean"},
+        {"open_loop_robust", "open loop, trims: ensemble plan"},
+        {"closed_loop_robust", "closed loop, ensemble plans"},
+        {"closed_loop_robust_dac", "closed loop, ensemble plans + assimilation"},
+        {"closed_loop_long", "closed loop at the ensemble plans' time limits (its control)"},
+        {"closed_loop_long_dac", "closed loop + assimilation at the ensemble plans' time limits (its control)"}};
 
     struct Options
     {
@@ -196,6 +209,7 @@ namespace
                                       Way{"closed_loop", &plain, &base}, Way{"closed_loop_dac", &plain, &assimilate}};
                 og::Scenario meanPlan = plain, robustOpen = scenario;
                 og::SimulateOptions trimsOpen = open, robustTrimsOpen = open, robustClosed = base;
+                og::SimulateOptions robustClosedDac = base;
                 if (scenario.ensemble)
                 {
                     meanPlan.forecasts.clear();
@@ -206,11 +220,15 @@ namespace
                     robustTrimsOpen.solve.timeLimit = o.ensembleTimeLimit;
                     robustClosed.solve.timeLimit = o.ensembleTimeLimit;
                     robustClosed.replanTimeLimit = o.ensembleReplanTimeLimit;
+                    robustClosedDac = robustClosed;
+                    robustClosedDac.assimilateDac = true;
                     // The control of the ensemble closed loop: the same time limits, one forecast.
                     ways.insert(ways.end(), {Way{"open_loop_mean", &meanPlan, &trimsOpen},
                                              Way{"open_loop_robust", &robustOpen, &robustTrimsOpen},
                                              Way{"closed_loop_robust", &scenario, &robustClosed},
-                                             Way{"closed_loop_long", &plain, &robustClosed}});
+                                             Way{"closed_loop_robust_dac", &scenario, &robustClosedDac},
+                                             Way{"closed_loop_long", &plain, &robustClosed},
+                                             Way{"closed_loop_long_dac", &plain, &robustClosedDac}});
                 }
                 for (const auto &[key, s, options] : ways)
                 {
@@ -375,20 +393,11 @@ namespace
         for (const json &row : rows)
             if (row.contains("oracle") && row["oracle"]["arrived"].get<bool>())
                 feasible.push_back(&row);
-        const std::vector<std::pair<std::string, std::string>> ways = {
-            {"open_loop", "open loop on the forecast"},
-            {"closed_loop", "closed loop"},
-            {"closed_loop_dac", "closed loop + assimilation"},
-            {"oracle", "oracle (planned on the truth)"},
-            {"open_loop_mean", "open loop, trims: plan on the ensemble mean"},
-            {"open_loop_robust", "open loop, trims: ensemble plan"},
-            {"closed_loop_robust", "closed loop, ensemble plans"},
-            {"closed_loop_long", "closed loop at the ensemble plans' time limits (its control)"}};
         std::ostringstream md;
         md << "| way | arrived | rate (95% Wilson) | median energy / oracle | median time / oracle | replans per "
               "mission | wall per mission (s) |\n|---|---|---|---|---|---|---|\n";
         json table = json::array();
-        for (const auto &[key, title] : ways)
+        for (const auto &[key, title] : wayTitles)
         {
             if (std::none_of(feasible.begin(), feasible.end(), [&](const json *row) { return row->contains(key); }))
                 continue;
@@ -461,8 +470,13 @@ int main(int argc, char **argv)
     app.add_option("--merge", o.merge, "Merge the shard files of these directories (the first gets study.md)");
     app.add_option("--ways", o.ways, "Fly only these ways (default: every way the data allows)")
         ->delimiter(',')
-        ->check(CLI::IsMember({"oracle", "open_loop", "closed_loop", "closed_loop_dac", "open_loop_mean",
-                               "open_loop_robust", "closed_loop_robust", "closed_loop_long"}));
+        ->check(CLI::IsMember(
+            [] {
+                std::vector<std::string> keys;
+                for (const auto &[key, title] : wayTitles)
+                    keys.push_back(key);
+                return keys;
+            }()));
     app.add_option("--scenario", o.scenario, "Print mission K's scenario (YAML) and exit, to fly it by hand");
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include "ReliabilityTestSupport.hpp"
 #include "ompl_glider/app/ClosedLoop.hpp"
+#include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 #include "ompl_glider/io/SlocumMission.hpp"
 #include "ompl_glider/steer/Flight.hpp"
@@ -212,5 +213,45 @@ BOOST_AUTO_TEST_CASE(a_glider_carried_out_of_the_planning_bounds_flies_on_and_is
     for (const og::SurfacingRecord &s : r.surfacings)
         outside = outside || s.fix.y() > north;
     BOOST_CHECK_MESSAGE(outside, "no fix outside the planning bounds");
+    BOOST_CHECK_MESSAGE(r.arrived, "ended " << og::toString(r.end) << " " << r.miss << " m from the goal");
+}
+
+BOOST_AUTO_TEST_CASE(with_assimilation_each_ensemble_member_is_corrected_by_its_own_innovations)
+{
+    // Three members 0.05 m/s apart north, all short of the truth's 0.1 m/s. A dive corrects member k by its own
+    // error, 0.8 of it at the dive (noise ratio 0.25) fading to about 0.6 across the route (L = 30 km), so the
+    // members close up on the truth: one plan's replays in them end at most 0.4 x 0.1 m/s x T apart, against
+    // 0.1 m/s x T if one shared innovation corrected them all alike (or none did).
+    og::Scenario scenario = load(uniformMission("{type: uniform, velocity: [0.3, 0.1, 0.0]}"));
+    og::ForecastEnsemble ensemble;
+    for (const double v : {-0.05, 0.0, 0.05})
+    {
+        ensemble.members.push_back(og::makeAnalyticFlow("uniform", {{"velocity", {0.3, v, 0.0}}}));
+        ensemble.sources.push_back("v " + std::to_string(v));
+    }
+    ensemble.mean = og::makeAnalyticFlow("uniform", {{"velocity", {0.3, 0.0, 0.0}}});
+    scenario.ensemble = ensemble;
+    og::SimulateOptions options;
+    options.follow = og::FollowMode::Trims;
+    options.replanTimeLimit = 5.0;
+    options.assimilateDac = true;
+    const og::SimulationResult r = og::simulateScenario(scenario, options);
+    BOOST_REQUIRE(!r.surfacings.empty());
+    const og::SurfacingRecord &first = r.surfacings.front();
+    BOOST_REQUIRE_MESSAGE(first.result.contains("ensemble") && first.plan,
+                          "the replan was not an ensemble plan: " << first.replanProblem);
+    const nlohmann::json &members = first.result["ensemble"]["chosen"]["members"];
+    BOOST_REQUIRE_EQUAL(members.size(), 3u);
+    double south = 1e300, north = -1e300;
+    for (const nlohmann::json &m : members)
+    {
+        const double y = m["track"].back()[2].get<double>();
+        south = std::min(south, y);
+        north = std::max(north, y);
+    }
+    const double uncorrected = 0.1 * first.plan->duration();
+    BOOST_TEST_MESSAGE("members' ends " << north - south << " m apart; uncorrected " << uncorrected << " m");
+    BOOST_CHECK_LT(north - south, 0.45 * uncorrected);
+    BOOST_CHECK_GT(north - south, 0.1 * uncorrected);
     BOOST_CHECK_MESSAGE(r.arrived, "ended " << og::toString(r.end) << " " << r.miss << " m from the goal");
 }

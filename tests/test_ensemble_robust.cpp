@@ -13,6 +13,8 @@
 #include <sstream>
 #include "ompl_glider/app/Ensemble.hpp"
 #include "ompl_glider/app/Tradeoff.hpp"
+#include "ompl_glider/flow/CorrectedFlow.hpp"
+#include "ompl_glider/flow/EnsembleMean.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/io/Scenario.hpp"
 
@@ -136,4 +138,41 @@ BOOST_AUTO_TEST_CASE(a_deadline_with_an_ensemble_is_refused_with_one_line)
         BOOST_TEST(what.find('\n') == std::string::npos);
         BOOST_TEST(what.find("deadline") != std::string::npos);
     }
+}
+
+BOOST_AUTO_TEST_CASE(the_mean_of_members_corrected_at_the_same_dives_is_their_pointwise_mean)
+{
+    // Each member corrected by its own innovations at the same two dives, as the closed loop with assimilation
+    // corrects an ensemble; the closed form must equal the average of the members' own look-ups.
+    const std::vector<double> weights{1.0, 0.0, 2.0, 1.0};
+    std::vector<FlowFieldPtr> members;
+    for (std::size_t k = 0; k < weights.size(); ++k)
+    {
+        const Eigen::Vector2d c = clusterMean + offsets[k];
+        std::vector<CurrentObservation> dives{
+            {{2000.0, 4000.0}, 3600.0, {0.1 * static_cast<double>(k), -0.05}},
+            {{9000.0, 1000.0}, 20000.0, {-0.02, 0.03 * static_cast<double>(k)}}};
+        members.push_back(std::make_shared<CorrectedFlow>(
+            makeAnalyticFlow("uniform", {{"velocity", {c.x(), c.y(), 0.0}}}), std::move(dives)));
+    }
+    const FlowFieldPtr mean = ensembleMean(members, weights);
+    BOOST_TEST(dynamic_cast<const CorrectedFlow *>(mean.get()) != nullptr);
+    for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 100), Eigen::Vector3d(2500, 3500, 300),
+                                    Eigen::Vector3d(8000, 2000, 600)})
+        for (double t : {0.0, 5000.0, 40000.0})
+        {
+            Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+            for (std::size_t k = 0; k < members.size(); ++k)
+                expected += weights[k] / 4.0 * members[k]->velocity(p, t);
+            BOOST_TEST((mean->velocity(p, t) - expected).norm() <= 1e-12);
+        }
+    // Members corrected at other dives are averaged look-up by look-up, to the same definition.
+    members[1] = std::make_shared<CorrectedFlow>(members[1], std::vector<CurrentObservation>{
+                                                                 {{0.0, 0.0}, 0.0, {0.2, 0.2}}});
+    const FlowFieldPtr other = ensembleMean(members, std::vector<double>(4, 1.0));
+    BOOST_TEST(dynamic_cast<const CorrectedFlow *>(other.get()) == nullptr);
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    for (const FlowFieldPtr &m : members)
+        expected += 0.25 * m->velocity(Eigen::Vector3d(100, 200, 300), 700.0);
+    BOOST_TEST((other->velocity(Eigen::Vector3d(100, 200, 300), 700.0) - expected).norm() <= 1e-12);
 }

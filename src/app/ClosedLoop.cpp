@@ -449,10 +449,8 @@ namespace ompl
                     ++out_.replans;
                     try
                     {
-                        // A corrected forecast plans alone: the members' errors are not what the measurements
-                        // correct.
-                        Scenario s = replanScenario(scenario_, from, state_.t, flow,
-                                                    assimilate_ ? std::nullopt : forecast.ensemble, world_);
+                        Scenario s =
+                            replanScenario(scenario_, from, state_.t, flow, replanEnsemble(forecast), world_);
                         // The replan's forecast over the dive just measured: its level is what the measurement
                         // corrects.
                         const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
@@ -482,13 +480,34 @@ namespace ompl
                 {
                     if (!assimilate_)
                         return forecast.flow;
-                    // The innovations are against the forecast being corrected, not the one flown before.
+                    return std::make_shared<CorrectedFlow>(forecast.flow, observationsAgainst(*forecast.flow));
+                }
+
+                /** The ensemble a replan plans on: \a forecast's, and with assimilation each member (and the mean)
+                    corrected by its own innovations, so that the members keep their spread about what was
+                    measured. */
+                std::optional<ForecastEnsemble> replanEnsemble(const IssuedForecast &forecast) const
+                {
+                    if (!assimilate_ || !forecast.ensemble)
+                        return forecast.ensemble;
+                    ForecastEnsemble corrected = *forecast.ensemble;
+                    for (std::shared_ptr<FlowField> &member : corrected.members)
+                        member = std::make_shared<CorrectedFlow>(member, observationsAgainst(*member));
+                    corrected.mean =
+                        std::make_shared<CorrectedFlow>(corrected.mean, observationsAgainst(*corrected.mean));
+                    return corrected;
+                }
+
+                /** Every dive's measured current against what \a forecast says over it: the innovations are against
+                    the forecast being corrected, not the one flown before. */
+                std::vector<CurrentObservation> observationsAgainst(const FlowField &forecast) const
+                {
                     std::vector<CurrentObservation> observations;
                     for (const Dive &d : dives_)
-                        observations.push_back(CurrentObservation{
-                            0.5 * (d.from + d.to), 0.5 * (d.t0 + d.t1),
-                            d.dac - forecastDac(*forecast.flow, state_.track, d.from, d.to, d.t0, d.t1)});
-                    return std::make_shared<CorrectedFlow>(forecast.flow, observations);
+                        observations.push_back(
+                            CurrentObservation{0.5 * (d.from + d.to), 0.5 * (d.t0 + d.t1),
+                                               d.dac - forecastDac(forecast, state_.track, d.from, d.to, d.t0, d.t1)});
+                    return observations;
                 }
 
                 /** Follow the replan \a next, made on \a forecast, from its start; or, when it failed, keep the

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include "ompl_glider/flow/CorrectedFlow.hpp"
 #include "ompl_glider/flow/FlowFactory.hpp"
 #include "ompl_glider/util/Format.hpp"
 
@@ -205,6 +206,57 @@ namespace ompl
                 }
                 return makeAnalyticFlow("uniform", {{"velocity", {sum.x(), sum.y(), sum.z()}}});
             }
+
+            bool sameCorrection(const CorrectedFlow &a, const CorrectedFlow &b)
+            {
+                const CurrentCorrectionSettings &sa = a.settings(), &sb = b.settings();
+                if (sa.lengthScale != sb.lengthScale || sa.timeScale != sb.timeScale ||
+                    sa.noiseRatio != sb.noiseRatio || a.observations().size() != b.observations().size())
+                    return false;
+                for (std::size_t i = 0; i < a.observations().size(); ++i)
+                    if (a.observations()[i].position != b.observations()[i].position ||
+                        a.observations()[i].time != b.observations()[i].time)
+                        return false;
+                return true;
+            }
+
+            std::shared_ptr<FlowField> meanOf(Weighted w, const std::string &name);
+
+            /** The mean of members corrected at the same observations, or null when they are not. */
+            std::shared_ptr<FlowField> correctedMean(const Weighted &w, const std::string &name)
+            {
+                std::vector<const CorrectedFlow *> corrected;
+                for (const FlowFieldPtr &m : w.members)
+                {
+                    const auto *c = dynamic_cast<const CorrectedFlow *>(m.get());
+                    if (!c || (!corrected.empty() && !sameCorrection(*c, *corrected.front())))
+                        return nullptr;
+                    corrected.push_back(c);
+                }
+                Weighted forecasts{{}, w.weights};
+                std::vector<CurrentObservation> observations = corrected.front()->observations();
+                for (CurrentObservation &o : observations)
+                    o.innovation.setZero();
+                for (std::size_t k = 0; k < corrected.size(); ++k)
+                {
+                    forecasts.members.push_back(corrected[k]->forecast());
+                    for (std::size_t i = 0; i < observations.size(); ++i)
+                        observations[i].innovation += w.weights[k] * corrected[k]->observations()[i].innovation;
+                }
+                return std::make_shared<CorrectedFlow>(meanOf(std::move(forecasts), name), std::move(observations),
+                                                       corrected.front()->settings());
+            }
+
+            std::shared_ptr<FlowField> meanOf(Weighted w, const std::string &name)
+            {
+                if (std::shared_ptr<FlowField> mean = griddedMean(w, name))
+                    return mean;
+                if (std::shared_ptr<FlowField> mean = uniformMean(w))
+                    return mean;
+                if (std::shared_ptr<FlowField> mean = correctedMean(w, name))
+                    return mean;
+                return std::make_shared<AveragedFlow>(std::move(w));
+            }
         }  // namespace
 
         std::shared_ptr<FlowField> ensembleMean(const std::vector<FlowFieldPtr> &members,
@@ -232,11 +284,7 @@ namespace ompl
                     w.members.push_back(members[k]);
                     w.weights.push_back(weights[k] / total);
                 }
-            if (std::shared_ptr<FlowField> mean = griddedMean(w, name))
-                return mean;
-            if (std::shared_ptr<FlowField> mean = uniformMean(w))
-                return mean;
-            return std::make_shared<AveragedFlow>(std::move(w));
+            return meanOf(std::move(w), name);
         }
 
         std::shared_ptr<FlowField> ensembleMean(const std::vector<FlowFieldPtr> &members, const std::string &name)

@@ -72,6 +72,10 @@ namespace ompl
             Eigen::Vector2d correction(const Eigen::Vector2d &xy, double t) const;
             /** \brief The observations. */
             const std::vector<CurrentObservation> &observations() const { return observations_; }
+            /** \brief The forecast it corrects. */
+            const FlowFieldPtr &forecast() const { return forecast_; }
+            /** \brief The error covariance it corrects with. */
+            const CurrentCorrectionSettings &settings() const { return settings_; }
 
         private:
             /** \brief Covariance of the error field between two points in space and time (unit variance). */

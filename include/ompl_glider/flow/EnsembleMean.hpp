@@ -22,6 +22,9 @@ namespace ompl
               averaged node values (in double, stored as float), named \a name, with member 0's mapping; a node is
               land where any member has land or fill;
             - uniform members give the uniform flow of their mean;
+            - members that are CorrectedFlows with observations at the same places and times and the same settings
+              give the CorrectedFlow of their forecasts' mean by the mean innovations: the correction is linear in
+              the innovations, so this is their mean exactly, at one correction per query;
             - any other members give a flow that averages their look-ups (land where any is land, the intersection
               of their extents, bounds the weighted sums of theirs).
 
