@@ -3,7 +3,8 @@
 // the truth), with the success rate, energy and time against the oracle's, replans and wall time. When the data has
 // the forecast ensembles, three more: the plan on the ensemble mean and the ensemble plan (docs/ensemble.md), each
 // flown open loop by its trims (what the ensemble search predicts arrival for), and the ensemble plans closed loop,
-// with and without assimilation, each beside its control (one forecast at the same time limits); and the calibration of the ensemble plan's predicted arrival against its open-loop arrival in the truth.
+// with and without assimilation, each beside its control (one forecast at the same time limits); and the calibration of
+// the ensemble plan's predicted arrival against its open-loop arrival in the truth.
 //   closed_loop_study --out DIR [--data DIR] [--missions M] [--seed S] [--shard i/N] [--time-limit S]
 //                     [--replan-time-limit S] [--ensemble-time-limit S] [--ensemble-replan-time-limit S]
 //                     [--follow exports|trims]
@@ -471,7 +472,8 @@ int main(int argc, char **argv)
     app.add_option("--ways", o.ways, "Fly only these ways (default: every way the data allows)")
         ->delimiter(',')
         ->check(CLI::IsMember(
-            [] {
+            []
+            {
                 std::vector<std::string> keys;
                 for (const auto &[key, title] : wayTitles)
                     keys.push_back(key);

@@ -149,16 +149,15 @@ BOOST_AUTO_TEST_CASE(the_mean_of_members_corrected_at_the_same_dives_is_their_po
     for (std::size_t k = 0; k < weights.size(); ++k)
     {
         const Eigen::Vector2d c = clusterMean + offsets[k];
-        std::vector<CurrentObservation> dives{
-            {{2000.0, 4000.0}, 3600.0, {0.1 * static_cast<double>(k), -0.05}},
-            {{9000.0, 1000.0}, 20000.0, {-0.02, 0.03 * static_cast<double>(k)}}};
+        std::vector<CurrentObservation> dives{{{2000.0, 4000.0}, 3600.0, {0.1 * static_cast<double>(k), -0.05}},
+                                              {{9000.0, 1000.0}, 20000.0, {-0.02, 0.03 * static_cast<double>(k)}}};
         members.push_back(std::make_shared<CorrectedFlow>(
             makeAnalyticFlow("uniform", {{"velocity", {c.x(), c.y(), 0.0}}}), std::move(dives)));
     }
     const FlowFieldPtr mean = ensembleMean(members, weights);
     BOOST_TEST(dynamic_cast<const CorrectedFlow *>(mean.get()) != nullptr);
-    for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 100), Eigen::Vector3d(2500, 3500, 300),
-                                    Eigen::Vector3d(8000, 2000, 600)})
+    for (const Eigen::Vector3d p :
+         {Eigen::Vector3d(0, 0, 100), Eigen::Vector3d(2500, 3500, 300), Eigen::Vector3d(8000, 2000, 600)})
         for (double t : {0.0, 5000.0, 40000.0})
         {
             Eigen::Vector3d expected = Eigen::Vector3d::Zero();
@@ -167,8 +166,8 @@ BOOST_AUTO_TEST_CASE(the_mean_of_members_corrected_at_the_same_dives_is_their_po
             BOOST_TEST((mean->velocity(p, t) - expected).norm() <= 1e-12);
         }
     // Members corrected at other dives are averaged look-up by look-up, to the same definition.
-    members[1] = std::make_shared<CorrectedFlow>(members[1], std::vector<CurrentObservation>{
-                                                                 {{0.0, 0.0}, 0.0, {0.2, 0.2}}});
+    members[1] =
+        std::make_shared<CorrectedFlow>(members[1], std::vector<CurrentObservation>{{{0.0, 0.0}, 0.0, {0.2, 0.2}}});
     const FlowFieldPtr other = ensembleMean(members, std::vector<double>(4, 1.0));
     BOOST_TEST(dynamic_cast<const CorrectedFlow *>(other.get()) == nullptr);
     Eigen::Vector3d expected = Eigen::Vector3d::Zero();

@@ -449,8 +449,7 @@ namespace ompl
                     ++out_.replans;
                     try
                     {
-                        Scenario s =
-                            replanScenario(scenario_, from, state_.t, flow, replanEnsemble(forecast), world_);
+                        Scenario s = replanScenario(scenario_, from, state_.t, flow, replanEnsemble(forecast), world_);
                         // The replan's forecast over the dive just measured: its level is what the measurement
                         // corrects.
                         const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
