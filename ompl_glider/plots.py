@@ -671,9 +671,17 @@ def ensemble_figure(result, flow=None):
                              constrained_layout=True)
     roles = [m.get("role") for m in ensemble.get("members") or []]
     total = len(roles)
+    # Under the fan, the current the plans were made in at departure: where the members part is where it is strong.
+    has_flow = bool(flow and flow.get("u_ms"))
+    mesh = None
+    if has_flow:
+        speed = np.hypot(_grid(flow["u_ms"][0]), _grid(flow["v_ms"][0]))
+        norm = matplotlib.colors.Normalize(0.0, np.nanmax(speed) if np.isfinite(speed).any() else 1.0)
     for ax, key, colour, name in ((axes[0], "chosen", PATH, "chosen plan"),
                                   (axes[1], "mean_plan", MEAN_PLAN, "plan on the ensemble mean")):
         plan = ensemble[key]
+        if has_flow:
+            mesh, _, _ = _draw_flow(ax, flow, 0, units, norm, arrows=16)
         _draw_environment(ax, result, flow, units)
         for k, member in enumerate(plan["members"]):
             track = np.array(member.get("track") or [], dtype=float)
@@ -694,6 +702,9 @@ def ensemble_figure(result, flow=None):
         ax.grid(True, alpha=0.3)
         ax.set_xlabel(units.label("x"))
     axes[0].set_ylabel(units.label("y"))
+    if mesh is not None:
+        fig.colorbar(mesh, ax=axes.ravel().tolist(), label="current speed of the planning flow at departure (m/s)",
+                     shrink=0.8, pad=0.02)
     axes[0].legend(handles=[Line2D([], [], color=PATH, lw=1.0, label="member replay (dashed: held out)"),
                             Line2D([], [], ls="", marker="o", mfc=PATH, mec="white", label="arrives"),
                             Line2D([], [], ls="", marker="X", mfc=PATH, mec="white", label="misses")],

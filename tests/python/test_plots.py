@@ -10,6 +10,7 @@ import pytest
 np = pytest.importorskip("numpy")
 pytest.importorskip("matplotlib")
 
+import matplotlib.collections  # noqa: E402
 import matplotlib.image as mpimg  # noqa: E402
 
 from conftest import ROOT, write  # noqa: E402
@@ -199,7 +200,7 @@ def test_energy_time_front_gives_pareto_png(tmp_path, fixture_result):
         plots.front_figure(fixture_result)
 
 
-def test_ensemble_fan_draws_every_member_of_both_plans(tmp_path, fixture_result):
+def test_ensemble_fan_draws_every_member_of_both_plans(tmp_path, fixture_result, fixture_dir):
     result = dict(fixture_result)
     traj = np.asarray(result["trajectory"], dtype=float)
 
@@ -227,6 +228,11 @@ def test_ensemble_fan_draws_every_member_of_both_plans(tmp_path, fixture_result)
         # One line and one end marker per member.
         ends = [line for line in ax.get_lines() if line.get_marker() in ("o", "X") and len(line.get_xdata()) == 1]
         assert len([e for e in ends if e.get_marker() == "X"]) >= (1 if "3 of 4" in arrivals else 4)
+    # With the flow samples, both panels draw the current under the fan, on one colour scale.
+    flow = plots.load_flow_samples(str(fixture_dir / "flow_samples.json"))
+    fig = plots.ensemble_figure(result, flow)
+    meshes = [c for ax in fig.axes[:2] for c in ax.collections if isinstance(c, matplotlib.collections.QuadMesh)]
+    assert len(meshes) == 2 and meshes[0].norm.vmax == meshes[1].norm.vmax > 0.0
     with pytest.raises(plots.PlotError):
         plots.ensemble_figure(fixture_result)
 
