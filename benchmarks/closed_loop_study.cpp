@@ -7,6 +7,7 @@
 // the ensemble plan's predicted arrival against its open-loop arrival in the truth.
 //   closed_loop_study --out DIR [--data DIR] [--missions M] [--seed S] [--shard i/N] [--time-limit S]
 //                     [--replan-time-limit S] [--ensemble-time-limit S] [--ensemble-replan-time-limit S]
+//                     [--oracle-time-limit S] [--oracle-replan-time-limit S]
 //                     [--follow exports|trims]
 //                     [--ways oracle,closed_loop,...] [--from K]
 //   closed_loop_study --merge DIR [--merge DIR2 ...]   DIR/study.md and DIR/study.json from every shard_*_of_*.json
@@ -64,6 +65,9 @@ namespace
         double timeLimit{2.0}, replanTimeLimit{0.5};
         // An ensemble search makes up to five plans: five times the time gives each what a single plan gets.
         double ensembleTimeLimit{10.0}, ensembleReplanTimeLimit{2.5};
+        // The oracle decides which missions count, so a replan it cuts short must not make a mission infeasible:
+        // it gets the largest budget of any way.
+        double oracleTimeLimit{10.0}, oracleReplanTimeLimit{2.5};
     };
 
     struct Candidate
@@ -201,12 +205,14 @@ namespace
                 og::Scenario oracle = plain;
                 oracle.forecasts.clear();
                 oracle.flow = scenario.truth;
-                og::SimulateOptions open = base, assimilate = base;
+                og::SimulateOptions oracleOptions = base, open = base, assimilate = base;
+                oracleOptions.solve.timeLimit = o.oracleTimeLimit;
+                oracleOptions.replanTimeLimit = o.oracleReplanTimeLimit;
                 open.openLoop = true;
                 assimilate.assimilateDac = true;
                 // A way that cannot fly (its first plan fails on the forecast) has not arrived.
                 using Way = std::tuple<const char *, const og::Scenario *, const og::SimulateOptions *>;
-                std::vector<Way> ways{Way{"oracle", &oracle, &base}, Way{"open_loop", &plain, &open},
+                std::vector<Way> ways{Way{"oracle", &oracle, &oracleOptions}, Way{"open_loop", &plain, &open},
                                       Way{"closed_loop", &plain, &base}, Way{"closed_loop_dac", &plain, &assimilate}};
                 og::Scenario meanPlan = plain, robustOpen = scenario;
                 og::SimulateOptions trimsOpen = open, robustTrimsOpen = open, robustClosed = base;
@@ -268,6 +274,8 @@ namespace
                             {"replan_time_limit_s", o.replanTimeLimit},
                             {"ensemble_time_limit_s", o.ensembleTimeLimit},
                             {"ensemble_replan_time_limit_s", o.ensembleReplanTimeLimit},
+                            {"oracle_time_limit_s", o.oracleTimeLimit},
+                            {"oracle_replan_time_limit_s", o.oracleReplanTimeLimit},
                             {"rows", rows}};
         og::writeFileAtomically(o.out + "/shard_" + std::to_string(index) + "_of_" + std::to_string(count) + ".json",
                                 shard.dump(1) + "\n");
@@ -435,12 +443,33 @@ namespace
                              {"median_wall_s", median(wall)}});
         }
         std::size_t errors = 0;
+        // The oracle replans under a time limit too: a mission it misses that another way completes was feasible,
+        // and the rates above leave it out.
+        std::vector<std::string> oracleMissed;
         for (const json &row : rows)
+        {
             errors += row.contains("error");
+            if (!row.contains("oracle") || row["oracle"]["arrived"].get<bool>())
+                continue;
+            std::string arrivedBy;
+            for (const auto &[key, title] : wayTitles)
+                if (row.contains(key) && row[key].value("arrived", false))
+                    arrivedBy += (arrivedBy.empty() ? "" : ", ") + key;
+            if (!arrivedBy.empty())
+                oracleMissed.push_back(std::to_string(row["mission"].get<int>()) + " (" + arrivedBy + ")");
+        }
         md << "\n"
            << feasible.size() << " of " << rows.size() << " sampled missions are feasible (the oracle arrives); "
            << errors << " could not be set up. Ratios are over the missions where both that way and the oracle "
            << "arrive.\n";
+        if (!oracleMissed.empty())
+        {
+            md << "\nThe oracle missed " << oracleMissed.size()
+               << " missions that another way completed, so they were feasible but are left out above:";
+            for (std::size_t i = 0; i < oracleMissed.size(); ++i)
+                md << (i ? "; " : " ") << oracleMissed[i];
+            md << ".\n";
+        }
         const json calibration = ensembleCalibration(feasible, md);
         og::writeFileAtomically(dir + "/study.md", md.str());
         og::writeFileAtomically(
@@ -467,6 +496,8 @@ int main(int argc, char **argv)
     app.add_option("--ensemble-time-limit", o.ensembleTimeLimit, "An ensemble search's first plan time limit (s)");
     app.add_option("--ensemble-replan-time-limit", o.ensembleReplanTimeLimit,
                    "An ensemble search's time limit at each replan (s)");
+    app.add_option("--oracle-time-limit", o.oracleTimeLimit, "The oracle's first plan time limit (s)");
+    app.add_option("--oracle-replan-time-limit", o.oracleReplanTimeLimit, "The oracle's time limit at each replan (s)");
     app.add_option("--follow", o.follow, "exports or trims")->check(CLI::IsMember({"exports", "trims"}));
     app.add_option("--merge", o.merge, "Merge the shard files of these directories (the first gets study.md)");
     app.add_option("--ways", o.ways, "Fly only these ways (default: every way the data allows)")
