@@ -465,7 +465,9 @@ namespace
         if (!oracleMissed.empty())
         {
             md << "\nThe oracle missed " << oracleMissed.size()
-               << " missions that another way completed, so they were feasible but are left out above:";
+               << (oracleMissed.size() == 1 ? " mission that another way completed, so it was feasible but is"
+                                            : " missions that another way completed, so they were feasible but are")
+               << " left out above:";
             for (std::size_t i = 0; i < oracleMissed.size(); ++i)
                 md << (i ? "; " : " ") << oracleMissed[i];
             md << ".\n";
