@@ -410,12 +410,14 @@ namespace
         {
             if (std::none_of(feasible.begin(), feasible.end(), [&](const json *row) { return row->contains(key); }))
                 continue;
-            double arrived = 0.0;
+            // Over the feasible missions this way was flown in: merged runs may fly a way on a part of them.
+            double arrived = 0.0, n = 0.0;
             std::vector<double> energy, time, replans, wall;
             for (const json *row : feasible)
             {
                 if (!row->contains(key))
                     continue;
+                n += 1.0;
                 const json &w = row->at(key), &oracle = row->at("oracle");
                 replans.push_back(w.value("replans", 0.0));
                 wall.push_back(w.value("wall_s", 0.0));
@@ -425,7 +427,6 @@ namespace
                 energy.push_back(w["energy_J"].get<double>() / oracle["energy_J"].get<double>());
                 time.push_back(w["duration_s"].get<double>() / oracle["duration_s"].get<double>());
             }
-            const double n = static_cast<double>(feasible.size());
             const auto [lo, hi] = wilson(arrived, n);
             md << "| " << title << " | " << arrived << " / " << n << " | "
                << og::formatNumber("%.1f %%", 100.0 * arrived / std::max(1.0, n))
