@@ -140,17 +140,27 @@ namespace ompl
                        (a.mapping() == nullptr) == (b.mapping() == nullptr);
             }
 
+            /** Every member as a T that is \a alike the first, or none when one is not. */
+            template <typename T, typename Alike>
+            std::vector<const T *> allAlike(const std::vector<FlowFieldPtr> &members, const Alike &alike)
+            {
+                std::vector<const T *> out;
+                for (const FlowFieldPtr &m : members)
+                {
+                    const auto *t = dynamic_cast<const T *>(m.get());
+                    if (!t || (!out.empty() && !alike(*t, *out.front())))
+                        return {};
+                    out.push_back(t);
+                }
+                return out;
+            }
+
             /** The averaged node values on the members' one grid, or null when they share none. */
             std::shared_ptr<FlowField> griddedMean(const Weighted &w, const std::string &name)
             {
-                std::vector<const GriddedFlow *> grids;
-                for (const FlowFieldPtr &m : w.members)
-                {
-                    const auto *g = dynamic_cast<const GriddedFlow *>(m.get());
-                    if (!g || (!grids.empty() && !sameGrid(*g, *grids.front())))
-                        return nullptr;
-                    grids.push_back(g);
-                }
+                const std::vector<const GriddedFlow *> grids = allAlike<GriddedFlow>(w.members, sameGrid);
+                if (grids.empty())
+                    return nullptr;
                 const GriddedFlow &first = *grids.front();
                 GriddedFlow::Grid grid;
                 grid.times = first.times();
@@ -225,14 +235,9 @@ namespace ompl
             /** The mean of members corrected at the same observations, or null when they are not. */
             std::shared_ptr<FlowField> correctedMean(const Weighted &w, const std::string &name)
             {
-                std::vector<const CorrectedFlow *> corrected;
-                for (const FlowFieldPtr &m : w.members)
-                {
-                    const auto *c = dynamic_cast<const CorrectedFlow *>(m.get());
-                    if (!c || (!corrected.empty() && !sameCorrection(*c, *corrected.front())))
-                        return nullptr;
-                    corrected.push_back(c);
-                }
+                const std::vector<const CorrectedFlow *> corrected = allAlike<CorrectedFlow>(w.members, sameCorrection);
+                if (corrected.empty())
+                    return nullptr;
                 Weighted forecasts{{}, w.weights};
                 std::vector<CurrentObservation> observations = corrected.front()->observations();
                 for (CurrentObservation &o : observations)
