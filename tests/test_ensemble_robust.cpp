@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(plan_mission_records_the_search_and_the_flow_planned_in)
 BOOST_AUTO_TEST_CASE(a_deadline_with_an_ensemble_is_refused_with_one_line)
 {
     Mission mission = ensembleMission();
-    mission.goal.arriveBy = 20000.0;
+    mission.arriveBy = 20000.0;
     try
     {
         planOnEnsemble(mission);

@@ -187,6 +187,12 @@ namespace ompl
                 s.start.position = start;
                 s.start.position.z() =
                     std::clamp(start.z(), scenario.environment->lower().z(), scenario.environment->upper().z());
+                // A replan starts on the bearing to the goal, as the scenario's start does: at the surface the next
+                // dive may take any heading, and the one the glider left the departure on says nothing of where it
+                // is now.
+                const Eigen::Vector2d towards = (scenario.goal.position - start).head<2>();
+                if (towards.norm() > 0.0)
+                    s.start.attitude.heading = std::atan2(towards.y(), towards.x());
                 s.departureTime = departure;
                 s.departureWindow.reset();
                 s.flow = flow;

@@ -115,7 +115,7 @@ namespace ompl
         {
             if (!mission.ensemble || mission.ensemble->members.empty())
                 throw InputError(mission.where("flow.ensemble") + "the mission has no forecast ensemble");
-            if (mission.goal.arriveBy)
+            if (mission.arriveBy)
                 throw InputError(mission.where("goal.arrive_by_s") +
                                  "an arrival deadline is not searched across ensemble members; remove one of the two");
             if (mission.departureWindow)

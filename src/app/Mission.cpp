@@ -86,20 +86,8 @@ namespace ompl
 
         GliderQuery Mission::query() const
         {
-            GliderQuery q;
-            q.vehicle = vehicle;
-            q.glider = glider;
-            q.energy = energy;
-            q.shooter = shooter;
+            GliderQuery q = *this;
             q.flow = planningFlow(*this);
-            q.environment = environment;
-            q.start = start;
-            q.goal = goal.position;
-            q.goalTolerance = goal.tolerance;
-            q.goalAnyDepth = goal.anyDepth;
-            q.goalAttitude = goal.attitude;
-            q.objective = objective;
-            q.departureTime = departureTime;
             return q;
         }
 
@@ -133,6 +121,7 @@ namespace ompl
             m.environment = scenario.environment;
             m.start = scenario.start;
             m.goal = scenario.goal;
+            m.arriveBy = scenario.goal.arriveBy;
             m.departureTime = scenario.departureTime;
             m.departureWindow = scenario.departureWindow;
             m.objective = scenario.objective;

@@ -99,7 +99,7 @@ namespace ompl
             DeadlineResult planByDeadline(const Mission &mission, double budget)
             {
                 DeadlineResult r;
-                const double deadline = *mission.goal.arriveBy;
+                const double deadline = *mission.arriveBy;
                 const auto started = Clock::now();
                 auto left = [&] { return budget - secondsSince(started); };
                 const bool priced =
@@ -266,7 +266,7 @@ namespace ompl
                 return outcome;
             }
             const bool window = mission.departureWindow && mission.objective == ObjectiveKind::Energy;
-            if (!window && !mission.goal.arriveBy)
+            if (!window && !mission.arriveBy)
             {
                 PlanReplay replay;
                 outcome.plan = solveMission(mission, &replay);
@@ -293,7 +293,7 @@ namespace ompl
                 if (window)
                     one.departureWindow.reset();
                 Solved s;
-                if (mission.goal.arriveBy)
+                if (mission.arriveBy)
                 {
                     const double budget = std::max(0.0, mission.timeLimit - secondsSince(started)) /
                                           static_cast<double>(departures.size() - index);
@@ -324,9 +324,9 @@ namespace ompl
                 best = solvePriced(mission, 0.0);
             outcome.plan = std::move(best->plan);
             outcome.extras.replay = std::move(best->replay.track);
-            outcome.extras.arriveBy = mission.goal.arriveBy;
-            if (mission.goal.arriveBy)
-                outcome.notes.push_back(deadlineVerdict(outcome.plan, *mission.goal.arriveBy));
+            outcome.extras.arriveBy = mission.arriveBy;
+            if (mission.arriveBy)
+                outcome.notes.push_back(deadlineVerdict(outcome.plan, *mission.arriveBy));
             if (window)
                 outcome.notes.push_back(formatNumber("departure  t = %.0f s chosen: the least energy of the window",
                                                      outcome.plan.departureTime));

@@ -40,11 +40,12 @@ namespace ompl
             if (query_.vehicle == VehicleKind::Asv)
             {
                 if (kind != SetupKind::Geometric)
-                    throw InputError("a surface vessel has no control-based setup; plan it with PFTDSP, "
-                                     "HierarchicalRRT or TimeExpandedDijkstra");
+                    throw InputError(
+                        "a surface vessel has no control-based setup; plan it with PFTDSP, "
+                        "HierarchicalRRT or TimeExpandedDijkstra");
                 const Environment &env = *query_.environment;
                 return makeAsvQuery(env.lower().head<2>(), env.upper().head<2>(), query_.start.position.head<2>(),
-                                    query_.goal.head<2>(), query_.goalTolerance, query_.environment,
+                                    query_.goal.position.head<2>(), query_.goal.tolerance, query_.environment,
                                     query_.start.position.z())
                     .si;
             }
@@ -59,8 +60,8 @@ namespace ompl
                                                                           bool anyStartAttitude) const
         {
             if (query_.vehicle == VehicleKind::Asv)
-                return makeAsvProblem(si, query_.start.position.head<2>(), query_.goal.head<2>(),
-                                      query_.goalTolerance);
+                return makeAsvProblem(si, query_.start.position.head<2>(), query_.goal.position.head<2>(),
+                                      query_.goal.tolerance);
             auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
             VehicleState start = query_.start;
             const GliderModel &model = query_.glider;
@@ -72,8 +73,8 @@ namespace ompl
             ompl::base::ScopedState<> state(si);
             context_.space->fromVehicleState(start, state.get());
             pdef->addStartState(state);
-            pdef->setGoal(std::make_shared<GliderGoal>(si, query_.goal, query_.goalTolerance, query_.goalAnyDepth,
-                                                       query_.goalAttitude));
+            pdef->setGoal(std::make_shared<GliderGoal>(si, query_.goal.position, query_.goal.tolerance,
+                                                       query_.goal.anyDepth, query_.goal.attitude));
             pdef->setOptimizationObjective(makeObjective(si, context_, query_.objective));
             return pdef;
         }

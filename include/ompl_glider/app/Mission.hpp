@@ -46,41 +46,25 @@ namespace ompl
             std::string where;
         };
 
-        /** \brief A scenario as a typed planning problem, built once by makeMission(): everything the planners,
-            the registry and the checks need, and nothing of the file it came from except where its keys were. */
-        struct Mission
+        /** \brief A scenario as a typed planning problem, built once by makeMission(): the query of its OMPL problem
+            (vehicle, glider, energy, shooter, the flow as forecast, environment, start, goal, objective and departure;
+            query() gives it in the planning flow), and what else the planners, the registry and the checks need, with
+            nothing of the file it came from except where its keys were. The objective is the scenario's or, when it
+            names none, one its planner minimises (time for PFTDSP, HierarchicalRRT and TimeExpandedDijkstra). */
+        struct Mission : GliderQuery
         {
             /** \brief Scenario name (benchmark experiment name). */
             std::string name;
-            /** \brief The vehicle. */
-            VehicleKind vehicle{VehicleKind::Glider};
             /** \brief ASV speed through the water (m/s). */
             double asvSpeed{0.5};
-            /** \brief The glider model with the scenario's glide-angle limits. */
-            GliderModel glider;
-            /** \brief Energy coefficients. */
-            EnergyCoefficients energy;
-            /** \brief Change limits (rad) between a node and a trim, and the shooter's defaults otherwise. */
-            ShooterSettings shooter;
-            /** \brief The flow as forecast (time-varying or not). */
-            FlowFieldPtr flow;
             /** \brief The forecast ensemble (the scenario's `flow.ensemble`), if any. */
             std::optional<ForecastEnsemble> ensemble;
             /** \brief How to plan over the ensemble (the scenario's `ensemble` block). */
             EnsembleSpec ensembleSpec;
-            /** \brief Bounds, seabed, islands, zones and land (never null). */
-            EnvironmentPtr environment;
-            /** \brief Start state. */
-            VehicleState start;
-            /** \brief Goal region. */
-            GoalSpec goal;
-            /** \brief Departure time (s) on the flow's clock. */
-            double departureTime{0.0};
+            /** \brief Arrival deadline (s) on the flow's clock (goal.arrive_by_s), if any. */
+            std::optional<double> arriveBy;
             /** \brief Departure window [earliest, latest] (s), if any. */
             std::optional<std::pair<double, double>> departureWindow;
-            /** \brief What the plan minimises: the scenario's objective, or, when it names none, one its planner
-                minimises (time for PFTDSP, HierarchicalRRT and TimeExpandedDijkstra). */
-            ObjectiveKind objective{ObjectiveKind::Energy};
             /** \brief Registry name of the planner. */
             std::string planner{"TrimFMT"};
             /** \brief Time limit (s). */
@@ -100,7 +84,8 @@ namespace ompl
             EnergyModel energyModel() const { return EnergyModel(glider, energy); }
             /** \brief The vehicle a flow graph is built for. */
             FlowGraphVehicle flowGraphVehicle() const;
-            /** \brief The query of its OMPL problem, in the planning flow (planningFlow()). */
+            /** \brief The query of its OMPL problem, in the planning flow (planningFlow()): not the mission itself as
+                a GliderQuery, whose flow is the forecast's. */
             GliderQuery query() const;
             /** \brief The start and goal of the consistency check. */
             PlanCheckTarget checkTarget() const;

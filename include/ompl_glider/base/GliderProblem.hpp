@@ -49,14 +49,8 @@ namespace ompl
             EnvironmentPtr environment;
             /** \brief Start state (a surface vessel's at its depth). */
             VehicleState start;
-            /** \brief Goal centre (m). */
-            Eigen::Vector3d goal{Eigen::Vector3d::Zero()};
-            /** \brief Goal radius (m). */
-            double goalTolerance{0.0};
-            /** \brief True if a glider reaches the goal at any depth. */
-            bool goalAnyDepth{false};
-            /** \brief The attitude required at the goal, if any. */
-            std::optional<Attitude> goalAttitude;
+            /** \brief Goal region. */
+            GoalRegion goal;
             /** \brief What the plan minimises. */
             ObjectiveKind objective{ObjectiveKind::Energy};
             /** \brief Departure time (s) on the flow's clock. */

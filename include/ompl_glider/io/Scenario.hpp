@@ -21,16 +21,8 @@ namespace ompl
     namespace glider
     {
         /** \brief The goal region. */
-        struct GoalSpec
+        struct GoalSpec : GoalRegion
         {
-            /** \brief Goal position (m). */
-            Eigen::Vector3d position{Eigen::Vector3d::Zero()};
-            /** \brief Goal radius (m). */
-            double tolerance{1.0};
-            /** \brief If true, any depth counts (only x, y are compared). */
-            bool anyDepth{false};
-            /** \brief Optional goal attitude (if any angle or ballast was given). */
-            std::optional<Attitude> attitude;
             /** \brief Arrival deadline (s, scenario clock): the least-energy plan arriving by it (goal.arrive_by_s). */
             std::optional<double> arriveBy;
         };

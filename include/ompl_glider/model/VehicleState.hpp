@@ -2,6 +2,7 @@
 #define OMPL_GLIDER_MODEL_VEHICLE_STATE_
 
 #include <Eigen/Core>
+#include <optional>
 
 namespace ompl
 {
@@ -28,6 +29,20 @@ namespace ompl
             Eigen::Vector3d position{Eigen::Vector3d::Zero()};
             /** \brief Glide angle, heading and ballast. */
             Attitude attitude;
+        };
+
+        /** \brief A goal region: within \a tolerance of a position, horizontally or in 3-D, with an attitude or
+            any. */
+        struct GoalRegion
+        {
+            /** \brief Goal position (m). */
+            Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+            /** \brief Goal radius (m). */
+            double tolerance{1.0};
+            /** \brief If true, any depth counts (only x, y are compared). */
+            bool anyDepth{false};
+            /** \brief The attitude required at the goal, if any. */
+            std::optional<Attitude> attitude;
         };
     }  // namespace glider
 }  // namespace ompl
