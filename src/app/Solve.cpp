@@ -171,21 +171,17 @@ namespace ompl
             const PlanBuilder builder(model, energy, flow, settings.integrator);
             const VehicleState goal{scenario.goal.position, scenario.goal.attitude.value_or(scenario.start.attitude)};
             const SawtoothBaseline baseline(shooter, builder, scenario.start, goal, scenario.departureTime);
+            // The table shares TrimFMT's grid when the mission plans on one, as the planner itself parsed it.
             SawtoothTableSettings table;
-            const auto sampler = scenario.planner.params.find("sampler");
-            const auto spacing = scenario.planner.params.find("grid_spacing_m");
-            if (sampler != scenario.planner.params.end() && sampler->second == "grid" &&
-                spacing != scenario.planner.params.end())
+            const PlannerRegistry &registry = PlannerRegistry::global();
+            if (registry.contains(mission.planner))
             {
-                try
-                {
-                    const Eigen::Vector3d grid = parseGridSpacing(spacing->second);
-                    table.grid = Eigen::Vector2d(grid.x(), grid.z());
-                }
-                catch (const std::invalid_argument &e)
-                {
-                    throw InputError(scenario.where("planner.params.grid_spacing_m") + e.what());
-                }
+                const PlannerRegistry::Entry &entry = registry.at(mission.planner);
+                const PlannerInputs inputs = makePlannerInputs(mission);
+                const auto planner = std::dynamic_pointer_cast<TrimFMT>(registry.make(
+                    mission.planner, inputs.problem->spaceInformation(entry.kind), inputs, mission.params));
+                if (planner && planner->sampler() == TrimSampler::Grid)
+                    table.grid = Eigen::Vector2d(planner->gridSpacing().x(), planner->gridSpacing().z());
             }
             return baseline.table(table);
         }

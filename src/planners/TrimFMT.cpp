@@ -24,18 +24,45 @@ namespace ompl
 {
     namespace glider
     {
-        Eigen::Vector3d parseGridSpacing(const std::string &text)
+        namespace
         {
-            std::string s = text;
-            std::replace(s.begin(), s.end(), ',', ' ');
-            std::istringstream in(s);
-            Eigen::Vector3d v;
-            if (!(in >> v[0] >> v[1] >> v[2]))
-                throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
-            std::string rest;
-            if (in >> rest)
-                throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
-            return v;
+            /** A grid spacing "dx,dy,dz" (m; commas or spaces); std::invalid_argument for anything but three
+                numbers. */
+            Eigen::Vector3d parseGridSpacing(const std::string &text)
+            {
+                std::string s = text;
+                std::replace(s.begin(), s.end(), ',', ' ');
+                std::istringstream in(s);
+                Eigen::Vector3d v;
+                if (!(in >> v[0] >> v[1] >> v[2]))
+                    throw std::invalid_argument("grid_spacing_m: expected \"dx,dy,dz\", got \"" + text + "\"");
+                std::string rest;
+                if (in >> rest)
+                    throw std::invalid_argument("grid_spacing_m: expected three numbers, got \"" + text + "\"");
+                return v;
+            }
+        }  // namespace
+
+        const char *toString(TrimSampler sampler)
+        {
+            switch (sampler)
+            {
+                case TrimSampler::Auto:
+                    return "auto";
+                case TrimSampler::Random:
+                    return "random";
+                case TrimSampler::Grid:
+                    return "grid";
+            }
+            return "auto";
+        }
+
+        std::optional<TrimSampler> trimSamplerNamed(const std::string &name)
+        {
+            for (const TrimSampler s : {TrimSampler::Auto, TrimSampler::Random, TrimSampler::Grid})
+                if (name == toString(s))
+                    return s;
+            return std::nullopt;
         }
 
         TrimFMT::TrimFMT(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const TrimShooter> shooter,
@@ -91,9 +118,10 @@ namespace ompl
 
         void TrimFMT::setSampler(const std::string &name)
         {
-            if (name != "auto" && name != "random" && name != "grid")
+            const std::optional<TrimSampler> sampler = trimSamplerNamed(name);
+            if (!sampler)
                 throw std::invalid_argument("sampler: expected auto, random or grid, got \"" + name + "\"");
-            sampler_ = name;
+            sampler_ = *sampler;
         }
 
         void TrimFMT::setGridSpacing(const std::string &text)
@@ -382,7 +410,7 @@ namespace ompl
             }
             // A current a quarter of the glider's speed bends the fastest way far from the straight line (and a
             // stronger one closes it): a lattice over the flow as it evolves then says where the glider can go.
-            if (goal && planningFlow_ && im.problem_.env_ && sampler_ != "grid" &&
+            if (goal && planningFlow_ && im.problem_.env_ && sampler_ != TrimSampler::Grid &&
                 c.currentMax >= 0.25 * im.bound_.horizontalMax_)
             {
                 const auto guideStart = std::chrono::steady_clock::now();

@@ -31,9 +31,22 @@ namespace ompl
             bool exact{false};
         };
 
-        /** \brief Parse a grid spacing "dx,dy,dz" (m; commas or spaces). Throws std::invalid_argument for anything but
-            three numbers. */
-        Eigen::Vector3d parseGridSpacing(const std::string &text);
+        /** \brief How TrimFMT places its positions. */
+        enum class TrimSampler
+        {
+            /** \brief Uniform horizontal positions on depth levels derived from the vehicle. */
+            Auto,
+            /** \brief Uniform positions. */
+            Random,
+            /** \brief A regular grid (grid_spacing_m), nothing else. */
+            Grid
+        };
+
+        /** \brief The sampler's name in parameters: "auto", "random" or "grid". */
+        const char *toString(TrimSampler sampler);
+
+        /** \brief The sampler named \a name; none for any other name. */
+        std::optional<TrimSampler> trimSamplerNamed(const std::string &name);
 
         /** \brief The settings TrimFMT used in its last solve(): the parameters left at 0 (auto) are derived from the
             problem (bounds, vehicle, flow), the others are as set. */
@@ -130,8 +143,10 @@ namespace ompl
             /** \brief Sampler: "auto" (uniform horizontal positions on depth levels derived from the vehicle),
                 "random" (uniform positions) or "grid" (grid_spacing_m). Throws std::invalid_argument. */
             void setSampler(const std::string &name);
-            /** \brief The sampler name. */
-            const std::string &getSampler() const { return sampler_; }
+            /** \brief The sampler's name. */
+            std::string getSampler() const { return toString(sampler_); }
+            /** \brief The sampler. */
+            TrimSampler sampler() const { return sampler_; }
             /** \brief Positions of the first batch of the auto and random samplers (0 = derive). */
             void setNumPositions(unsigned int n) { numPositions_ = n; }
             /** \brief Positions of the first batch (0 = derive). */
@@ -145,6 +160,8 @@ namespace ompl
             void setGridSpacing(const std::string &text);
             /** \brief The grid spacing as "dx,dy,dz". */
             std::string getGridSpacing() const;
+            /** \brief The grid spacing (m) of the grid sampler. */
+            const Eigen::Vector3d &gridSpacing() const { return gridSpacing_; }
             /** \brief Longest edge (s; 0 = derive from the vehicle, the depth band and the flow). */
             void setMaxEdgeDuration(double seconds);
             /** \brief Longest edge (s; 0 = derive). */
@@ -289,7 +306,7 @@ namespace ompl
             bool frozen_{false};
             double timeStep_{0.0};
             FlowFieldPtr planningFlow_;
-            std::string sampler_{"auto"};
+            TrimSampler sampler_{TrimSampler::Auto};
             std::vector<Eigen::Vector3d> warmStart_;
             unsigned int numPositions_{0};
             unsigned int depthLevels_{0};

@@ -19,12 +19,12 @@ namespace ompl
             // Glides flown from the start towards the goal in the flow itself join the samples (a grid is the
             // positions asked for, nothing else): a path the search can find even where a current close to the
             // glider's speed leaves uniform positions few edges.
-            im.chainLegs_ = sampler_ == "grid" ? 0 : std::max<std::size_t>(choices_.firstBatch, 64);
+            im.chainLegs_ = sampler_ == TrimSampler::Grid ? 0 : std::max<std::size_t>(choices_.firstBatch, 64);
             const auto chain =
                 im.glides_.fly(im.start(), departureTime_, im.problem_.startAttitude_, im.chainLegs_, ptc);
             for (const auto &glide : chain)
                 first.push_back(glide.end);
-            if (sampler_ != "grid")
+            if (sampler_ != TrimSampler::Grid)
                 first.insert(first.end(), warmStart_.begin(), warmStart_.end());
             // Flown leg by leg, the chain is a first plan when it reaches the goal: the search then only needs to beat
             // it, and prunes everything that cannot.

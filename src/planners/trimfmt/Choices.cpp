@@ -147,7 +147,7 @@ namespace ompl
                     const Eigen::Vector3d lo = space.lowerBounds(), hi = space.upperBounds();
                     const double band = hi.z() - lo.z();
                     const double horizontalExtent = (hi - lo).head<2>().norm();
-                    const bool automatic = request.sampler == "auto";
+                    const bool automatic = request.sampler == TrimSampler::Auto;
                     const unsigned int levels = band > 0.0 ? (request.depthLevels > 0 ? request.depthLevels : 4u) : 1u;
                     if (automatic)
                         for (unsigned int i = 0; i < levels; ++i)

@@ -15,8 +15,8 @@ namespace ompl
             /** \brief TrimFMT's parameters that choose its settings, each 0 to derive it. */
             struct ChoiceRequest
             {
-                /** \brief The sampler name ("auto", "random" or "grid"). */
-                std::string sampler;
+                /** \brief The sampler. */
+                TrimSampler sampler{TrimSampler::Auto};
                 /** \brief Positions of the first batch. */
                 unsigned int numPositions{0};
                 /** \brief Depth levels of the auto sampler. */

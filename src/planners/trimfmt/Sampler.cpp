@@ -17,9 +17,9 @@ namespace ompl
                 return z ^ (z >> 31);
             }
 
-            Sampler::Sampler(const SampleBounds &bounds, const TrimFMTChoices &choices, std::string name,
+            Sampler::Sampler(const SampleBounds &bounds, const TrimFMTChoices &choices, TrimSampler kind,
                              const Eigen::Vector3d &gridSpacing, unsigned long seed)
-                : bounds_(bounds), choices_(choices), name_(std::move(name)), gridSpacing_(gridSpacing), seed_(seed)
+                : bounds_(bounds), choices_(choices), kind_(kind), gridSpacing_(gridSpacing), seed_(seed)
             {
                 const double band = bounds_.upper.z() - bounds_.lower.z();
                 levelGap_ = choices_.depthLevels.size() > 1 ? band / (choices_.depthLevels.size() - 1) : band / 4.0;
@@ -37,8 +37,8 @@ namespace ompl
 
             std::vector<Eigen::Vector3d> Sampler::draw(std::size_t count, std::uint64_t seed) const
             {
-                return name_ == "auto" ? sampleLayeredPositions(bounds_, choices_.depthLevels, count, seed)
-                                       : sampleUniformPositions(bounds_, count, seed);
+                return kind_ == TrimSampler::Auto ? sampleLayeredPositions(bounds_, choices_.depthLevels, count, seed)
+                                                  : sampleUniformPositions(bounds_, count, seed);
             }
 
             std::vector<Eigen::Vector3d> Sampler::firstBatch(const Eigen::Vector3d &start, const GliderGoal *goal,
@@ -51,12 +51,13 @@ namespace ompl
                     "use fewer samples (num_positions, batch_positions, a coarser grid_spacing_m) "
                     "or a shorter max_edge_duration_s";
                 std::vector<Eigen::Vector3d> first;
-                if (name_ == "grid")
+                if (kind_ == TrimSampler::Grid)
                     first = gridPositions(bounds_, gridSpacing_);
-                checkMemoryEstimate("TrimFMT's first batch of " +
-                                        std::to_string(name_ == "grid" ? first.size() : c.firstBatch) + " positions",
-                                    pairEstimate(name_ == "grid" ? first.size() : c.firstBatch) * 24.0, fewer);
-                if (name_ == "grid")
+                checkMemoryEstimate(
+                    "TrimFMT's first batch of " +
+                        std::to_string(kind_ == TrimSampler::Grid ? first.size() : c.firstBatch) + " positions",
+                    pairEstimate(kind_ == TrimSampler::Grid ? first.size() : c.firstBatch) * 24.0, fewer);
+                if (kind_ == TrimSampler::Grid)
                     return first;
                 // A quarter of the first batch lies along the straight route, so that the first search is likely to
                 // connect; the rest covers the domain for the routes a current favours.

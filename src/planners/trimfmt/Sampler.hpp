@@ -24,14 +24,14 @@ namespace ompl
             class Sampler
             {
             public:
-                /** \brief Positions in \a bounds under \a choices with the sampler \a name ("auto", "random" or
-                    "grid" at \a gridSpacing), seeded with \a seed. */
-                Sampler(const SampleBounds &bounds, const TrimFMTChoices &choices, std::string name,
+                /** \brief Positions in \a bounds under \a choices with \a kind (a grid at \a gridSpacing), seeded
+                    with \a seed. */
+                Sampler(const SampleBounds &bounds, const TrimFMTChoices &choices, TrimSampler kind,
                         const Eigen::Vector3d &gridSpacing, unsigned long seed);
 
                 /** \brief The candidate pairs that \a positions positions would make, from the reach. */
                 double pairEstimate(double positions) const;
-                /** \brief \a count positions of the sampler (layered for "auto", else uniform) seeded with \a seed. */
+                /** \brief \a count positions of the sampler (layered for Auto, else uniform) seeded with \a seed. */
                 std::vector<Eigen::Vector3d> draw(std::size_t count, std::uint64_t seed) const;
                 /** \brief The first batch from \a start: the grid, or uniform positions and a share along the route to
                     \a goal (the \a guide's where there is one, else the straight line), or the corridor along it.
@@ -51,7 +51,7 @@ namespace ompl
             private:
                 SampleBounds bounds_;
                 const TrimFMTChoices &choices_;
-                std::string name_;
+                TrimSampler kind_;
                 Eigen::Vector3d gridSpacing_;
                 unsigned long seed_;
                 /** \brief The gap between depth levels (m), or a quarter of the band. */
