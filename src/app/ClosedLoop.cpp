@@ -176,10 +176,11 @@ namespace ompl
             }
 
             /** The scenario as a replan sees it: from \a start at \a departure on \a flow (with \a ensemble, if any),
-                in \a world. */
+                in \a world, for a vehicle that goes \a oneInterval (m) through the water between two fixes. */
             Scenario replanScenario(const Scenario &scenario, const Eigen::Vector3d &start, double departure,
                                     const std::shared_ptr<FlowField> &flow,
-                                    const std::optional<ForecastEnsemble> &ensemble, const Environment &world)
+                                    const std::optional<ForecastEnsemble> &ensemble, const Environment &world,
+                                    double oneInterval)
             {
                 Scenario s = scenario;
                 s.ensemble = ensemble;
@@ -196,9 +197,14 @@ namespace ompl
                 s.departureTime = departure;
                 s.departureWindow.reset();
                 s.flow = flow;
-                // A replan aims at the inner half of the goal circle: a plan that ends on its rim misses with the
-                // least current error, and near the goal the next fix may come too late to recover.
-                s.goal.tolerance = 0.5 * scenario.goal.tolerance;
+                // A replan aims at the inner half of the goal circle, since a plan that ends on its rim misses with
+                // the least current error, until the glider could reach the circle before its next fix: arrival
+                // counts anywhere along the track, and near the goal a current stronger than the glider can leave
+                // the inner half out of reach but not the circle, where a replan to the inner half would give up or
+                // loop for hours.
+                const double distance = (scenario.goal.position - start).head<2>().norm();
+                if (distance - scenario.goal.tolerance > oneInterval)
+                    s.goal.tolerance = 0.5 * scenario.goal.tolerance;
                 return s;
             }
 
@@ -455,7 +461,13 @@ namespace ompl
                     ++out_.replans;
                     try
                     {
-                        Scenario s = replanScenario(scenario_, from, state_.t, flow, replanEnsemble(forecast), world_);
+                        // How far the vehicle goes through the water between two fixes.
+                        const double oneInterval =
+                            vehicle_.settings().surfaceEvery * (scenario_.vehicle == VehicleKind::Asv
+                                                                    ? scenario_.asvSpeed
+                                                                    : scenario_.gliderModel().maxHorizontalSpeed());
+                        Scenario s = replanScenario(scenario_, from, state_.t, flow, replanEnsemble(forecast), world_,
+                                                    oneInterval);
                         // The replan's forecast over the dive just measured: its level is what the measurement
                         // corrects.
                         const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
