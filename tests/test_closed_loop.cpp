@@ -105,6 +105,38 @@ BOOST_AUTO_TEST_CASE(one_surfacing_measures_the_truths_current_and_the_closed_lo
     }
 }
 
+// A replan aims at the inner half of the goal circle until the fix is within one surfacing interval's glide of the
+// circle, and then at the whole circle; it starts on the bearing from the fix to the goal.
+BOOST_AUTO_TEST_CASE(a_replan_aims_at_the_inner_half_until_the_circle_is_one_interval_away)
+{
+    const og::Scenario scenario = load(uniformMission("{type: uniform, velocity: [0.2, 0.0, 0.0]}"));
+    og::SimulateOptions options;
+    options.replanTimeLimit = 5.0;
+    options.surfaceEvery = 1800.0;
+    const og::SimulationResult r = og::simulateScenario(scenario, options);
+    BOOST_REQUIRE_MESSAGE(r.arrived, "ended " << og::toString(r.end));
+    const double interval = 1800.0 * scenario.gliderModel().maxHorizontalSpeed();
+    int far = 0, near = 0;
+    for (const og::SurfacingRecord &s : r.surfacings)
+    {
+        if (!s.plan)
+            continue;
+        // The replan starts where the vehicle is after its time at the surface.
+        const nlohmann::json &env = s.result.at("environment");
+        const Eigen::Vector2d start(env.at("start").at("x").get<double>(), env.at("start").at("y").get<double>());
+        const Eigen::Vector2d towards = scenario.goal.position.head<2>() - start;
+        const bool within = towards.norm() - scenario.goal.tolerance <= interval;
+        (within ? near : far) += 1;
+        BOOST_TEST(env.at("goal").at("tolerance_m").get<double>() ==
+                       (within ? scenario.goal.tolerance : 0.5 * scenario.goal.tolerance),
+                   "replan " << towards.norm() << " m from the goal");
+        BOOST_TEST(env.at("start").at("heading_rad").get<double>() == std::atan2(towards.y(), towards.x()),
+                   boost::test_tools::tolerance(1e-9));
+    }
+    BOOST_TEST(far > 0);
+    BOOST_TEST(near > 0);
+}
+
 BOOST_AUTO_TEST_CASE(open_loop_misses_by_the_current_error_times_the_duration)
 {
     const Eigen::Vector2d error(0.0, 0.1);
