@@ -106,10 +106,16 @@ BOOST_AUTO_TEST_CASE(one_surfacing_measures_the_truths_current_and_the_closed_lo
 }
 
 // A replan aims at the inner half of the goal circle until the fix is within one surfacing interval's glide of the
-// circle, and then at the whole circle; it starts on the bearing from the fix to the goal.
+// circle, and then at the whole circle; it starts on the bearing from the fix to the goal. Against a head current the
+// glider makes good less than its top speed through the water, so no dive can carry it across the last interval's
+// band: some replan starts in it whatever plans the replans find.
 BOOST_AUTO_TEST_CASE(a_replan_aims_at_the_inner_half_until_the_circle_is_one_interval_away)
 {
-    const og::Scenario scenario = load(uniformMission("{type: uniform, velocity: [0.2, 0.0, 0.0]}"));
+    std::string text = uniformMission("");
+    const std::string eastward = "velocity: [0.3, 0.0, 0.0]", start = "start: {lon: 151.78,";
+    text.replace(text.find(eastward), eastward.size(), "velocity: [-0.1, 0.0, 0.0]");
+    text.replace(text.find(start), start.size(), "start: {lon: 151.96,");
+    const og::Scenario scenario = load(text);
     og::SimulateOptions options;
     options.replanTimeLimit = 5.0;
     options.surfaceEvery = 1800.0;
@@ -123,8 +129,8 @@ BOOST_AUTO_TEST_CASE(a_replan_aims_at_the_inner_half_until_the_circle_is_one_int
             continue;
         // The replan starts where the vehicle is after its time at the surface.
         const nlohmann::json &env = s.result.at("environment");
-        const Eigen::Vector2d start(env.at("start").at("x").get<double>(), env.at("start").at("y").get<double>());
-        const Eigen::Vector2d towards = scenario.goal.position.head<2>() - start;
+        const Eigen::Vector2d from(env.at("start").at("x").get<double>(), env.at("start").at("y").get<double>());
+        const Eigen::Vector2d towards = scenario.goal.position.head<2>() - from;
         const bool within = towards.norm() - scenario.goal.tolerance <= interval;
         (within ? near : far) += 1;
         BOOST_TEST(env.at("goal").at("tolerance_m").get<double>() ==
@@ -133,6 +139,7 @@ BOOST_AUTO_TEST_CASE(a_replan_aims_at_the_inner_half_until_the_circle_is_one_int
         BOOST_TEST(env.at("start").at("heading_rad").get<double>() == std::atan2(towards.y(), towards.x()),
                    boost::test_tools::tolerance(1e-9));
     }
+    BOOST_TEST_MESSAGE(far << " replans aimed at the inner half, " << near << " at the whole circle");
     BOOST_TEST(far > 0);
     BOOST_TEST(near > 0);
 }
