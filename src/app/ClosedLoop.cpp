@@ -362,7 +362,8 @@ namespace ompl
             public:
                 SurfacingLoop(const Scenario &scenario, const SimulateOptions &options, const VehicleFlight &vehicle,
                               const FlightLimits &limits, const Environment &world, double replanLimit, bool assimilate,
-                              PlanPackage first, FlowFieldPtr firstForecast, FlightState &state, SimulationResult &out)
+                              double oneInterval, PlanPackage first, FlowFieldPtr firstForecast, FlightState &state,
+                              SimulationResult &out)
                     : scenario_(scenario),
                       options_(options),
                       vehicle_(vehicle),
@@ -370,6 +371,7 @@ namespace ompl
                       world_(world),
                       replanLimit_(replanLimit),
                       assimilate_(assimilate),
+                      oneInterval_(oneInterval),
                       current_(std::move(first)),
                       flownForecast_(std::move(firstForecast)),
                       state_(state),
@@ -461,13 +463,8 @@ namespace ompl
                     ++out_.replans;
                     try
                     {
-                        // How far the vehicle goes through the water between two fixes.
-                        const double oneInterval =
-                            vehicle_.settings().surfaceEvery * (scenario_.vehicle == VehicleKind::Asv
-                                                                    ? scenario_.asvSpeed
-                                                                    : scenario_.gliderModel().maxHorizontalSpeed());
                         Scenario s = replanScenario(scenario_, from, state_.t, flow, replanEnsemble(forecast), world_,
-                                                    oneInterval);
+                                                    oneInterval_);
                         // The replan's forecast over the dive just measured: its level is what the measurement
                         // corrects.
                         const Eigen::Vector2d reference = forecastDac(*flow, state_.track, diveStart_,
@@ -562,6 +559,8 @@ namespace ompl
                 const Environment &world_;
                 const double replanLimit_;
                 const bool assimilate_;
+                // How far the vehicle goes through the water between two fixes (m).
+                const double oneInterval_;
                 PlanPackage current_;
                 FlowFieldPtr flownForecast_;
                 FlightState &state_;
@@ -638,8 +637,8 @@ namespace ompl
             limits.deadline = scenario.departureTime + timeout;
 
             FlightState state = startState(scenario, current, firstEstimate);
-            SurfacingLoop(scenario, options, vehicle, limits, *world, replanLimit, assimilate, std::move(current),
-                          first.flow, state, out)
+            SurfacingLoop(scenario, options, vehicle, limits, *world, replanLimit, assimilate,
+                          flight.surfaceEvery * topSpeed, std::move(current), first.flow, state, out)
                 .fly();
             out.arrived = out.end == FlightEnd::Arrived;
             out.track = std::move(state.track);
